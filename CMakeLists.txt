@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.18)
+project(lkcalib VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LKCALIB_WITH_IPOPT "Build the rt-ipopt solver (coinor-libipopt-dev)" ON)
+option(LKCALIB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LKCALIB_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+
+# ---- Required dependencies -------------------------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Boost 1.71 REQUIRED)  # header-only Boost.Math
+find_package(PkgConfig REQUIRED)
+
+# Debian's PCL config pulls in VTK, whose VTK::mpi target references MPI::MPI_C:
+# find MPI first so that target exists, otherwise configuring fails on a fresh
+# machine (see ../shared/docs/design.md).
+find_package(MPI COMPONENTS C)
+find_package(PCL 1.10 REQUIRED COMPONENTS common sample_consensus segmentation io)
+
+# ---- Optional dependencies: switch themselves off, loudly --------------------
+set(LKCALIB_HAVE_IPOPT OFF)
+if(LKCALIB_WITH_IPOPT)
+  pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
+  if(IPOPT_FOUND)
+    set(LKCALIB_HAVE_IPOPT ON)
+    message(STATUS "lkcalib: Ipopt ${IPOPT_VERSION} found, building rt-ipopt")
+  else()
+    message(WARNING "lkcalib: Ipopt not found (apt-get install coinor-libipopt-dev); "
+                    "the rt-ipopt solver is switched off")
+  endif()
+endif()
+
+add_subdirectory(src)
+
+if(LKCALIB_BUILD_TESTS)
+  find_package(GTest)
+  if(GTest_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(WARNING "lkcalib: GoogleTest not found (libgtest-dev); tests are switched off")
+  endif()
+endif()

@@ -1,0 +1,41 @@
+set(LKCALIB_SOURCES
+  lkcalib/geometry/rigid_transform.cc
+  lkcalib/calib/types.cc
+  lkcalib/calib/linear.cc
+  lkcalib/calib/ceres_common.cc
+  lkcalib/calib/translation_only.cc
+  lkcalib/calib/rotation_translation.cc
+  lkcalib/calib/beam.cc
+  lkcalib/calib/observability.cc
+  lkcalib/calib/registry.cc
+  lkcalib/calib/pose_rejection.cc
+  lkcalib/calib/synthetic_correspondences.cc
+  lkcalib/eval/metrics.cc
+  lkcalib/eval/summary.cc
+  lkcalib/eval/calibration_report.cc
+  lkcalib/io/atomic_file.cc
+  lkcalib/io/yaml_fields.cc
+  lkcalib/io/correspondences.cc
+)
+if(LKCALIB_HAVE_IPOPT)
+  list(APPEND LKCALIB_SOURCES lkcalib/calib/rotation_translation_ipopt.cc)
+endif()
+
+add_library(lkcalib_core ${LKCALIB_SOURCES})
+set_target_properties(lkcalib_core PROPERTIES OUTPUT_NAME lkcalib)
+target_include_directories(lkcalib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(lkcalib_core PRIVATE -Wall -Wextra)
+target_link_libraries(lkcalib_core PUBLIC Eigen3::Eigen Ceres::ceres yaml-cpp Boost::boost)
+if(LKCALIB_HAVE_IPOPT)
+  target_compile_definitions(lkcalib_core PUBLIC LKCALIB_HAVE_IPOPT)
+  target_link_libraries(lkcalib_core PRIVATE PkgConfig::IPOPT)
+endif()
+add_library(lkcalib::lkcalib ALIAS lkcalib_core)
+
+add_executable(lkcalib
+  lkcalib/cli/main.cc
+  lkcalib/cli/calibrate_command.cc
+  lkcalib/cli/generate_command.cc
+)
+target_compile_options(lkcalib PRIVATE -Wall -Wextra)
+target_link_libraries(lkcalib PRIVATE lkcalib_core CLI11::CLI11)

@@ -1,0 +1,18 @@
+// The paper's Eq. (8): Levenberg-Marquardt on t alone, the rotation held at the linear
+// solution's, minimising the orthogonal point-to-plane distance.
+#pragma once
+
+#include <vector>
+
+#include "lkcalib/calib/types.h"
+
+namespace lkcalib {
+
+class TranslationOnlySolver {
+ public:
+  static SolverResult Solve(const std::vector<PoseObservation>& observations,
+                            const RigidTransform& initial_depth_from_laser,
+                            const SolverOptions& options);
+};
+
+}  // namespace lkcalib

@@ -1,0 +1,15 @@
+// The subcommands of the `lkcalib` executable: each registers its options on a CLI11
+// subcommand and returns the function that runs it (exit code 0, 1 internal, 2 input).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace lkcalib {
+
+using CommandRunner = std::function<int()>;
+
+CommandRunner AddCalibrateCommand(CLI::App* app);
+CommandRunner AddGenerateCommand(CLI::App* app);
+
+}  // namespace lkcalib

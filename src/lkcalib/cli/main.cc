@@ -1,0 +1,45 @@
+// `lkcalib <subcommand>`: bad input exits 2 with one line naming the file, the field
+// and what was expected; an internal failure exits 1.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <map>
+
+#include "lkcalib/cli/commands.h"
+#include "lkcalib/common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"lkcalib: calibrate a 2D laser range finder against a depth camera"};
+  app.require_subcommand(1);
+  std::map<CLI::App*, lkcalib::CommandRunner> runners;
+  auto add = [&](const char* name, const char* description,
+                 lkcalib::CommandRunner (*register_command)(CLI::App*)) {
+    CLI::App* sub = app.add_subcommand(name, description);
+    runners[sub] = register_command(sub);
+  };
+  add("calibrate", "Calibrate from plane-line correspondences with every solver of the paper",
+      &lkcalib::AddCalibrateCommand);
+  add("generate", "Write synthetic plane-line correspondences with known ground truth",
+      &lkcalib::AddGenerateCommand);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "lkcalib: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  try {
+    for (auto& [sub, run] : runners) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const lkcalib::InputError& e) {
+    std::cerr << "lkcalib: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "lkcalib: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

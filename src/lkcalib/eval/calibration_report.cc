@@ -1,0 +1,169 @@
+#include "lkcalib/eval/calibration_report.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace lkcalib {
+namespace {
+
+// Shortest decimal that round-trips (%.17g) keeps files byte-stable and exact.
+std::string Number(double value) {
+  std::ostringstream out;
+  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
+  return out.str();
+}
+
+template <typename Vector>
+std::string List(const Vector& values) {
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(values.size()); ++i) {
+    text += (i ? ", " : "") + Number(values[i]);
+  }
+  return text + "]";
+}
+
+std::string IdList(const std::vector<int>& ids) {
+  std::string text = "[";
+  for (size_t i = 0; i < ids.size(); ++i) text += (i ? ", " : "") + std::to_string(ids[i]);
+  return text + "]";
+}
+
+std::string Stats(const SummaryStatistics& stats) {
+  return "{mean: " + Number(stats.mean) + ", std: " + Number(stats.std_dev) +
+         ", min: " + Number(stats.min) + ", max: " + Number(stats.max) + "}";
+}
+
+}  // namespace
+
+CalibrationReport BuildCalibrationReport(const std::vector<PoseObservation>& all,
+                                         const std::vector<PoseObservation>& used,
+                                         const std::vector<SolverResult>& results) {
+  CalibrationReport report;
+  report.num_points = CountPoints(used);
+  for (const PoseObservation& pose : used) report.poses_used.push_back(pose.id);
+  for (const PoseObservation& pose : all) {
+    bool is_used = false;
+    for (int id : report.poses_used) is_used = is_used || id == pose.id;
+    if (!is_used) report.poses_rejected.push_back(pose.id);
+  }
+  for (const SolverResult& result : results) {
+    MethodReport method;
+    method.result = result;
+    const std::vector<PointError> errors = ComputePointErrors(used, result.depth_from_laser);
+    std::vector<double> orthogonal, beam;
+    orthogonal.reserve(errors.size());
+    beam.reserve(errors.size());
+    for (const PointError& error : errors) {
+      orthogonal.push_back(error.orthogonal);
+      beam.push_back(error.beam);
+    }
+    method.orthogonal = SummarizeAbsolute(orthogonal);
+    method.beam = SummarizeAbsolute(beam);
+    method.overall_rms = ComputeOverallRms(used, result.depth_from_laser);
+    method.pose_rms = ComputePoseRms(all, result.depth_from_laser);
+    report.methods.push_back(std::move(method));
+  }
+  return report;
+}
+
+std::string FormatTable(const CalibrationReport& report) {
+  std::ostringstream out;
+  out << "Reprojection errors (cm) over " << report.poses_used.size() << " poses, "
+      << report.num_points << " laser points";
+  if (!report.poses_rejected.empty()) {
+    out << " (rejected poses " << IdList(report.poses_rejected) << ")";
+  }
+  out << "\n";
+  out << std::left << std::setw(6) << "Stat" << std::setw(9) << "Reproj.";
+  for (const MethodReport& method : report.methods) {
+    out << std::right << std::setw(10) << method.result.method;
+  }
+  out << "\n";
+  const char* stat_names[] = {"Mean", "Std", "Min", "Max"};
+  for (int stat = 0; stat < 4; ++stat) {
+    for (int metric = 0; metric < 2; ++metric) {
+      out << std::left << std::setw(6) << (metric == 0 ? stat_names[stat] : "") << std::setw(9)
+          << (metric == 0 ? "Orthog." : "Beam");
+      for (const MethodReport& method : report.methods) {
+        const SummaryStatistics& s = metric == 0 ? method.orthogonal : method.beam;
+        const double values[] = {s.mean, s.std_dev, s.min, s.max};
+        out << std::right << std::setw(10) << std::fixed << std::setprecision(2)
+            << 100.0 * values[stat];
+      }
+      out << "\n";
+    }
+  }
+  out << "\n";
+  for (const MethodReport& method : report.methods) {
+    const SolverResult& r = method.result;
+    out << std::left << std::setw(9) << r.method << (r.converged ? "converged" : "NOT CONVERGED")
+        << ", " << r.iterations << " iterations, " << std::fixed << std::setprecision(2)
+        << 1e3 * r.wall_time_s << " ms, rms " << std::setprecision(2)
+        << 100.0 * method.overall_rms.orthogonal << " cm orthogonal / "
+        << 100.0 * method.overall_rms.beam << " cm beam\n";
+  }
+  if (report.rejection) {
+    const PoseRejectionResult& rejection = *report.rejection;
+    out << "pose rejection: threshold " << std::setprecision(2) << 100.0 * rejection.threshold
+        << " cm rms (" << (rejection.threshold_automatic ? "automatic" : "given") << "), "
+        << rejection.subsets_tried << (rejection.subsets_exhaustive ? " (all)" : " sampled")
+        << " subsets; rejected " << IdList(rejection.rejected_ids) << "\n";
+  }
+  return out.str();
+}
+
+std::string FormatCalibrationYaml(const CalibrationReport& report) {
+  std::ostringstream out;
+  out << "format: lkcalib-calibration/1\n";
+  out << "convention: p_depth = R * p_laser + t\n";
+  out << "parent_frame: " << report.frame_plane << "   # the frame the planes were given in\n";
+  out << "child_frame: laser\n";
+  out << "units: {length: m, angle: rad}\n";
+  out << "source: \"" << report.source << "\"\n";
+  out << "methods:\n";
+  for (const MethodReport& method : report.methods) {
+    const SolverResult& r = method.result;
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rotation = r.depth_from_laser.rotation;
+    const Eigen::Quaterniond q(r.depth_from_laser.rotation);
+    out << "  " << r.method << ":\n";
+    out << "    R: " << List(Eigen::Map<const Eigen::Matrix<double, 9, 1>>(rotation.data())) << "\n";
+    out << "    t: " << List(r.depth_from_laser.translation) << "\n";
+    out << "    quaternion_xyzw: " << List(q.coeffs()) << "\n";
+    out << "    converged: " << (r.converged ? "true" : "false") << "\n";
+    out << "    iterations: " << r.iterations << "\n";
+    out << "    final_cost: " << Number(r.final_cost) << "\n";
+    out << "    rms_orthogonal: " << Number(method.overall_rms.orthogonal) << "\n";
+    out << "    rms_beam: " << Number(method.overall_rms.beam) << "\n";
+    out << "    abs_error_orthogonal: " << Stats(method.orthogonal) << "\n";
+    out << "    abs_error_beam: " << Stats(method.beam) << "\n";
+    if (r.covariance) {
+      const Eigen::Matrix<double, 6, 6, Eigen::RowMajor> covariance = *r.covariance;
+      Eigen::Matrix<double, 6, 1> std_dev = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+      out << "    covariance_order: [rx, ry, rz, tx, ty, tz]   # rotation vector, depth frame\n";
+      out << "    covariance: " << List(Eigen::Map<const Eigen::Matrix<double, 36, 1>>(covariance.data()))
+          << "\n";
+      out << "    std_dev: " << List(std_dev) << "\n";
+    }
+    out << "    per_pose_rms:\n";
+    for (const PoseRms& pose : method.pose_rms) {
+      out << "      - {id: " << pose.pose_id << ", orthogonal: " << Number(pose.orthogonal)
+          << ", beam: " << Number(pose.beam) << "}\n";
+    }
+  }
+  out << "poses_used: " << IdList(report.poses_used) << "\n";
+  out << "poses_rejected: " << IdList(report.poses_rejected) << "\n";
+  if (report.rejection) {
+    const PoseRejectionResult& rejection = *report.rejection;
+    out << "pose_rejection:\n";
+    out << "  threshold: " << Number(rejection.threshold) << "   # per-pose rms, orthogonal, m\n";
+    out << "  threshold_automatic: " << (rejection.threshold_automatic ? "true" : "false") << "\n";
+    out << "  subsets_tried: " << rejection.subsets_tried << "\n";
+    out << "  subsets_exhaustive: " << (rejection.subsets_exhaustive ? "true" : "false") << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace lkcalib

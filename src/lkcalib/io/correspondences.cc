@@ -1,0 +1,121 @@
+#include "lkcalib/io/correspondences.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "lkcalib/common/error.h"
+#include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/yaml_fields.h"
+
+namespace lkcalib {
+namespace {
+
+PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContext& file) {
+  const YamlContext at_index = file.At("poses[" + std::to_string(index) + "]");
+  if (!node.IsMap()) at_index.Fail("pose", "a map with id, plane, laser_points", node);
+  PoseObservation pose;
+  pose.id = at_index.Integer(at_index.Require(node, "", "id"), "id");
+  const YamlContext context = file.At("pose " + std::to_string(pose.id));
+
+  const YAML::Node plane = context.Require(node, "", "plane");
+  const std::vector<double> normal =
+      context.FiniteVector(context.Require(plane, "plane", "normal"), "plane.normal", 3);
+  const double distance =
+      context.FiniteDouble(context.Require(plane, "plane", "distance"), "plane.distance");
+  const Eigen::Vector3d n(normal[0], normal[1], normal[2]);
+  if (std::abs(n.norm() - 1.0) > kNormalTolerance) {
+    std::ostringstream message;
+    message << "expected a unit vector (|n| within " << kNormalTolerance << " of 1), got |n| = "
+            << n.norm();
+    context.Fail("plane.normal", message.str());
+  }
+  pose.plane_in_depth = Plane{n, distance}.Canonical();
+
+  const YAML::Node points = context.Require(node, "", "laser_points");
+  if (!points.IsSequence()) context.Fail("laser_points", "a list of [x, y] points", points);
+  if (points.size() < 2) {
+    context.Fail("laser_points", "at least 2 points on the target", points);
+  }
+  pose.points_in_laser.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    const std::vector<double> xy =
+        context.FiniteVector(points[i], "laser_points[" + std::to_string(i) + "]", 2);
+    pose.points_in_laser.emplace_back(xy[0], xy[1]);
+  }
+  return pose;
+}
+
+}  // namespace
+
+CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source) {
+  const YAML::Node root = LoadYamlString(text, source);
+  const YamlContext file(source, "");
+  if (!root.IsMap()) file.Fail("document", "a map with format and poses", root);
+
+  const std::string format = file.String(file.Require(root, "", "format"), "format");
+  if (format != kCorrespondenceFormat) {
+    file.Fail("format", std::string("expected '") + kCorrespondenceFormat + "', got '" + format + "'");
+  }
+  if (root["units"]) {
+    const std::string units = file.String(root["units"], "units");
+    if (units != "m") file.Fail("units", "expected 'm', got '" + units + "'");
+  }
+  CorrespondenceSet set;
+  if (root["frame_plane"]) {
+    set.frame_plane = file.String(root["frame_plane"], "frame_plane");
+    if (set.frame_plane != "depth" && set.frame_plane != "camera") {
+      file.Fail("frame_plane", "expected 'depth' or 'camera', got '" + set.frame_plane + "'");
+    }
+  }
+  const YAML::Node poses = file.Require(root, "", "poses");
+  if (!poses.IsSequence()) file.Fail("poses", "a list of poses", poses);
+  std::set<int> ids;
+  for (size_t j = 0; j < poses.size(); ++j) {
+    PoseObservation pose = ParsePose(poses[j], j, file);
+    if (!ids.insert(pose.id).second) {
+      file.At("pose " + std::to_string(pose.id)).Fail("id", "expected unique pose ids, got a duplicate");
+    }
+    set.poses.push_back(std::move(pose));
+  }
+  return set;
+}
+
+CorrespondenceSet ReadCorrespondences(const std::string& path) {
+  std::ifstream probe(path);
+  if (!probe) throw InputError(path + ": cannot open correspondence file");
+  std::stringstream buffer;
+  buffer << probe.rdbuf();
+  return ParseCorrespondences(buffer.str(), path);
+}
+
+std::string FormatCorrespondences(const CorrespondenceSet& set) {
+  std::ostringstream out;
+  out << std::setprecision(std::numeric_limits<double>::max_digits10);
+  out << "format: " << kCorrespondenceFormat << "\n";
+  out << "units: m\n";
+  out << "frame_plane: " << set.frame_plane << "\n";
+  out << "poses:\n";
+  for (const PoseObservation& pose : set.poses) {
+    const Eigen::Vector3d& n = pose.plane_in_depth.normal;
+    out << "  - id: " << pose.id << "\n";
+    out << "    plane: {normal: [" << n.x() << ", " << n.y() << ", " << n.z()
+        << "], distance: " << pose.plane_in_depth.distance << "}\n";
+    out << "    laser_points: [";
+    for (size_t i = 0; i < pose.points_in_laser.size(); ++i) {
+      out << (i ? ", " : "") << "[" << pose.points_in_laser[i].x() << ", "
+          << pose.points_in_laser[i].y() << "]";
+    }
+    out << "]\n";
+  }
+  return out.str();
+}
+
+void WriteCorrespondences(const std::string& path, const CorrespondenceSet& set) {
+  WriteFileAtomically(path, FormatCorrespondences(set));
+}
+
+}  // namespace lkcalib

@@ -1,0 +1,105 @@
+#include "lkcalib/io/yaml_fields.h"
+
+#include <cmath>
+#include <limits>
+#include <fstream>
+#include <sstream>
+
+#include "lkcalib/common/error.h"
+
+namespace lkcalib {
+
+std::string Describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size());
+  return "a map";
+}
+
+void YamlContext::Fail(const std::string& field, const std::string& expected,
+                       const YAML::Node& got) const {
+  Fail(field, "expected " + expected + ", got " + Describe(got));
+}
+
+void YamlContext::Fail(const std::string& field, const std::string& message) const {
+  std::string line = file_ + ": ";
+  if (!where_.empty()) line += where_ + ": ";
+  throw InputError(line + field + ": " + message);
+}
+
+YAML::Node YamlContext::Require(const YAML::Node& map, const std::string& field,
+                                const std::string& key) const {
+  if (!map.IsMap()) Fail(field, "a map with key '" + key + "'", map);
+  YAML::Node child = map[key];
+  if (!child.IsDefined() || child.IsNull()) {
+    Fail(field.empty() ? key : field + "." + key, "missing key '" + key + "'");
+  }
+  return child;
+}
+
+double YamlContext::FiniteDouble(const YAML::Node& node, const std::string& field) const {
+  double value = 0.0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
+    Fail(field, "a number", node);
+  }
+  if (!std::isfinite(value)) Fail(field, "a finite number", node);
+  return value;
+}
+
+int YamlContext::Integer(const YAML::Node& node, const std::string& field) const {
+  long long value = 0;
+  if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value) ||
+      value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+    Fail(field, "an integer", node);
+  }
+  return static_cast<int>(value);
+}
+
+std::string YamlContext::String(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsScalar()) Fail(field, "a string", node);
+  return node.Scalar();
+}
+
+bool YamlContext::Bool(const YAML::Node& node, const std::string& field) const {
+  bool value = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+    Fail(field, "true or false", node);
+  }
+  return value;
+}
+
+std::vector<double> YamlContext::FiniteVector(const YAML::Node& node, const std::string& field,
+                                              int size) const {
+  const std::string expected =
+      size < 0 ? std::string("a list of finite numbers")
+               : "a list of " + std::to_string(size) + " finite numbers";
+  if (!node.IsSequence() || (size >= 0 && static_cast<int>(node.size()) != size)) {
+    Fail(field, expected, node);
+  }
+  std::vector<double> values;
+  values.reserve(node.size());
+  for (size_t i = 0; i < node.size(); ++i) {
+    values.push_back(FiniteDouble(node[i], field + "[" + std::to_string(i) + "]"));
+  }
+  return values;
+}
+
+YAML::Node LoadYamlString(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream message;
+    message << source << ": line " << e.mark.line + 1 << ": YAML syntax error: " << e.msg;
+    throw InputError(message.str());
+  }
+}
+
+YAML::Node LoadYamlFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return LoadYamlString(buffer.str(), path);
+}
+
+}  // namespace lkcalib

@@ -1,0 +1,35 @@
+include(GoogleTest)
+
+# One test binary a folder of src/, mirroring it.
+function(lkcalib_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE lkcalib_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    LKCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LKCALIB_BINARY="$<TARGET_FILE:lkcalib>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(${name} lkcalib)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endfunction()
+
+lkcalib_test(geometry_test geometry/rigid_transform_test.cc)
+lkcalib_test(calib_test
+  calib/linear_test.cc
+  calib/nonlinear_test.cc
+  calib/cost_functions_test.cc
+  calib/observability_test.cc
+  calib/pose_rejection_test.cc
+  calib/registry_test.cc)
+lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc)
+lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc)
+lkcalib_test(cli_test cli/calibrate_command_test.cc)
+
+if(LKCALIB_BUILD_BENCHMARKS)
+  find_package(benchmark)
+  if(benchmark_FOUND)
+    add_executable(calib_benchmark benchmarks/calib_benchmark.cc)
+    target_link_libraries(calib_benchmark PRIVATE lkcalib_core benchmark::benchmark)
+  else()
+    message(WARNING "lkcalib: Google Benchmark not found (libbenchmark-dev); benchmarks are off")
+  endif()
+endif()

@@ -1,0 +1,166 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "calib/test_scenes.h"
+#include "lkcalib/common/random.h"
+#include "lkcalib/calib/beam.h"
+#include "lkcalib/calib/linear.h"
+#include "lkcalib/calib/registry.h"
+#include "lkcalib/calib/rotation_translation.h"
+#include "lkcalib/calib/translation_only.h"
+#include "lkcalib/eval/metrics.h"
+#ifdef LKCALIB_HAVE_IPOPT
+#include "lkcalib/calib/rotation_translation_ipopt.h"
+#endif
+
+namespace lkcalib {
+namespace {
+
+// A start away from the truth, so that the nonlinear solvers have work to do.
+RigidTransform Perturbed(const RigidTransform& truth) {
+  RigidTransform start = truth;
+  start.rotation = Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 2, -1).normalized()) * truth.rotation;
+  start.translation += Eigen::Vector3d(0.03, -0.02, 0.04);
+  return start;
+}
+
+TEST(NonlinearSolvers, RecoverExactGeometryFromAPerturbedStart) {
+  const SyntheticScene scene = GenerateSyntheticCorrespondences(ExactOptions(5));
+  const RigidTransform start = Perturbed(scene.depth_from_laser);
+  const SolverOptions options;
+  std::vector<SolverResult> results = {
+      RotationTranslationSolver::Solve(scene.observations, start, options),
+      BeamSolver::Solve(scene.observations, start, options)};
+#ifdef LKCALIB_HAVE_IPOPT
+  results.push_back(RotationTranslationIpoptSolver::Solve(scene.observations, start, options));
+#endif
+  for (const SolverResult& result : results) {
+    EXPECT_TRUE(result.converged) << result.method << ": " << result.message;
+    EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9) << result.method;
+    EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9)
+        << result.method;
+  }
+}
+
+TEST(TranslationOnlySolver, RecoversTranslationWithTheTrueRotation) {
+  const SyntheticScene scene = GenerateSyntheticCorrespondences(ExactOptions(6));
+  RigidTransform start = scene.depth_from_laser;
+  start.translation += Eigen::Vector3d(0.1, 0.1, -0.1);
+  const SolverResult result = TranslationOnlySolver::Solve(scene.observations, start, SolverOptions());
+  EXPECT_TRUE(result.converged) << result.message;
+  EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9);
+  EXPECT_EQ(result.depth_from_laser.rotation, start.rotation);
+}
+
+TEST(RegistryRunMethods, AllMethodsRecoverExactGeometry) {
+  const SyntheticScene scene = GenerateSyntheticCorrespondences(ExactOptions(8));
+  const std::vector<SolverResult> results =
+      RunMethods(scene.observations, AvailableMethodNames(), SolverOptions());
+  ASSERT_EQ(results.size(), AvailableMethodNames().size());
+  for (const SolverResult& result : results) {
+    EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9) << result.method;
+    EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9)
+        << result.method;
+  }
+}
+
+TEST(NonlinearSolvers, BeatLinearWithNoise) {
+  // Error against the ground truth, summed over several noisy scenes.
+  double linear_error = 0.0, t_error = 0.0, rt_error = 0.0, beam_error = 0.0;
+  for (std::uint64_t seed = 10; seed < 20; ++seed) {
+    const SyntheticScene scene = GenerateSyntheticCorrespondences(NoisyOptions(seed));
+    const std::vector<SolverResult> results =
+        RunMethods(scene.observations, {"linear", "t", "rt", "beam"}, SolverOptions());
+    linear_error += TranslationError(results[0].depth_from_laser, scene.depth_from_laser);
+    t_error += TranslationError(results[1].depth_from_laser, scene.depth_from_laser);
+    rt_error += TranslationError(results[2].depth_from_laser, scene.depth_from_laser);
+    beam_error += TranslationError(results[3].depth_from_laser, scene.depth_from_laser);
+    // In its own metric each refinement is at least as good as the linear start.
+    const double linear_rms = ComputeOverallRms(scene.observations, results[0].depth_from_laser).orthogonal;
+    EXPECT_LE(ComputeOverallRms(scene.observations, results[1].depth_from_laser).orthogonal, linear_rms);
+    EXPECT_LE(ComputeOverallRms(scene.observations, results[2].depth_from_laser).orthogonal,
+              ComputeOverallRms(scene.observations, results[1].depth_from_laser).orthogonal);
+    EXPECT_LE(ComputeOverallRms(scene.observations, results[3].depth_from_laser).beam,
+              ComputeOverallRms(scene.observations, results[2].depth_from_laser).beam + 1e-12);
+  }
+  EXPECT_LT(t_error, linear_error);
+  EXPECT_LT(rt_error, linear_error);
+  EXPECT_LT(beam_error, linear_error);
+}
+
+#ifdef LKCALIB_HAVE_IPOPT
+TEST(RotationTranslationIpoptSolver, AgreesWithCeresOnNoisyData) {
+  for (std::uint64_t seed : {21, 22, 23}) {
+    const SyntheticScene scene = GenerateSyntheticCorrespondences(NoisyOptions(seed));
+    const SolverResult linear = LinearSolver::Solve(scene.observations);
+    for (bool exact_hessian : {true, false}) {
+      SolverOptions options;
+      options.ipopt_exact_hessian = exact_hessian;
+      const SolverResult ceres_rt =
+          RotationTranslationSolver::Solve(scene.observations, linear.depth_from_laser, options);
+      const SolverResult ipopt_rt =
+          RotationTranslationIpoptSolver::Solve(scene.observations, linear.depth_from_laser, options);
+      EXPECT_TRUE(ipopt_rt.converged) << ipopt_rt.message;
+      EXPECT_LT(RotationError(ceres_rt.depth_from_laser, ipopt_rt.depth_from_laser), 1e-6)
+          << seed << " exact Hessian " << exact_hessian;
+      EXPECT_LT(TranslationError(ceres_rt.depth_from_laser, ipopt_rt.depth_from_laser), 1e-6)
+          << seed << " exact Hessian " << exact_hessian;
+      EXPECT_NEAR(ceres_rt.final_cost, ipopt_rt.final_cost, 1e-9 * ceres_rt.final_cost);
+    }
+  }
+}
+#endif
+
+TEST(RotationTranslationSolver, CovarianceShrinksWithMorePoints) {
+  SyntheticOptions few = NoisyOptions(30);
+  few.points_per_pose = 20;
+  SyntheticOptions many = NoisyOptions(30);
+  many.points_per_pose = 320;
+  const SyntheticScene few_scene = GenerateSyntheticCorrespondences(few);
+  const SyntheticScene many_scene = GenerateSyntheticCorrespondences(many);
+  const SolverResult few_result = RunMethods(few_scene.observations, {"rt"}, SolverOptions())[0];
+  const SolverResult many_result = RunMethods(many_scene.observations, {"rt"}, SolverOptions())[0];
+  ASSERT_TRUE(few_result.covariance.has_value());
+  ASSERT_TRUE(many_result.covariance.has_value());
+  const Eigen::Matrix<double, 6, 6>& c = *few_result.covariance;
+  EXPECT_TRUE(c.isApprox(c.transpose(), 1e-9));
+  EXPECT_GT(c.eigenvalues().real().minCoeff(), 0.0);
+  EXPECT_LT(many_result.covariance->trace(), few_result.covariance->trace());
+}
+
+TEST(RotationTranslationSolver, CovarianceMatchesTheSpreadOverNoiseDraws) {
+  // The reported translation std against the spread of the estimates over seeds; range
+  // noise only, so the residual model behind the covariance holds.
+  std::vector<Eigen::Vector3d> translations;
+  Eigen::Vector3d predicted_variance = Eigen::Vector3d::Zero();
+  const int draws = 40;
+  SyntheticOptions base;
+  base.range_noise = 0.01;
+  base.rig_perturbation_deg = 0.0;
+  base.rig_perturbation_m = 0.0;
+  const std::vector<PoseObservation> exact = GenerateSyntheticCorrespondences(base).observations;
+  for (int k = 0; k < draws; ++k) {
+    // Same planes, new laser noise: perturb the exact points along their rays.
+    Random random(100 + k);
+    std::vector<PoseObservation> noisy = exact;
+    for (PoseObservation& pose : noisy) {
+      for (Eigen::Vector2d& p : pose.points_in_laser) p *= 1.0 + random.Gaussian(0.01) / p.norm();
+    }
+    const SolverResult result = RunMethods(noisy, {"rt"}, SolverOptions())[0];
+    translations.push_back(result.depth_from_laser.translation);
+    predicted_variance += result.covariance->diagonal().tail<3>() / draws;
+  }
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& t : translations) mean += t / draws;
+  Eigen::Vector3d variance = Eigen::Vector3d::Zero();
+  for (const auto& t : translations) variance += (t - mean).cwiseAbs2() / (draws - 1);
+  for (int axis = 0; axis < 3; ++axis) {
+    const double ratio = std::sqrt(variance(axis) / predicted_variance(axis));
+    EXPECT_GT(ratio, 0.6) << axis;
+    EXPECT_LT(ratio, 1.6) << axis;
+  }
+}
+
+}  // namespace
+}  // namespace lkcalib

@@ -1,0 +1,33 @@
+// Small scene helpers shared by the calib tests (the generator itself is
+// calib/synthetic_correspondences.h, used by the benchmarks and the CLI too).
+#pragma once
+
+#include "lkcalib/calib/synthetic_correspondences.h"
+#include "lkcalib/geometry/rigid_transform.h"
+
+namespace lkcalib {
+
+inline SyntheticOptions ExactOptions(std::uint64_t seed = 1) {
+  SyntheticOptions options;
+  options.seed = seed;
+  return options;
+}
+
+inline SyntheticOptions NoisyOptions(std::uint64_t seed = 1) {
+  SyntheticOptions options;
+  options.seed = seed;
+  options.range_noise = 0.01;
+  options.normal_noise_deg = 1.0;
+  options.distance_noise = 0.005;
+  return options;
+}
+
+inline double TranslationError(const RigidTransform& a, const RigidTransform& b) {
+  return (a.translation - b.translation).norm();
+}
+
+inline double RotationError(const RigidTransform& a, const RigidTransform& b) {
+  return RotationAngleBetween(a.rotation, b.rotation);
+}
+
+}  // namespace lkcalib

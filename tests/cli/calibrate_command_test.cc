@@ -1,0 +1,139 @@
+// End-to-end runs of the `lkcalib` executable: exit codes, messages, files.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+class CalibrateCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() /
+              ("lkcalib_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  std::string Path(const std::string& name) const { return (folder_ / name).string(); }
+
+  CommandRun Lkcalib(const std::string& arguments) const {
+    const std::string out = Path("stdout.txt"), err = Path("stderr.txt");
+    const std::string command =
+        std::string(LKCALIB_BINARY) + " " + arguments + " > " + out + " 2> " + err;
+    const int status = std::system(command.c_str());
+    return {WEXITSTATUS(status), Slurp(out), Slurp(err)};
+  }
+
+  static std::string Slurp(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+  }
+
+  fs::path folder_;
+};
+
+TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
+  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code, 0);
+  const CommandRun run = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
+                          " --methods all --output " + Path("cal.yaml"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("Mean  Orthog."), std::string::npos) << run.out;
+  const std::string yaml = Slurp(Path("cal.yaml"));
+  for (const char* method : {"linear:", "t:", "rt:", "beam:", "covariance:", "poses_used:"}) {
+    EXPECT_NE(yaml.find(method), std::string::npos) << method;
+  }
+  EXPECT_EQ(yaml.find("nan"), std::string::npos);
+}
+
+TEST_F(CalibrateCommand, SameInputGivesByteIdenticalOutput) {
+  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --bad-poses 2 --poses 12 --output " + Path("c.yaml")).exit_code, 0);
+  for (const char* name : {"a.yaml", "b.yaml"}) {
+    ASSERT_EQ(Lkcalib("calibrate --reject-poses --correspondences " + Path("c.yaml") + " --output " +
+                      Path(name)).exit_code, 0);
+  }
+  EXPECT_EQ(Slurp(Path("a.yaml")), Slurp(Path("b.yaml")));
+}
+
+TEST_F(CalibrateCommand, RejectPosesDropsTheBadOnes) {
+  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --normal-noise 0.5 --poses 12 --bad-poses 2 --output " +
+                    Path("c.yaml")).exit_code, 0);
+  const CommandRun run = Lkcalib("calibrate --reject-poses --correspondences " + Path("c.yaml") +
+                          " --output " + Path("cal.yaml"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(Slurp(Path("cal.yaml")).find("poses_rejected: [10, 11]"), std::string::npos);
+  EXPECT_NE(run.out.find("pose rejection: threshold"), std::string::npos) << run.out;
+}
+
+TEST_F(CalibrateCommand, MalformedInputExits2AndKeepsTheOldOutput) {
+  {
+    std::ofstream bad(Path("bad.yaml"));
+    bad << "format: lkcalib-correspondences/1\nposes:\n  - id: 3\n    plane: {normal: [0, 0, 1], "
+           "distance: .nan}\n    laser_points: [[1, 0], [1, 1]]\n";
+  }
+  {
+    std::ofstream old(Path("cal.yaml"));
+    old << "previous calibration\n";
+  }
+  const CommandRun run = Lkcalib("calibrate --correspondences " + Path("bad.yaml") + " --output " + Path("cal.yaml"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("bad.yaml: pose 3: plane.distance: expected a finite number"), std::string::npos)
+      << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_EQ(Slurp(Path("cal.yaml")), "previous calibration\n");
+}
+
+TEST_F(CalibrateCommand, DegeneratePosesExit2NamingTheDirection) {
+  // Normals all horizontal: the board only turns about the vertical axis.
+  std::ofstream file(Path("flat.yaml"));
+  file << "format: lkcalib-correspondences/1\nposes:\n";
+  for (int j = 0; j < 6; ++j) {
+    const double angle = -0.5 + 0.2 * j;
+    file << "  - id: " << j << "\n    plane: {normal: [" << std::sin(angle) << ", 0, " << std::cos(angle)
+         << "], distance: 2}\n    laser_points: [[2, -0.3], [2.1, 0], [2.2, 0.3]]\n";
+  }
+  file.close();
+  const CommandRun run = Lkcalib("calibrate --correspondences " + Path("flat.yaml") + " --output " + Path("cal.yaml"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("do not span 3-D"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("[0.000, 1.000, 0.000]"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(Path("cal.yaml")));
+}
+
+TEST_F(CalibrateCommand, UsageErrorsExit2) {
+  EXPECT_EQ(Lkcalib("calibrate --output x.yaml").exit_code, 2);  // missing --correspondences
+  EXPECT_EQ(Lkcalib("calibrate --correspondences /nonexistent.yaml --output " + Path("x.yaml")).exit_code, 2);
+  EXPECT_EQ(Lkcalib("nosuchcommand").exit_code, 2);
+  ASSERT_EQ(Lkcalib("generate --output " + Path("c.yaml")).exit_code, 0);
+  const CommandRun run = Lkcalib("calibrate --methods rt,nope --correspondences " + Path("c.yaml") +
+                          " --output " + Path("x.yaml"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("'nope'"), std::string::npos);
+}
+
+TEST_F(CalibrateCommand, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "calibrate", "generate"}) {
+    const CommandRun run = Lkcalib(std::string(sub) + " --help");
+    EXPECT_EQ(run.exit_code, 0) << sub;
+    EXPECT_NE(run.out.find("--"), std::string::npos) << sub;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,102 @@
+#include "lkcalib/io/correspondences.h"
+
+#include <gtest/gtest.h>
+
+#include "lkcalib/calib/synthetic_correspondences.h"
+#include "lkcalib/common/error.h"
+
+namespace lkcalib {
+namespace {
+
+const char kValid[] = R"(format: lkcalib-correspondences/1
+units: m
+frame_plane: depth
+poses:
+  - id: 0
+    plane: {normal: [0, 0, 1], distance: 2.0}
+    laser_points: [[1.0, 0.1], [1.0, -0.1]]
+  - id: 7
+    plane: {normal: [0.6, 0, -0.8], distance: -1.5}
+    laser_points: [[2.0, 0.3], [2.1, 0.2], [2.2, 0.1]]
+)";
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseCorrespondences(text, "c.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(ParseCorrespondences, ReadsAValidFileAndCanonicalisesPlanes) {
+  const CorrespondenceSet set = ParseCorrespondences(kValid, "c.yaml");
+  ASSERT_EQ(set.poses.size(), 2u);
+  EXPECT_EQ(set.poses[1].id, 7);
+  EXPECT_EQ(set.poses[1].points_in_laser.size(), 3u);
+  // d < 0 in the file: same plane with n flipped.
+  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.distance, 1.5);
+  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.normal.x(), -0.6);
+}
+
+TEST(ParseCorrespondences, RoundTripsExactly) {
+  SyntheticOptions options;
+  options.range_noise = 0.01;
+  options.num_poses = 6;
+  CorrespondenceSet set;
+  set.poses = GenerateSyntheticCorrespondences(options).observations;
+  const std::string text = FormatCorrespondences(set);
+  const CorrespondenceSet back = ParseCorrespondences(text, "c.yaml");
+  ASSERT_EQ(back.poses.size(), set.poses.size());
+  for (size_t j = 0; j < set.poses.size(); ++j) {
+    EXPECT_EQ(back.poses[j].points_in_laser, set.poses[j].points_in_laser);
+    EXPECT_NEAR(back.poses[j].plane_in_depth.distance, set.poses[j].plane_in_depth.distance, 1e-15);
+  }
+  EXPECT_EQ(FormatCorrespondences(back), text);
+}
+
+TEST(ParseCorrespondences, MalformedFilesNameFilePoseAndField) {
+  struct Case {
+    std::string text;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {Replace(kValid, "format: lkcalib-correspondences/1\n", ""), "c.yaml: format: missing key"},
+      {Replace(kValid, "lkcalib-correspondences/1", "lkcalib-correspondences/9"),
+       "c.yaml: format: expected 'lkcalib-correspondences/1'"},
+      {Replace(kValid, "distance: 2.0", "distance: .nan"), "c.yaml: pose 0: plane.distance: expected a finite number"},
+      {Replace(kValid, "distance: 2.0", "distance: two"), "c.yaml: pose 0: plane.distance: expected a number"},
+      {Replace(kValid, "[1.0, 0.1]", "[.inf, 0.1]"), "c.yaml: pose 0: laser_points[0][0]: expected a finite number"},
+      {Replace(kValid, "[1.0, 0.1]", "[1.0]"), "c.yaml: pose 0: laser_points[0]: expected a list of 2"},
+      {Replace(kValid, "normal: [0, 0, 1]", "normal: [0, 0, 1.01]"), "c.yaml: pose 0: plane.normal: expected a unit vector"},
+      {Replace(kValid, "normal: [0, 0, 1]", "normal: [0, 1]"), "c.yaml: pose 0: plane.normal: expected a list of 3"},
+      {Replace(kValid, "laser_points: [[1.0, 0.1], [1.0, -0.1]]", "laser_points: [[1.0, 0.1]]"),
+       "c.yaml: pose 0: laser_points: expected at least 2 points"},
+      {Replace(kValid, "    plane: {normal: [0, 0, 1], distance: 2.0}\n", ""), "c.yaml: pose 0: plane: missing key"},
+      {Replace(kValid, "id: 7", "id: 0"), "c.yaml: pose 0: id: expected unique pose ids"},
+      {Replace(kValid, "id: 7", "id: seven"), "c.yaml: poses[1]: id: expected an integer"},
+      {Replace(kValid, "units: m", "units: mm"), "c.yaml: units: expected 'm'"},
+      {Replace(kValid, "frame_plane: depth", "frame_plane: world"), "c.yaml: frame_plane: expected 'depth' or 'camera'"},
+      {Replace(kValid, "poses:", "poses: 3\nx:"), "c.yaml: poses: expected a list of poses"},
+      {"format: [unclosed", "c.yaml: line 1: YAML syntax error"},
+      {"", "c.yaml: document: expected a map"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = ErrorOf(c.text);
+    EXPECT_EQ(error.rfind(c.expected, 0), 0u) << "got: " << error << "\nexpected: " << c.expected;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+}
+
+TEST(ReadCorrespondences, MissingFileIsAnInputError) {
+  EXPECT_THROW(ReadCorrespondences("/nonexistent/c.yaml"), InputError);
+}
+
+}  // namespace
+}  // namespace lkcalib
