@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "calib/test_scenes.h"
 #include "lkcalib/common/error.h"
 
@@ -48,10 +50,13 @@ TEST(CheckObservability, NamesTheDirectionWhenNormalsDoNotSpan3D) {
 }
 
 TEST(CheckObservability, RefusesNearlyParallelNormals) {
-  SyntheticOptions options = ExactOptions();
-  options.max_tilt_deg = 0.5;
-  options.max_azimuth_deg = 0.5;
-  std::vector<PoseObservation> observations = GenerateSyntheticCorrespondences(options).observations;
+  // Every target facing the camera square on: the normals differ by under a degree.
+  std::vector<PoseObservation> observations =
+      GenerateSyntheticCorrespondences(ExactOptions()).observations;
+  for (size_t j = 0; j < observations.size(); ++j) {
+    observations[j].plane_in_depth.normal =
+        Eigen::Vector3d(0.01 * std::sin(j), 0.01 * std::cos(j), 1.0).normalized();
+  }
   const std::string error = ErrorOf(observations);
   EXPECT_NE(error.find("nearly parallel"), std::string::npos) << error;
   EXPECT_NE(error.find("rotation about the common normal"), std::string::npos) << error;

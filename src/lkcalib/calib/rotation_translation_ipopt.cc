@@ -3,6 +3,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -19,8 +20,9 @@ using Ipopt::Number;
 constexpr Index kColumn1[3] = {0, 3, 6};
 constexpr Index kColumn2[3] = {1, 4, 7};
 
-// f(h) = (h^T Q h - 2 c^T h + s) / N, the mean squared residual of Eq. (5); dividing by
-// the number of points N keeps Ipopt's tolerances independent of the data size.
+// f(h) = (h^T Q h - 2 c^T h + s) * scale, the sum of squared residuals of Eq. (5)
+// divided by its value at the start, so that Ipopt's tolerances are relative ones
+// whatever the size and noise of the data.
 class ConstrainedHProblem : public Ipopt::TNLP {
  public:
   ConstrainedHProblem(const std::vector<PoseObservation>& observations,
@@ -35,6 +37,20 @@ class ConstrainedHProblem : public Ipopt::TNLP {
       constant_ += static_cast<double>(pose.points_in_laser.size()) *
                    pose.plane_in_depth.distance * pose.plane_in_depth.distance;
     }
+    const Eigen::Matrix<double, 9, 1> h = StartingH();
+    const double start_sum = h.dot(quadratic_ * h) - 2.0 * linear_.dot(h) + constant_;
+    // Floor: a start that is already exact (mean squared residual 1e-20 m^2) stays finite.
+    scale_ = 1.0 / std::max(start_sum, 1e-20 * num_points_);
+  }
+
+  Eigen::Matrix<double, 9, 1> StartingH() const {
+    Eigen::Matrix<double, 9, 1> h;
+    for (int row = 0; row < 3; ++row) {
+      h(3 * row + 0) = initial_.rotation(row, 0);
+      h(3 * row + 1) = initial_.rotation(row, 1);
+      h(3 * row + 2) = initial_.translation(row);
+    }
+    return h;
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
@@ -63,24 +79,21 @@ class ConstrainedHProblem : public Ipopt::TNLP {
                           Number* /*z_U*/, Index /*m*/, bool init_lambda,
                           Number* /*lambda*/) override {
     if (!init_x || init_z || init_lambda) return false;
-    for (int row = 0; row < 3; ++row) {
-      x[3 * row + 0] = initial_.rotation(row, 0);
-      x[3 * row + 1] = initial_.rotation(row, 1);
-      x[3 * row + 2] = initial_.translation(row);
-    }
+    Eigen::Map<Eigen::Matrix<double, 9, 1>> start(x);
+    start = StartingH();
     return true;
   }
 
   bool eval_f(Index /*n*/, const Number* x, bool /*new_x*/, Number& obj_value) override {
     const Eigen::Map<const Eigen::Matrix<double, 9, 1>> h(x);
-    obj_value = (h.dot(quadratic_ * h) - 2.0 * linear_.dot(h) + constant_) / num_points_;
+    obj_value = (h.dot(quadratic_ * h) - 2.0 * linear_.dot(h) + constant_) * scale_;
     return true;
   }
 
   bool eval_grad_f(Index /*n*/, const Number* x, bool /*new_x*/, Number* grad_f) override {
     const Eigen::Map<const Eigen::Matrix<double, 9, 1>> h(x);
     Eigen::Map<Eigen::Matrix<double, 9, 1>> gradient(grad_f);
-    gradient = 2.0 * (quadratic_ * h - linear_) / num_points_;
+    gradient = 2.0 * (quadratic_ * h - linear_) * scale_;
     return true;
   }
 
@@ -123,7 +136,7 @@ class ConstrainedHProblem : public Ipopt::TNLP {
           j_col[e] = col;
           continue;
         }
-        double value = obj_factor * 2.0 * quadratic_(row, col) / num_points_;
+        double value = obj_factor * 2.0 * quadratic_(row, col) * scale_;
         // |h1|^2 and |h2|^2 contribute 2 lambda on their diagonals; h1 . h2 couples
         // entry k of h1 with entry k of h2 (the pairs (3k, 3k + 1)).
         if (row == col && row % 3 == 0) value += 2.0 * lambda[0];
@@ -147,7 +160,7 @@ class ConstrainedHProblem : public Ipopt::TNLP {
 
   Ipopt::SolverReturn status() const { return status_; }
   const Eigen::Matrix<double, 9, 1>& solution() const { return solution_; }
-  double sum_of_squares() const { return objective_ * num_points_; }
+  double sum_of_squares() const { return objective_ / scale_; }
 
  private:
   RigidTransform initial_;
@@ -155,6 +168,7 @@ class ConstrainedHProblem : public Ipopt::TNLP {
   Eigen::Matrix<double, 9, 9> quadratic_;
   Eigen::Matrix<double, 9, 1> linear_;
   double constant_ = 0.0;
+  double scale_ = 1.0;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
   Eigen::Matrix<double, 9, 1> solution_ = Eigen::Matrix<double, 9, 1>::Zero();
   double objective_ = 0.0;
@@ -182,9 +196,15 @@ SolverResult RotationTranslationIpoptSolver::Solve(const std::vector<PoseObserva
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetNumericValue("tol", 1e-14);
-  app->Options()->SetNumericValue("acceptable_tol", 1e-10);
-  app->Options()->SetIntegerValue("max_iter", std::max(options.max_iterations, 100));
+  // Limited-memory BFGS rarely reaches this on these ill-conditioned problems (the
+  // translation along the laser's z axis is weakly observed); it then stops at Ipopt's
+  // "acceptable" level and reports converged = false with that message.
+  app->Options()->SetNumericValue("tol", 1e-12);
+  app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
+  app->Options()->SetStringValue("nlp_scaling_method", "none");  // the objective is scaled above
+  // Quasi-Newton needs more iterations than Newton on the same problem.
+  app->Options()->SetIntegerValue(
+      "max_iter", options.ipopt_exact_hessian ? options.max_iterations : 5 * options.max_iterations);
   app->Options()->SetStringValue("hessian_approximation",
                                  options.ipopt_exact_hessian ? "exact" : "limited-memory");
   SolverResult result;

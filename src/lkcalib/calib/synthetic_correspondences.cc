@@ -29,13 +29,15 @@ Eigen::Matrix3d GaussianRotation(Random* random, double sigma) {
 
 // One target pose whose scan line crosses the target; false when the draw misses it.
 bool DrawPose(const SyntheticOptions& options, const RigidTransform& depth_from_laser,
-              Random* random, Plane* plane, std::vector<Eigen::Vector2d>* points) {
+              Random* random, Plane* plane, Eigen::Vector3d* target_centre,
+              std::vector<Eigen::Vector2d>* points) {
   const double distance = random->Uniform(options.min_distance, options.max_distance);
   const double azimuth = random->Uniform(-options.max_azimuth_deg, options.max_azimuth_deg) * kDegree;
   const double height = random->Uniform(-0.3, 0.3) * options.target_size;
   const Eigen::Vector3d centre_in_laser(distance * std::cos(azimuth), distance * std::sin(azimuth),
                                         height);
   const Eigen::Vector3d centre = depth_from_laser * centre_in_laser;
+  *target_centre = centre;
 
   // Facing the depth camera, then tilted about the depth y (yaw) and x (pitch) axes.
   const double yaw = random->Uniform(-options.max_tilt_deg, options.max_tilt_deg) * kDegree;
@@ -115,17 +117,23 @@ SyntheticScene GenerateSyntheticCorrespondences(const SyntheticOptions& options)
     PoseObservation observation;
     observation.id = j;
     Plane plane;
-    while (!DrawPose(options, scene.depth_from_laser, &random, &plane, &observation.points_in_laser)) {
+    Eigen::Vector3d centre;
+    while (!DrawPose(options, scene.depth_from_laser, &random, &plane, &centre,
+                     &observation.points_in_laser)) {
     }
     scene.true_planes.push_back(plane);
+    // A plane fitted to the target's depth pixels errs by tilting about their centroid
+    // (the target centre) and shifting along n, not by turning about the camera.
     Plane observed = plane;
     observed.normal = GaussianRotation(&random, options.normal_noise_deg * kDegree) * plane.normal;
-    observed.distance += random.Gaussian(options.distance_noise);
+    observed.distance = observed.normal.dot(centre) + random.Gaussian(options.distance_noise);
     if (j >= options.num_poses - options.num_bad_poses) {
+      // The target moved between the depth frame and the scan: turned about its own
+      // vertical axis and pushed back.
       observed.normal =
           Eigen::AngleAxisd(options.bad_pose_rotation_deg * kDegree, Eigen::Vector3d::UnitY()) *
           observed.normal;
-      observed.distance += options.bad_pose_offset;
+      observed.distance = observed.normal.dot(centre) + options.bad_pose_offset;
     }
     observation.plane_in_depth = observed.Canonical();
     scene.observations.push_back(std::move(observation));
