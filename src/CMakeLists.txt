@@ -2,6 +2,7 @@ set(LKCALIB_SOURCES
   lkcalib/geometry/rigid_transform.cc
   lkcalib/calib/types.cc
   lkcalib/calib/linear.cc
+  lkcalib/calib/pose_compression.cc
   lkcalib/calib/ceres_common.cc
   lkcalib/calib/translation_only.cc
   lkcalib/calib/rotation_translation.cc

@@ -74,18 +74,20 @@ SolverResult SolveRotationTranslation(const std::string& method,
   Eigen::Vector3d translation = initial_depth_from_laser.translation;
 
   ceres::Problem problem;
-  int num_residuals = 0;
+  double constant = 0.0;  // what compressed orthogonal residuals leave out of the cost
   for (const PoseObservation& pose : observations) {
-    const Eigen::Vector3d& normal = pose.plane_in_depth.normal;
-    const double distance = pose.plane_in_depth.distance;
-    for (const Eigen::Vector2d& point : pose.points_in_laser) {
-      ceres::CostFunction* cost = metric == PoseMetric::kOrthogonal
-                                      ? OrthogonalResidual::Create(normal, distance, point)
-                                      : BeamResidual::Create(normal, distance, point);
-      problem.AddResidualBlock(cost, nullptr, rotation.coeffs().data(), translation.data());
-      ++num_residuals;
+    ceres::CostFunction* cost = nullptr;
+    if (metric == PoseMetric::kOrthogonal) {
+      const CompressedPose compressed = CompressPose(pose);
+      constant += compressed.constant;
+      cost = OrthogonalPoseResidual::Create(compressed);
+    } else {
+      cost = BeamPoseResidual::Create(pose.plane_in_depth.normal, pose.plane_in_depth.distance,
+                                      pose.points_in_laser);
     }
+    problem.AddResidualBlock(cost, nullptr, rotation.coeffs().data(), translation.data());
   }
+  const int num_residuals = CountPoints(observations);
   problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
 
   ceres::Solver::Summary summary;
@@ -96,9 +98,11 @@ SolverResult SolveRotationTranslation(const std::string& method,
   result.depth_from_laser.rotation = rotation.normalized().toRotationMatrix();
   result.depth_from_laser.translation = translation;
   FillFromSummary(summary, &result);
+  result.final_cost += 0.5 * constant;
   if (options.compute_covariance && summary.IsSolutionUsable()) {
+    // J^T J of the compressed problem is that of the one-residual-a-point problem.
     ComputeCovariance(&problem, rotation.coeffs().data(), translation.data(), num_residuals,
-                      summary.final_cost, &result);
+                      result.final_cost, &result);
   }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "lkcalib/calib/pose_compression.h"
 #include "lkcalib/common/error.h"
 
 namespace lkcalib {
@@ -20,30 +21,13 @@ LinearSystem BuildLinearSystem(const std::vector<PoseObservation>& observations)
   system.matrix.setZero(3 * static_cast<Eigen::Index>(observations.size()), 9);
   system.rhs.setZero(3 * static_cast<Eigen::Index>(observations.size()));
   for (size_t j = 0; j < observations.size(); ++j) {
-    const PoseObservation& pose = observations[j];
-    const Eigen::Index n = static_cast<Eigen::Index>(pose.points_in_laser.size());
-    // P: the n homogeneous laser points p~ = [x, y, 1] of this pose, one a row.
-    Eigen::MatrixX3d points(n, 3);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      points.row(i) << pose.points_in_laser[i].x(), pose.points_in_laser[i].y(), 1.0;
-    }
-    // The pose's rows of Eq. (5) are P (n^T (x) I3) h = d 1_n. With P = Q R (thin QR)
-    // the least-squares problem is the same as R (n^T (x) I3) h = d Q^T 1_n plus a constant.
-    const Eigen::HouseholderQR<Eigen::MatrixX3d> qr(points);
-    const Eigen::MatrixXd q_thin = qr.householderQ() * Eigen::MatrixXd::Identity(n, std::min<Eigen::Index>(n, 3));
-    Eigen::Matrix3d r_factor = Eigen::Matrix3d::Zero();
-    const Eigen::Index rows = std::min<Eigen::Index>(n, 3);
-    r_factor.topRows(rows) =
-        qr.matrixQR().topRows(rows).triangularView<Eigen::Upper>().toDenseMatrix();
-    Eigen::Vector3d projected_ones = Eigen::Vector3d::Zero();
-    projected_ones.head(rows) = q_thin.transpose() * Eigen::VectorXd::Ones(n);
-
-    const Eigen::Vector3d& normal = pose.plane_in_depth.normal;
+    const CompressedPose pose = CompressPose(observations[j]);
+    const Eigen::Index row = 3 * static_cast<Eigen::Index>(j);
+    // The pose's rows of Eq. (5), (n^T (x) P) h = d 1_n, compressed (pose_compression.h).
     for (int a = 0; a < 3; ++a) {
-      system.matrix.block<3, 3>(3 * static_cast<Eigen::Index>(j), 3 * a) = normal[a] * r_factor;
+      system.matrix.block<3, 3>(row, 3 * a) = pose.normal[a] * pose.r_factor;
     }
-    system.rhs.segment<3>(3 * static_cast<Eigen::Index>(j)) =
-        pose.plane_in_depth.distance * projected_ones;
+    system.rhs.segment<3>(row) = pose.distance * pose.projected_ones;
   }
   return system;
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "lkcalib/calib/linear.h"
+#include "lkcalib/calib/pose_compression.h"
 
 namespace lkcalib {
 namespace {
@@ -20,7 +21,8 @@ using Ipopt::Number;
 constexpr Index kColumn1[3] = {0, 3, 6};
 constexpr Index kColumn2[3] = {1, 4, 7};
 
-// f(h) = (h^T Q h - 2 c^T h + s) * scale, the sum of squared residuals of Eq. (5)
+// f(h) = (||A h - b||^2 + constant) * scale, the sum of squared residuals of Eq. (5)
+// in its compressed form (pose_compression.h),
 // divided by its value at the start, so that Ipopt's tolerances are relative ones
 // whatever the size and noise of the data.
 class ConstrainedHProblem : public Ipopt::TNLP {
@@ -28,19 +30,19 @@ class ConstrainedHProblem : public Ipopt::TNLP {
   ConstrainedHProblem(const std::vector<PoseObservation>& observations,
                       const RigidTransform& initial)
       : initial_(initial) {
-    const LinearSystem system = BuildLinearSystem(observations);
+    // The residual form ||A h - b||^2 + constant, not h^T Q h - 2 c^T h + s, whose
+    // cancellation would limit the objective to ~1e-12 relative precision.
+    system_ = BuildLinearSystem(observations);
     num_points_ = CountPoints(observations);
-    quadratic_ = system.matrix.transpose() * system.matrix;
-    linear_ = system.matrix.transpose() * system.rhs;
+    quadratic_ = system_.matrix.transpose() * system_.matrix;
     constant_ = 0.0;
-    for (const PoseObservation& pose : observations) {
-      constant_ += static_cast<double>(pose.points_in_laser.size()) *
-                   pose.plane_in_depth.distance * pose.plane_in_depth.distance;
-    }
-    const Eigen::Matrix<double, 9, 1> h = StartingH();
-    const double start_sum = h.dot(quadratic_ * h) - 2.0 * linear_.dot(h) + constant_;
+    for (const PoseObservation& pose : observations) constant_ += CompressPose(pose).constant;
     // Floor: a start that is already exact (mean squared residual 1e-20 m^2) stays finite.
-    scale_ = 1.0 / std::max(start_sum, 1e-20 * num_points_);
+    scale_ = 1.0 / std::max(SumOfSquares(StartingH()), 1e-20 * num_points_);
+  }
+
+  double SumOfSquares(const Eigen::Matrix<double, 9, 1>& h) const {
+    return (system_.matrix * h - system_.rhs).squaredNorm() + constant_;
   }
 
   Eigen::Matrix<double, 9, 1> StartingH() const {
@@ -86,14 +88,14 @@ class ConstrainedHProblem : public Ipopt::TNLP {
 
   bool eval_f(Index /*n*/, const Number* x, bool /*new_x*/, Number& obj_value) override {
     const Eigen::Map<const Eigen::Matrix<double, 9, 1>> h(x);
-    obj_value = (h.dot(quadratic_ * h) - 2.0 * linear_.dot(h) + constant_) * scale_;
+    obj_value = SumOfSquares(h) * scale_;
     return true;
   }
 
   bool eval_grad_f(Index /*n*/, const Number* x, bool /*new_x*/, Number* grad_f) override {
     const Eigen::Map<const Eigen::Matrix<double, 9, 1>> h(x);
     Eigen::Map<Eigen::Matrix<double, 9, 1>> gradient(grad_f);
-    gradient = 2.0 * (quadratic_ * h - linear_) * scale_;
+    gradient = 2.0 * scale_ * (system_.matrix.transpose() * (system_.matrix * h - system_.rhs));
     return true;
   }
 
@@ -165,8 +167,8 @@ class ConstrainedHProblem : public Ipopt::TNLP {
  private:
   RigidTransform initial_;
   int num_points_ = 1;
-  Eigen::Matrix<double, 9, 9> quadratic_;
-  Eigen::Matrix<double, 9, 1> linear_;
+  LinearSystem system_;
+  Eigen::Matrix<double, 9, 9> quadratic_;  // A^T A, for the Hessian
   double constant_ = 0.0;
   double scale_ = 1.0;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
@@ -199,7 +201,7 @@ SolverResult RotationTranslationIpoptSolver::Solve(const std::vector<PoseObserva
   // Limited-memory BFGS rarely reaches this on these ill-conditioned problems (the
   // translation along the laser's z axis is weakly observed); it then stops at Ipopt's
   // "acceptable" level and reports converged = false with that message.
-  app->Options()->SetNumericValue("tol", 1e-12);
+  app->Options()->SetNumericValue("tol", 1e-10);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // the objective is scaled above
   // Quasi-Newton needs more iterations than Newton on the same problem.

@@ -4,6 +4,7 @@
 
 #include "lkcalib/calib/ceres_common.h"
 #include "lkcalib/calib/cost_functions/orthogonal.h"
+#include "lkcalib/calib/pose_compression.h"
 
 namespace lkcalib {
 
@@ -13,15 +14,13 @@ SolverResult TranslationOnlySolver::Solve(const std::vector<PoseObservation>& ob
   const auto start = std::chrono::steady_clock::now();
   Eigen::Vector3d translation = initial_depth_from_laser.translation;
   ceres::Problem problem;
+  double constant = 0.0;  // what the compressed residuals leave out of the cost
   for (const PoseObservation& pose : observations) {
-    for (const Eigen::Vector2d& point : pose.points_in_laser) {
-      problem.AddResidualBlock(
-          OrthogonalTranslationResidual::Create(pose.plane_in_depth.normal,
-                                                pose.plane_in_depth.distance,
-                                                initial_depth_from_laser.rotation *
-                                                    LiftLaserPoint(point)),
-          nullptr, translation.data());
-    }
+    const CompressedPose compressed = CompressPose(pose);
+    constant += compressed.constant;
+    problem.AddResidualBlock(
+        OrthogonalPoseTranslationResidual::Create(compressed, initial_depth_from_laser.rotation),
+        nullptr, translation.data());
   }
   ceres::Solver::Summary summary;
   ceres::Solve(LevenbergMarquardtOptions(options), &problem, &summary);
@@ -31,6 +30,7 @@ SolverResult TranslationOnlySolver::Solve(const std::vector<PoseObservation>& ob
   result.depth_from_laser.rotation = initial_depth_from_laser.rotation;
   result.depth_from_laser.translation = translation;
   FillFromSummary(summary, &result);
+  result.final_cost += 0.5 * constant;
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -12,9 +12,11 @@
 #pragma once
 
 #include <ceres/autodiff_cost_function.h>
+#include <ceres/dynamic_autodiff_cost_function.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 namespace lkcalib {
 
@@ -59,6 +61,43 @@ struct BeamResidual {
   const Eigen::Vector3d normal;
   const double distance;
   const Eigen::Vector2d point_in_laser;
+};
+
+// The beam residuals of all the laser points of one pose in one cost function: one
+// residual block a pose instead of one a point (Ceres' per-block overhead dominates
+// otherwise). Same values and derivatives as BeamResidual, point by point.
+struct BeamPoseResidual {
+  BeamPoseResidual(const Eigen::Vector3d& normal, double distance,
+                   std::vector<Eigen::Vector2d> points_in_laser)
+      : normal(normal), distance(distance), points_in_laser(std::move(points_in_laser)) {}
+
+  template <typename T>
+  bool operator()(T const* const* parameters, T* residuals) const {
+    const Eigen::Map<const Eigen::Quaternion<T>> rotation(parameters[0]);
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> translation(parameters[1]);
+    const Eigen::Matrix<T, 3, 3> rotation_matrix = rotation.toRotationMatrix();
+    for (size_t i = 0; i < points_in_laser.size(); ++i) {
+      if (!BeamResidualValue<T>(rotation_matrix, translation, normal, distance, points_in_laser[i],
+                                residuals + i)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector3d& normal, double distance,
+                                     const std::vector<Eigen::Vector2d>& points_in_laser) {
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<BeamPoseResidual, /*stride=*/7>(
+        new BeamPoseResidual(normal, distance, points_in_laser));
+    cost->AddParameterBlock(4);  // rotation, Eigen quaternion (x, y, z, w)
+    cost->AddParameterBlock(3);  // translation
+    cost->SetNumResiduals(static_cast<int>(points_in_laser.size()));
+    return cost;
+  }
+
+  const Eigen::Vector3d normal;
+  const double distance;
+  const std::vector<Eigen::Vector2d> points_in_laser;
 };
 
 }  // namespace lkcalib

@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "lkcalib/calib/pose_compression.h"
+
 namespace lkcalib {
 
 // Parameters: rotation as an Eigen quaternion (x, y, z, w), translation (3).
@@ -38,30 +40,57 @@ struct OrthogonalResidual {
   const Eigen::Vector2d point_in_laser;
 };
 
-// Eq. (8): the same residual with the rotation held fixed, translation only.
-struct OrthogonalTranslationResidual {
-  OrthogonalTranslationResidual(const Eigen::Vector3d& normal, double distance,
-                                const Eigen::Vector3d& rotated_point)
-      : normal(normal), distance(distance), rotated_point(rotated_point) {}
+// All the orthogonal residuals of one pose at once, compressed to three
+// (pose_compression.h): R_qr [(R^T n)_x, (R^T n)_y, n . t] - d Q^T 1. Its squared norm is
+// the pose's sum of squared orthogonal residuals minus a constant.
+struct OrthogonalPoseResidual {
+  explicit OrthogonalPoseResidual(const CompressedPose& pose) : pose(pose) {}
 
   template <typename T>
-  bool operator()(const T* const translation, T* residual) const {
-    const Eigen::Matrix<T, 3, 1> point_in_depth =
-        rotated_point.cast<T>() + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation);
-    residual[0] = normal.cast<T>().dot(point_in_depth) - T(distance);
+  bool operator()(const T* const rotation_xyzw, const T* const translation, T* residual) const {
+    const Eigen::Map<const Eigen::Quaternion<T>> rotation(rotation_xyzw);
+    const Eigen::Matrix<T, 3, 1> normal = pose.normal.cast<T>();
+    const Eigen::Matrix<T, 3, 1> normal_in_laser = rotation.conjugate() * normal;
+    const Eigen::Matrix<T, 3, 1> h_transpose_n(
+        normal_in_laser.x(), normal_in_laser.y(),
+        normal.dot(Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation)));
+    Eigen::Map<Eigen::Matrix<T, 3, 1>> out(residual);
+    out = pose.r_factor.cast<T>() * h_transpose_n - T(pose.distance) * pose.projected_ones.cast<T>();
     return true;
   }
 
-  static ceres::CostFunction* Create(const Eigen::Vector3d& normal, double distance,
-                                     const Eigen::Vector3d& rotated_point) {
-    return new ceres::AutoDiffCostFunction<OrthogonalTranslationResidual, /*residuals=*/1,
-                                           /*translation=*/3>(
-        new OrthogonalTranslationResidual(normal, distance, rotated_point));
+  static ceres::CostFunction* Create(const CompressedPose& pose) {
+    return new ceres::AutoDiffCostFunction<OrthogonalPoseResidual, /*residuals=*/3,
+                                           /*rotation=*/4, /*translation=*/3>(
+        new OrthogonalPoseResidual(pose));
   }
 
-  const Eigen::Vector3d normal;
-  const double distance;
-  const Eigen::Vector3d rotated_point;  // R * p_laser, R fixed
+  const CompressedPose pose;
+};
+
+// Eq. (8) for one pose, compressed: the rotation fixed, so R^T n is a constant.
+struct OrthogonalPoseTranslationResidual {
+  OrthogonalPoseTranslationResidual(const CompressedPose& pose, const Eigen::Matrix3d& rotation)
+      : pose(pose), normal_in_laser(rotation.transpose() * pose.normal) {}
+
+  template <typename T>
+  bool operator()(const T* const translation, T* residual) const {
+    const Eigen::Matrix<T, 3, 1> h_transpose_n(
+        T(normal_in_laser.x()), T(normal_in_laser.y()),
+        pose.normal.cast<T>().dot(Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation)));
+    Eigen::Map<Eigen::Matrix<T, 3, 1>> out(residual);
+    out = pose.r_factor.cast<T>() * h_transpose_n - T(pose.distance) * pose.projected_ones.cast<T>();
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const CompressedPose& pose, const Eigen::Matrix3d& rotation) {
+    return new ceres::AutoDiffCostFunction<OrthogonalPoseTranslationResidual, /*residuals=*/3,
+                                           /*translation=*/3>(
+        new OrthogonalPoseTranslationResidual(pose, rotation));
+  }
+
+  const CompressedPose pose;
+  const Eigen::Vector3d normal_in_laser;
 };
 
 }  // namespace lkcalib
