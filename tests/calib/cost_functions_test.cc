@@ -2,6 +2,7 @@
 #include <ceres/manifold.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "lkcalib/calib/cost_functions/beam.h"
@@ -73,6 +74,61 @@ TEST(BeamResidual, RefusesARayParallelToThePlane) {
   double residual = 0.0;
   EXPECT_FALSE(BeamResidualValue<double>(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), normal,
                                          1.0, Eigen::Vector2d(1.0, 0.5), &residual));
+}
+
+}  // namespace
+}  // namespace lkcalib
+
+namespace lkcalib {
+namespace {
+
+PoseObservation NoisyPose() {
+  PoseObservation pose;
+  pose.plane_in_depth = Plane{Eigen::Vector3d(0.2, -0.3, 0.93).normalized(), 1.7};
+  for (int i = 0; i < 40; ++i) {
+    pose.points_in_laser.emplace_back(1.5 + 0.01 * i + 0.003 * std::sin(7.0 * i), -0.3 + 0.015 * i);
+  }
+  return pose;
+}
+
+TEST(OrthogonalPoseResidual, SquaredNormPlusConstantIsThePointwiseCost) {
+  const Fixture f;
+  const PoseObservation pose = NoisyPose();
+  const CompressedPose compressed = CompressPose(pose);
+  double compressed_residuals[3];
+  ASSERT_TRUE(OrthogonalPoseResidual(compressed)(f.rotation.coeffs().data(), f.translation.data(),
+                                                 compressed_residuals));
+  double pointwise = 0.0;
+  for (const Eigen::Vector2d& point : pose.points_in_laser) {
+    double residual = 0.0;
+    OrthogonalResidual(pose.plane_in_depth.normal, pose.plane_in_depth.distance, point)(
+        f.rotation.coeffs().data(), f.translation.data(), &residual);
+    pointwise += residual * residual;
+  }
+  const double compressed_cost = Eigen::Map<Eigen::Vector3d>(compressed_residuals).squaredNorm();
+  EXPECT_NEAR(compressed_cost + compressed.constant, pointwise, 1e-12 * pointwise);
+}
+
+TEST(OrthogonalPoseResidual, AutoDiffVersusNumericDiff) {
+  Fixture f;
+  ExpectJacobiansMatchNumeric(OrthogonalPoseResidual::Create(CompressPose(NoisyPose())), f);
+}
+
+TEST(BeamPoseResidual, EqualsThePointwiseResiduals) {
+  Fixture f;
+  const PoseObservation pose = NoisyPose();
+  std::unique_ptr<ceres::CostFunction> cost(BeamPoseResidual::Create(
+      pose.plane_in_depth.normal, pose.plane_in_depth.distance, pose.points_in_laser));
+  std::vector<double> residuals(pose.points_in_laser.size());
+  const double* parameters[] = {f.rotation.coeffs().data(), f.translation.data()};
+  ASSERT_TRUE(cost->Evaluate(parameters, residuals.data(), nullptr));
+  for (size_t i = 0; i < pose.points_in_laser.size(); ++i) {
+    double expected = 0.0;
+    BeamResidual(pose.plane_in_depth.normal, pose.plane_in_depth.distance, pose.points_in_laser[i])(
+        f.rotation.coeffs().data(), f.translation.data(), &expected);
+    EXPECT_DOUBLE_EQ(residuals[i], expected) << i;
+  }
+  ExpectJacobiansMatchNumeric(cost.release(), f);
 }
 
 }  // namespace

@@ -75,6 +75,46 @@ std::vector<double> OrthogonalRms(const std::vector<PoseRms>& rms) {
   return values;
 }
 
+double MsacCost(const std::vector<double>& rms, double threshold) {
+  double cost = 0.0;
+  for (double value : rms) cost += std::min(value * value, threshold * threshold);
+  return cost;
+}
+
+struct LocalResult {
+  std::vector<int> inliers;  // indices into the observations
+  RigidTransform model;
+  double threshold = 0.0;
+  std::vector<double> rms;  // every pose under the model
+};
+
+// Classify the poses, refine rt on the inliers, re-classify until the inlier set is
+// stable. Empty when fewer than kMinPoses poses stay within the threshold.
+std::optional<LocalResult> RefineOnInliers(const std::vector<PoseObservation>& observations,
+                                           const RigidTransform& start,
+                                           const PoseRejectionOptions& options,
+                                           const SolverOptions& refine_options) {
+  LocalResult local;
+  local.model = start;
+  for (int round = 0; round < 20; ++round) {
+    local.rms = OrthogonalRms(ComputePoseRms(observations, local.model));
+    local.threshold = options.threshold ? *options.threshold
+                                        : std::max(options.threshold_factor * Median(local.rms),
+                                                   options.min_threshold);
+    std::vector<int> next;
+    for (int j = 0; j < static_cast<int>(observations.size()); ++j) {
+      if (local.rms[j] <= local.threshold) next.push_back(j);
+    }
+    if (static_cast<int>(next.size()) < LinearSolver::kMinPoses) return std::nullopt;
+    if (next == local.inliers) break;
+    local.inliers = next;
+    local.model = RotationTranslationSolver::Solve(Select(observations, local.inliers),
+                                                   local.model, refine_options)
+                      .depth_from_laser;
+  }
+  return local;
+}
+
 }  // namespace
 
 bool PoseRejectionOptions::Check(std::string* error) const {
@@ -82,7 +122,8 @@ bool PoseRejectionOptions::Check(std::string* error) const {
     *error = "--threshold: expected a positive number of metres";
     return false;
   }
-  if (!(threshold_factor > 0.0) || !(min_threshold >= 0.0) || max_subsets <= 0) {
+  if (!(threshold_factor > 0.0) || !(min_threshold >= 0.0) || max_subsets <= 0 ||
+      num_local_refinements <= 0) {
     *error = "pose rejection options out of range";
     return false;
   }
@@ -114,8 +155,7 @@ PoseRejectionResult RejectInconsistentPoses(const std::vector<PoseObservation>& 
   const std::vector<std::vector<int>> subsets =
       DrawSubsets(m, k, options.max_subsets, options.seed, &result.subsets_exhaustive);
 
-  double best_score = std::numeric_limits<double>::infinity();
-  RigidTransform best_model;
+  std::vector<std::pair<double, RigidTransform>> candidates;  // (score, model)
   for (const std::vector<int>& subset : subsets) {
     const std::vector<PoseObservation> sample = Select(observations, subset);
     SolverResult model;
@@ -128,52 +168,46 @@ PoseRejectionResult RejectInconsistentPoses(const std::vector<PoseObservation>& 
     ++result.subsets_tried;
     const std::vector<double> rms =
         OrthogonalRms(ComputePoseRms(observations, model.depth_from_laser));
-    double score = 0.0;
-    if (options.threshold) {
-      const double t2 = *options.threshold * *options.threshold;
-      for (double value : rms) score += std::min(value * value, t2);
-    } else {
-      score = Median(rms);
-    }
-    if (std::isfinite(score) && score < best_score) {
-      best_score = score;
-      best_model = model.depth_from_laser;
-    }
+    const double score = options.threshold ? MsacCost(rms, *options.threshold) : Median(rms);
+    if (std::isfinite(score)) candidates.emplace_back(score, model.depth_from_laser);
   }
-  if (!std::isfinite(best_score)) {
+  if (candidates.empty()) {
     throw InputError("--reject-poses: no subset of " + std::to_string(k) +
                      " poses gives a usable model (poses degenerate)");
   }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
 
-  // Classify, refine on the inliers, re-classify until the inlier set is stable.
-  std::vector<int> inliers;
-  RigidTransform model = best_model;
-  for (int round = 0; round < 20; ++round) {
-    const std::vector<double> rms = OrthogonalRms(ComputePoseRms(observations, model));
-    result.threshold = options.threshold
-                           ? *options.threshold
-                           : std::max(options.threshold_factor * Median(rms), options.min_threshold);
-    std::vector<int> next;
-    for (int j = 0; j < m; ++j) {
-      if (rms[j] <= result.threshold) next.push_back(j);
+  // Local optimisation of the best few: the best-scoring subset model can sit in a
+  // basin that bends to fit a bad pose. Each is refined on its inliers; the winner is
+  // the one with the lowest MSAC cost at one common threshold (given, or the best
+  // candidate's automatic one).
+  SolverOptions refine_options = solver_options;
+  refine_options.compute_covariance = false;
+  std::optional<LocalResult> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  double reference_threshold = options.threshold.value_or(0.0);
+  const int num_local = std::min<int>(options.num_local_refinements, candidates.size());
+  for (int c = 0; c < num_local; ++c) {
+    const std::optional<LocalResult> local =
+        RefineOnInliers(observations, candidates[c].second, options, refine_options);
+    if (!local) continue;
+    if (reference_threshold == 0.0) reference_threshold = local->threshold;
+    const double cost = MsacCost(local->rms, reference_threshold);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = local;
     }
-    if (static_cast<int>(next.size()) < k) {
-      std::ostringstream message;
-      message << "--reject-poses: only " << next.size() << " poses within the threshold "
-              << result.threshold << " m, at least " << k << " needed";
-      throw InputError(message.str());
-    }
-    if (next == inliers) break;
-    inliers = next;
-    const std::vector<PoseObservation> inlier_observations = Select(observations, inliers);
-    SolverOptions refine_options = solver_options;
-    refine_options.compute_covariance = false;
-    model = RotationTranslationSolver::Solve(inlier_observations, model, refine_options)
-                .depth_from_laser;
   }
-  result.pose_rms = ComputePoseRms(observations, model);
+  if (!best) {
+    std::ostringstream message;
+    message << "--reject-poses: no model keeps " << k << " poses within its threshold";
+    throw InputError(message.str());
+  }
+  result.threshold = best->threshold;
+  result.pose_rms = ComputePoseRms(observations, best->model);
   for (int j = 0; j < m; ++j) {
-    const bool inlier = std::binary_search(inliers.begin(), inliers.end(), j);
+    const bool inlier = std::binary_search(best->inliers.begin(), best->inliers.end(), j);
     (inlier ? result.inlier_ids : result.rejected_ids).push_back(observations[j].id);
   }
   return result;

@@ -6,7 +6,8 @@
 //   - MSAC, sum_j min(rms_j^2, T^2), when the threshold T is given;
 //   - LMedS, the median of rms_j, when it is not; T is then
 //     max(threshold_factor * median rms, min_threshold).
-// The best model's inliers are refined with rt and re-classified until stable.
+// The best few models are each refined with rt on their inliers and re-classified until
+// stable; the one with the lowest MSAC cost at a common threshold wins.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +24,7 @@ struct PoseRejectionOptions {
   double threshold_factor = 3.0;    // automatic threshold: this times the median pose RMS
   double min_threshold = 0.005;     // automatic threshold never below this, metres
   int max_subsets = 2000;           // enumerate every subset when there are no more than this
+  int num_local_refinements = 8;    // best subset models refined on their inliers
   std::uint64_t seed = 0;           // for the sampled subsets
   bool Check(std::string* error) const;
 };

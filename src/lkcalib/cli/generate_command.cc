@@ -84,6 +84,11 @@ CommandRunner AddGenerateCommand(CLI::App* app) {
   app->add_option("--bad-poses", o.num_bad_poses,
                   "Move the plane of this many last poses (simulated bad poses)")
       ->capture_default_str();
+  app->add_option("--bad-pose-offset", o.bad_pose_offset, "How far a bad pose's plane moved (m)")
+      ->capture_default_str();
+  app->add_option("--bad-pose-rotation", o.bad_pose_rotation_deg,
+                  "How far a bad pose's plane turned (degrees)")
+      ->capture_default_str();
   app->add_option("--seed", o.seed, "Random seed")->capture_default_str();
   app->add_option("--output", args->output, "Correspondence file to write")->required();
   app->add_option("--ground-truth", args->ground_truth_output,
