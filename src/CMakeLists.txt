@@ -17,6 +17,7 @@ set(LKCALIB_SOURCES
   lkcalib/io/atomic_file.cc
   lkcalib/io/yaml_fields.cc
   lkcalib/io/correspondences.cc
+  lkcalib/io/transform_yaml.cc
 )
 if(LKCALIB_HAVE_IPOPT)
   list(APPEND LKCALIB_SOURCES lkcalib/calib/rotation_translation_ipopt.cc)

@@ -28,14 +28,16 @@ const SyntheticScene& Scene(int poses, int points) {
     options.range_noise = 0.01;
     options.normal_noise_deg = 1.0;
     options.distance_noise = 0.005;
-    it = cache.emplace(std::make_pair(poses, points), GenerateSyntheticCorrespondences(options)).first;
+    it = cache.emplace(std::make_pair(poses, points), GenerateSyntheticCorrespondences(options))
+             .first;
   }
   return it->second;
 }
 
 template <typename Solve>
 void RunNonlinear(benchmark::State& state, Solve solve) {
-  const SyntheticScene& scene = Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const SyntheticScene& scene =
+      Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const RigidTransform start = LinearSolver::Solve(scene.observations).depth_from_laser;
   SolverOptions options;
   options.compute_covariance = false;
@@ -44,10 +46,13 @@ void RunNonlinear(benchmark::State& state, Solve solve) {
 }
 
 void BM_Linear(benchmark::State& state) {
-  const SyntheticScene& scene = Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const SyntheticScene& scene =
+      Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) benchmark::DoNotOptimize(LinearSolver::Solve(scene.observations));
 }
-void BM_TranslationOnly(benchmark::State& state) { RunNonlinear(state, &TranslationOnlySolver::Solve); }
+void BM_TranslationOnly(benchmark::State& state) {
+  RunNonlinear(state, &TranslationOnlySolver::Solve);
+}
 void BM_RotationTranslation(benchmark::State& state) {
   RunNonlinear(state, &RotationTranslationSolver::Solve);
 }
@@ -60,9 +65,11 @@ void BM_RotationTranslationIpopt(benchmark::State& state) {
 
 // What `lkcalib calibrate --methods all` computes, covariance included.
 void BM_CalibrateAllMethods(benchmark::State& state) {
-  const SyntheticScene& scene = Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const SyntheticScene& scene =
+      Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const std::vector<std::string> methods = AvailableMethodNames();
-  for (auto _ : state) benchmark::DoNotOptimize(RunMethods(scene.observations, methods, SolverOptions()));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(RunMethods(scene.observations, methods, SolverOptions()));
 }
 
 #define LKCALIB_SIZES Args({16, 80})->Args({1000, 700})->Unit(benchmark::kMillisecond)

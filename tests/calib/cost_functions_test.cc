@@ -55,7 +55,8 @@ TEST(BeamResidual, MatchesTheGeometricDefinition) {
   // d_b = || p - (s + e r) || with s = t, r = p - s, e = (d - n.s) / (n.r): the corrected
   // form of the paper's beam metric.
   Fixture f;
-  const Eigen::Vector3d p = f.rotation * Eigen::Vector3d(f.point.x(), f.point.y(), 0.0) + f.translation;
+  const Eigen::Vector3d p =
+      f.rotation * Eigen::Vector3d(f.point.x(), f.point.y(), 0.0) + f.translation;
   const Eigen::Vector3d s = f.translation;
   const Eigen::Vector3d r = p - s;
   const double e = (f.distance - f.normal.dot(s)) / f.normal.dot(r);
@@ -72,8 +73,8 @@ TEST(BeamResidual, RefusesARayParallelToThePlane) {
   // Plane containing the ray direction: n . r = 0.
   const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double residual = 0.0;
-  EXPECT_FALSE(BeamResidualValue<double>(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), normal,
-                                         1.0, Eigen::Vector2d(1.0, 0.5), &residual));
+  EXPECT_FALSE(BeamResidualValue<double>(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(),
+                                         normal, 1.0, Eigen::Vector2d(1.0, 0.5), &residual));
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ TEST(LinearSolver, CompressedSystemHasTheSameNormalEquationsAsOneRowAPoint) {
       // Row of Eq. (5): n^T (x) p~^T.
       Eigen::Matrix<double, 9, 1> row;
       const Eigen::Vector3d homogeneous(p.x(), p.y(), 1.0);
-      for (int a = 0; a < 3; ++a) row.segment<3>(3 * a) = pose.plane_in_depth.normal(a) * homogeneous;
+      for (int a = 0; a < 3; ++a)
+        row.segment<3>(3 * a) = pose.plane_in_depth.normal(a) * homogeneous;
       normal_matrix += row * row.transpose();
       normal_rhs += row * pose.plane_in_depth.distance;
     }

@@ -3,12 +3,12 @@
 #include <Eigen/Eigenvalues>
 
 #include "calib/test_scenes.h"
-#include "lkcalib/common/random.h"
 #include "lkcalib/calib/beam.h"
 #include "lkcalib/calib/linear.h"
 #include "lkcalib/calib/registry.h"
 #include "lkcalib/calib/rotation_translation.h"
 #include "lkcalib/calib/translation_only.h"
+#include "lkcalib/common/random.h"
 #include "lkcalib/eval/metrics.h"
 #ifdef LKCALIB_HAVE_IPOPT
 #include "lkcalib/calib/rotation_translation_ipopt.h"
@@ -37,7 +37,8 @@ TEST(NonlinearSolvers, RecoverExactGeometryFromAPerturbedStart) {
 #endif
   for (const SolverResult& result : results) {
     EXPECT_TRUE(result.converged) << result.method << ": " << result.message;
-    EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9) << result.method;
+    EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9)
+        << result.method;
     EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9)
         << result.method;
   }
@@ -47,7 +48,8 @@ TEST(TranslationOnlySolver, RecoversTranslationWithTheTrueRotation) {
   const SyntheticScene scene = GenerateSyntheticCorrespondences(ExactOptions(6));
   RigidTransform start = scene.depth_from_laser;
   start.translation += Eigen::Vector3d(0.1, 0.1, -0.1);
-  const SolverResult result = TranslationOnlySolver::Solve(scene.observations, start, SolverOptions());
+  const SolverResult result =
+      TranslationOnlySolver::Solve(scene.observations, start, SolverOptions());
   EXPECT_TRUE(result.converged) << result.message;
   EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9);
   EXPECT_EQ(result.depth_from_laser.rotation, start.rotation);
@@ -59,7 +61,8 @@ TEST(RegistryRunMethods, AllMethodsRecoverExactGeometry) {
       RunMethods(scene.observations, AvailableMethodNames(), SolverOptions());
   ASSERT_EQ(results.size(), AvailableMethodNames().size());
   for (const SolverResult& result : results) {
-    EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9) << result.method;
+    EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9)
+        << result.method;
     EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9)
         << result.method;
   }
@@ -77,8 +80,10 @@ TEST(NonlinearSolvers, BeatLinearWithNoise) {
     rt_error += TranslationError(results[2].depth_from_laser, scene.depth_from_laser);
     beam_error += TranslationError(results[3].depth_from_laser, scene.depth_from_laser);
     // In its own metric each refinement is at least as good as the linear start.
-    const double linear_rms = ComputeOverallRms(scene.observations, results[0].depth_from_laser).orthogonal;
-    EXPECT_LE(ComputeOverallRms(scene.observations, results[1].depth_from_laser).orthogonal, linear_rms);
+    const double linear_rms =
+        ComputeOverallRms(scene.observations, results[0].depth_from_laser).orthogonal;
+    EXPECT_LE(ComputeOverallRms(scene.observations, results[1].depth_from_laser).orthogonal,
+              linear_rms);
     EXPECT_LE(ComputeOverallRms(scene.observations, results[2].depth_from_laser).orthogonal,
               ComputeOverallRms(scene.observations, results[1].depth_from_laser).orthogonal);
     EXPECT_LE(ComputeOverallRms(scene.observations, results[3].depth_from_laser).beam,

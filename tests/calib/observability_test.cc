@@ -37,7 +37,8 @@ TEST(CheckObservability, NamesTheDirectionWhenNormalsDoNotSpan3D) {
   // horizontal and the vertical (depth y) translation is unobservable.
   SyntheticOptions options = ExactOptions();
   options.rig_perturbation_deg = 0.0;
-  std::vector<PoseObservation> observations = GenerateSyntheticCorrespondences(options).observations;
+  std::vector<PoseObservation> observations =
+      GenerateSyntheticCorrespondences(options).observations;
   for (PoseObservation& pose : observations) {
     pose.plane_in_depth.normal.y() = 0.0;
     pose.plane_in_depth.normal.normalize();

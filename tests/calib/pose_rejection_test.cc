@@ -44,13 +44,15 @@ TEST(RejectInconsistentPoses, GivenThresholdUsesMsacAndReportsIt) {
   PoseRejectionOptions options;
   options.threshold = 0.03;
   options.max_subsets = 500;  // C(16, 5) = 4368: sampled, seeded
-  const PoseRejectionResult result = RejectInconsistentPoses(scene.observations, options, SolverOptions());
+  const PoseRejectionResult result =
+      RejectInconsistentPoses(scene.observations, options, SolverOptions());
   EXPECT_EQ(result.rejected_ids, (std::vector<int>{13, 14, 15}));
   EXPECT_FALSE(result.threshold_automatic);
   EXPECT_FALSE(result.subsets_exhaustive);
   EXPECT_DOUBLE_EQ(result.threshold, 0.03);
   // Same seed, same draws.
-  const PoseRejectionResult again = RejectInconsistentPoses(scene.observations, options, SolverOptions());
+  const PoseRejectionResult again =
+      RejectInconsistentPoses(scene.observations, options, SolverOptions());
   EXPECT_EQ(again.rejected_ids, result.rejected_ids);
   EXPECT_EQ(again.pose_rms.front().orthogonal, result.pose_rms.front().orthogonal);
 }

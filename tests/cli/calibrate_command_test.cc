@@ -1,6 +1,5 @@
 // End-to-end runs of the `lkcalib` executable: exit codes, messages, files.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -24,7 +23,8 @@ class CalibrateCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     folder_ = fs::temp_directory_path() /
-              ("lkcalib_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+              ("lkcalib_cli_" +
+               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(folder_);
     fs::create_directories(folder_);
   }
@@ -51,9 +51,10 @@ class CalibrateCommand : public ::testing::Test {
 };
 
 TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
-  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code, 0);
+  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code,
+            0);
   const CommandRun run = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
-                          " --methods all --output " + Path("cal.yaml"));
+                                 " --methods all --output " + Path("cal.yaml"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("Mean  Orthog."), std::string::npos) << run.out;
   const std::string yaml = Slurp(Path("cal.yaml"));
@@ -64,19 +65,27 @@ TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
 }
 
 TEST_F(CalibrateCommand, SameInputGivesByteIdenticalOutput) {
-  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --bad-poses 2 --poses 12 --output " + Path("c.yaml")).exit_code, 0);
+  ASSERT_EQ(
+      Lkcalib("generate --range-noise 0.01 --bad-poses 2 --poses 12 --output " + Path("c.yaml"))
+          .exit_code,
+      0);
   for (const char* name : {"a.yaml", "b.yaml"}) {
-    ASSERT_EQ(Lkcalib("calibrate --reject-poses --correspondences " + Path("c.yaml") + " --output " +
-                      Path(name)).exit_code, 0);
+    ASSERT_EQ(Lkcalib("calibrate --reject-poses --correspondences " + Path("c.yaml") +
+                      " --output " + Path(name))
+                  .exit_code,
+              0);
   }
   EXPECT_EQ(Slurp(Path("a.yaml")), Slurp(Path("b.yaml")));
 }
 
 TEST_F(CalibrateCommand, RejectPosesDropsTheBadOnes) {
-  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --normal-noise 0.5 --poses 12 --bad-poses 2 --output " +
-                    Path("c.yaml")).exit_code, 0);
+  ASSERT_EQ(
+      Lkcalib("generate --range-noise 0.01 --normal-noise 0.5 --poses 12 --bad-poses 2 --output " +
+              Path("c.yaml"))
+          .exit_code,
+      0);
   const CommandRun run = Lkcalib("calibrate --reject-poses --correspondences " + Path("c.yaml") +
-                          " --output " + Path("cal.yaml"));
+                                 " --output " + Path("cal.yaml"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(Slurp(Path("cal.yaml")).find("poses_rejected: [10, 11]"), std::string::npos);
   EXPECT_NE(run.out.find("pose rejection: threshold"), std::string::npos) << run.out;
@@ -92,9 +101,11 @@ TEST_F(CalibrateCommand, MalformedInputExits2AndKeepsTheOldOutput) {
     std::ofstream old(Path("cal.yaml"));
     old << "previous calibration\n";
   }
-  const CommandRun run = Lkcalib("calibrate --correspondences " + Path("bad.yaml") + " --output " + Path("cal.yaml"));
+  const CommandRun run =
+      Lkcalib("calibrate --correspondences " + Path("bad.yaml") + " --output " + Path("cal.yaml"));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("bad.yaml: pose 3: plane.distance: expected a finite number"), std::string::npos)
+  EXPECT_NE(run.err.find("bad.yaml: pose 3: plane.distance: expected a finite number"),
+            std::string::npos)
       << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   EXPECT_EQ(Slurp(Path("cal.yaml")), "previous calibration\n");
@@ -106,11 +117,13 @@ TEST_F(CalibrateCommand, DegeneratePosesExit2NamingTheDirection) {
   file << "format: lkcalib-correspondences/1\nposes:\n";
   for (int j = 0; j < 6; ++j) {
     const double angle = -0.5 + 0.2 * j;
-    file << "  - id: " << j << "\n    plane: {normal: [" << std::sin(angle) << ", 0, " << std::cos(angle)
+    file << "  - id: " << j << "\n    plane: {normal: [" << std::sin(angle) << ", 0, "
+         << std::cos(angle)
          << "], distance: 2}\n    laser_points: [[2, -0.3], [2.1, 0], [2.2, 0.3]]\n";
   }
   file.close();
-  const CommandRun run = Lkcalib("calibrate --correspondences " + Path("flat.yaml") + " --output " + Path("cal.yaml"));
+  const CommandRun run =
+      Lkcalib("calibrate --correspondences " + Path("flat.yaml") + " --output " + Path("cal.yaml"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("do not span 3-D"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("[0.000, 1.000, 0.000]"), std::string::npos) << run.err;
@@ -119,11 +132,13 @@ TEST_F(CalibrateCommand, DegeneratePosesExit2NamingTheDirection) {
 
 TEST_F(CalibrateCommand, UsageErrorsExit2) {
   EXPECT_EQ(Lkcalib("calibrate --output x.yaml").exit_code, 2);  // missing --correspondences
-  EXPECT_EQ(Lkcalib("calibrate --correspondences /nonexistent.yaml --output " + Path("x.yaml")).exit_code, 2);
+  EXPECT_EQ(
+      Lkcalib("calibrate --correspondences /nonexistent.yaml --output " + Path("x.yaml")).exit_code,
+      2);
   EXPECT_EQ(Lkcalib("nosuchcommand").exit_code, 2);
   ASSERT_EQ(Lkcalib("generate --output " + Path("c.yaml")).exit_code, 0);
   const CommandRun run = Lkcalib("calibrate --methods rt,nope --correspondences " + Path("c.yaml") +
-                          " --output " + Path("x.yaml"));
+                                 " --output " + Path("x.yaml"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("'nope'"), std::string::npos);
 }

@@ -19,7 +19,8 @@ std::string Slurp(const std::string& path) {
 }
 
 TEST(WriteFileAtomically, ReplacesContentAndLeavesNoTemporary) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "lkcalib_atomic_test";
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "lkcalib_atomic_test";
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   const std::string path = (folder / "out.yaml").string();
@@ -27,7 +28,8 @@ TEST(WriteFileAtomically, ReplacesContentAndLeavesNoTemporary) {
   WriteFileAtomically(path, "second\n");
   EXPECT_EQ(Slurp(path), "second\n");
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) files += entry.is_regular_file();
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    files += entry.is_regular_file();
   EXPECT_EQ(files, 1);
   std::filesystem::remove_all(folder);
 }

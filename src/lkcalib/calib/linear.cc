@@ -24,7 +24,7 @@ LinearSystem BuildLinearSystem(const std::vector<PoseObservation>& observations)
     const CompressedPose pose = CompressPose(observations[j]);
     const Eigen::Index row = 3 * static_cast<Eigen::Index>(j);
     // The pose's rows of Eq. (5), (n^T (x) P) h = d 1_n, compressed (pose_compression.h).
-    for (int a = 0; a < 3; ++a) {
+    for (Eigen::Index a = 0; a < 3; ++a) {
       system.matrix.block<3, 3>(row, 3 * a) = pose.normal[a] * pose.r_factor;
     }
     system.rhs.segment<3>(row) = pose.distance * pose.projected_ones;
@@ -59,7 +59,7 @@ SolverResult LinearSolver::Solve(const std::vector<PoseObservation>& observation
   const LinearSystem system = BuildLinearSystem(observations);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(system.matrix,
                                               Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::VectorXd singular_values = svd.singularValues();
+  const Eigen::VectorXd& singular_values = svd.singularValues();
   const double smallest_relative = singular_values(8) / singular_values(0);
   if (!(smallest_relative > kRankTolerance)) {
     int rank = 0;
@@ -72,7 +72,8 @@ SolverResult LinearSolver::Solve(const std::vector<PoseObservation>& observation
     throw InputError(message.str());
   }
   const Eigen::Matrix<double, 9, 1> h = svd.solve(system.rhs);
-  const Eigen::Matrix3d h_matrix = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(h.data());
+  const Eigen::Matrix3d h_matrix =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(h.data());
 
   SolverResult result;
   result.method = "linear";

@@ -80,8 +80,9 @@ ObservabilityReport CheckObservability(const std::vector<PoseObservation>& obser
     const Eigen::Vector3d a = report.normal_directions.col(2);
     std::ostringstream message;
     message << Prefix(options) << "plane normals do not span 3-D (all within " << std::fixed
-            << std::setprecision(2) << spread3_deg << " deg rms of perpendicular to a = "
-            << FormatDirection(a) << ", depth frame; need > " << options.min_normal_spread_deg
+            << std::setprecision(2) << spread3_deg
+            << " deg rms of perpendicular to a = " << FormatDirection(a) << ", depth frame; need > "
+            << options.min_normal_spread_deg
             << " deg): unobservable are the translation along a and the tilts of the scan plane "
                "that move the laser points along a; tilt the target towards and away from a too";
     throw InputError(message.str());

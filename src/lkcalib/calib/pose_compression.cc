@@ -23,8 +23,8 @@ CompressedPose CompressPose(const PoseObservation& pose) {
   compressed.normal = pose.plane_in_depth.normal;
   compressed.distance = pose.plane_in_depth.distance;
   const double d = compressed.distance;
-  compressed.constant = std::max(0.0, d * d * (static_cast<double>(n) -
-                                               compressed.projected_ones.squaredNorm()));
+  compressed.constant =
+      std::max(0.0, d * d * (static_cast<double>(n) - compressed.projected_ones.squaredNorm()));
   return compressed;
 }
 

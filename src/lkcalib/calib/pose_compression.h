@@ -13,7 +13,7 @@
 namespace lkcalib {
 
 struct CompressedPose {
-  Eigen::Matrix3d r_factor = Eigen::Matrix3d::Zero();      // R of the thin QR of P
+  Eigen::Matrix3d r_factor = Eigen::Matrix3d::Zero();        // R of the thin QR of P
   Eigen::Vector3d projected_ones = Eigen::Vector3d::Zero();  // Q^T 1_n
   double constant = 0.0;  // d^2 (n - ||Q^T 1_n||^2), the part no H can remove
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();

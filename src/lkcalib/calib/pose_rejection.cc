@@ -108,8 +108,8 @@ std::optional<LocalResult> RefineOnInliers(const std::vector<PoseObservation>& o
     if (static_cast<int>(next.size()) < LinearSolver::kMinPoses) return std::nullopt;
     if (next == local.inliers) break;
     local.inliers = next;
-    local.model = RotationTranslationSolver::Solve(Select(observations, local.inliers),
-                                                   local.model, refine_options)
+    local.model = RotationTranslationSolver::Solve(Select(observations, local.inliers), local.model,
+                                                   refine_options)
                       .depth_from_laser;
   }
   return local;

@@ -32,7 +32,7 @@ struct PoseRejectionOptions {
 struct PoseRejectionResult {
   std::vector<int> inlier_ids;
   std::vector<int> rejected_ids;
-  double threshold = 0.0;         // the threshold used, metres
+  double threshold = 0.0;  // the threshold used, metres
   bool threshold_automatic = true;
   int subsets_tried = 0;
   bool subsets_exhaustive = false;

@@ -113,10 +113,22 @@ class ConstrainedHProblem : public Ipopt::TNLP {
                   Index* i_row, Index* j_col, Number* values) override {
     if (values == nullptr) {
       Index e = 0;
-      for (int k = 0; k < 3; ++k, ++e) { i_row[e] = 0; j_col[e] = kColumn1[k]; }
-      for (int k = 0; k < 3; ++k, ++e) { i_row[e] = 1; j_col[e] = kColumn2[k]; }
-      for (int k = 0; k < 3; ++k, ++e) { i_row[e] = 2; j_col[e] = kColumn1[k]; }
-      for (int k = 0; k < 3; ++k, ++e) { i_row[e] = 2; j_col[e] = kColumn2[k]; }
+      for (int k = 0; k < 3; ++k, ++e) {
+        i_row[e] = 0;
+        j_col[e] = kColumn1[k];
+      }
+      for (int k = 0; k < 3; ++k, ++e) {
+        i_row[e] = 1;
+        j_col[e] = kColumn2[k];
+      }
+      for (int k = 0; k < 3; ++k, ++e) {
+        i_row[e] = 2;
+        j_col[e] = kColumn1[k];
+      }
+      for (int k = 0; k < 3; ++k, ++e) {
+        i_row[e] = 2;
+        j_col[e] = kColumn2[k];
+      }
       return true;
     }
     Index e = 0;
@@ -178,12 +190,18 @@ class ConstrainedHProblem : public Ipopt::TNLP {
 
 std::string StatusName(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
-    case Ipopt::Solve_Succeeded: return "Ipopt: optimal solution found";
-    case Ipopt::Solved_To_Acceptable_Level: return "Ipopt: solved to acceptable level";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Ipopt: maximum iterations exceeded";
-    case Ipopt::Infeasible_Problem_Detected: return "Ipopt: infeasible problem";
-    case Ipopt::Restoration_Failed: return "Ipopt: restoration failed";
-    default: return "Ipopt: failed with status " + std::to_string(static_cast<int>(status));
+    case Ipopt::Solve_Succeeded:
+      return "Ipopt: optimal solution found";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Ipopt: solved to acceptable level";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Ipopt: maximum iterations exceeded";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Ipopt: infeasible problem";
+    case Ipopt::Restoration_Failed:
+      return "Ipopt: restoration failed";
+    default:
+      return "Ipopt: failed with status " + std::to_string(static_cast<int>(status));
   }
 }
 
@@ -205,8 +223,9 @@ SolverResult RotationTranslationIpoptSolver::Solve(const std::vector<PoseObserva
   app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // the objective is scaled above
   // Quasi-Newton needs more iterations than Newton on the same problem.
-  app->Options()->SetIntegerValue(
-      "max_iter", options.ipopt_exact_hessian ? options.max_iterations : 5 * options.max_iterations);
+  app->Options()->SetIntegerValue("max_iter", options.ipopt_exact_hessian
+                                                  ? options.max_iterations
+                                                  : 5 * options.max_iterations);
   app->Options()->SetStringValue("hessian_approximation",
                                  options.ipopt_exact_hessian ? "exact" : "limited-memory");
   SolverResult result;

@@ -32,7 +32,8 @@ bool DrawPose(const SyntheticOptions& options, const RigidTransform& depth_from_
               Random* random, Plane* plane, Eigen::Vector3d* target_centre,
               std::vector<Eigen::Vector2d>* points) {
   const double distance = random->Uniform(options.min_distance, options.max_distance);
-  const double azimuth = random->Uniform(-options.max_azimuth_deg, options.max_azimuth_deg) * kDegree;
+  const double azimuth =
+      random->Uniform(-options.max_azimuth_deg, options.max_azimuth_deg) * kDegree;
   const double height = random->Uniform(-0.3, 0.3) * options.target_size;
   const Eigen::Vector3d centre_in_laser(distance * std::cos(azimuth), distance * std::sin(azimuth),
                                         height);
@@ -42,10 +43,10 @@ bool DrawPose(const SyntheticOptions& options, const RigidTransform& depth_from_
   // Facing the depth camera, then tilted about the depth y (yaw) and x (pitch) axes.
   const double yaw = random->Uniform(-options.max_tilt_deg, options.max_tilt_deg) * kDegree;
   const double pitch = random->Uniform(-options.max_tilt_deg, options.max_tilt_deg) * kDegree;
-  const Eigen::Vector3d normal = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) *
-                                  Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
-                                  centre.normalized())
-                                     .normalized();
+  const Eigen::Vector3d normal =
+      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) * centre.normalized())
+          .normalized();
   *plane = Plane{normal, normal.dot(centre)}.Canonical();
 
   // The target's own axes, for clipping the scan line to the square.
@@ -83,7 +84,8 @@ bool DrawPose(const SyntheticOptions& options, const RigidTransform& depth_from_
   const double margin = 0.02 * (s_max - s_min);
   for (int i = 0; i < n; ++i) {
     const double fraction = n == 1 ? 0.5 : static_cast<double>(i) / (n - 1);
-    const Eigen::Vector2d exact = foot + (s_min + margin + fraction * (s_max - s_min - 2 * margin)) * direction;
+    const Eigen::Vector2d exact =
+        foot + (s_min + margin + fraction * (s_max - s_min - 2 * margin)) * direction;
     const double range = exact.norm();
     points->push_back(exact * (range + random->Gaussian(options.range_noise)) / range);
   }

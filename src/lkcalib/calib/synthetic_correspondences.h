@@ -21,12 +21,12 @@ struct SyntheticOptions {
   int points_per_pose = 80;
   double min_distance = 1.0;  // metres, target centre from the laser
   double max_distance = 3.0;
-  double max_tilt_deg = 30.0;   // about the target's vertical and horizontal axes
-  double max_azimuth_deg = 20.0;  // target centre direction, inside the depth field of view
-  double target_size = 0.8;     // square side, metres
-  double range_noise = 0.0;     // laser range sigma along the ray, metres
-  double normal_noise_deg = 0.0;  // plane normal sigma, degrees
-  double distance_noise = 0.0;  // plane distance sigma, metres
+  double max_tilt_deg = 30.0;         // about the target's vertical and horizontal axes
+  double max_azimuth_deg = 20.0;      // target centre direction, inside the depth field of view
+  double target_size = 0.8;           // square side, metres
+  double range_noise = 0.0;           // laser range sigma along the ray, metres
+  double normal_noise_deg = 0.0;      // plane normal sigma, degrees
+  double distance_noise = 0.0;        // plane distance sigma, metres
   double rig_perturbation_deg = 3.0;  // random rotation applied to the paper's rig
   double rig_perturbation_m = 0.03;   // random offset applied to its translation
   // Poses whose plane is moved after the scan (the "bad poses" of a real capture):
@@ -41,7 +41,7 @@ struct SyntheticOptions {
 struct SyntheticScene {
   RigidTransform depth_from_laser;  // ground truth
   std::vector<PoseObservation> observations;
-  std::vector<Plane> true_planes;   // before plane noise and bad-pose moves
+  std::vector<Plane> true_planes;  // before plane noise and bad-pose moves
 };
 
 SyntheticScene GenerateSyntheticCorrespondences(const SyntheticOptions& options);

@@ -25,8 +25,8 @@ struct SolverOptions {
   double function_tolerance = 1e-16;
   double gradient_tolerance = 1e-16;
   double parameter_tolerance = 1e-14;
-  bool compute_covariance = true;            // rt only: 6x6 covariance of (rotation, t)
-  bool ipopt_exact_hessian = true;           // rt-ipopt: exact or limited-memory Hessian
+  bool compute_covariance = true;   // rt only: 6x6 covariance of (rotation, t)
+  bool ipopt_exact_hessian = true;  // rt-ipopt: exact or limited-memory Hessian
   bool Check(std::string* error) const;
 };
 

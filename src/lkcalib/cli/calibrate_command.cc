@@ -11,6 +11,7 @@
 #include "lkcalib/eval/calibration_report.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/correspondences.h"
+#include "lkcalib/io/transform_yaml.h"
 
 namespace lkcalib {
 namespace {
@@ -23,6 +24,7 @@ struct CalibrateArgs {
   bool threshold_given = false;
   std::uint64_t seed = 0;
   std::string output;
+  std::string ground_truth;
   double min_normal_spread_deg = ObservabilityOptions().min_normal_spread_deg;
   bool limited_memory_hessian = false;
 };
@@ -30,6 +32,7 @@ struct CalibrateArgs {
 int RunCalibrate(const CalibrateArgs& args) {
   const std::vector<std::string> methods = ParseMethodList(args.methods);
   const CorrespondenceSet input = ReadCorrespondences(args.correspondences);
+  if (!args.ground_truth.empty()) ReadDepthFromLaser(args.ground_truth);  // fail before solving
 
   ObservabilityOptions observability;
   observability.source = args.correspondences;
@@ -59,10 +62,12 @@ int RunCalibrate(const CalibrateArgs& args) {
   report.source = args.correspondences;
   report.frame_plane = input.frame_plane;
   report.rejection = rejection;
+  if (!args.ground_truth.empty()) report.ground_truth = ReadDepthFromLaser(args.ground_truth);
   for (const SolverResult& result : results) {
     if (!result.depth_from_laser.rotation.allFinite() ||
         !result.depth_from_laser.translation.allFinite()) {
-      throw std::runtime_error("solver " + result.method + " produced a non-finite transform; "
+      throw std::runtime_error("solver " + result.method +
+                               " produced a non-finite transform; "
                                "nothing written");
     }
   }
@@ -97,6 +102,8 @@ CommandRunner AddCalibrateCommand(CLI::App* app) {
                 "rt-ipopt with a limited-memory Hessian instead of the exact one");
   app->add_option("--output", args->output, "Where to write lkcalib-calibration/1 YAML")
       ->required();
+  app->add_option("--ground-truth", args->ground_truth,
+                  "YAML with the true depth_from_laser {R, t} (simulated data): report errors");
   return [args, threshold] {
     args->threshold_given = threshold->count() > 0;
     if (args->threshold_given && !args->reject_poses) {

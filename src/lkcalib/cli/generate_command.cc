@@ -46,9 +46,9 @@ std::string GroundTruthYaml(const SyntheticScene& scene, const SyntheticOptions&
 int RunGenerate(const GenerateArgs& args) {
   const SyntheticOptions& o = args.options;
   if (o.num_poses < 1 || o.points_per_pose < 2 || o.num_bad_poses < 0 ||
-      o.num_bad_poses > o.num_poses || !(o.min_distance > 0) || !(o.max_distance >= o.min_distance) ||
-      !(o.range_noise >= 0) || !(o.normal_noise_deg >= 0) || !(o.distance_noise >= 0) ||
-      !(o.max_tilt_deg >= 0 && o.max_tilt_deg < 60)) {
+      o.num_bad_poses > o.num_poses || !(o.min_distance > 0) ||
+      !(o.max_distance >= o.min_distance) || !(o.range_noise >= 0) || !(o.normal_noise_deg >= 0) ||
+      !(o.distance_noise >= 0) || !(o.max_tilt_deg >= 0 && o.max_tilt_deg < 60)) {
     throw InputError(
         "generate: expected --poses >= 1, --points >= 2, 0 <= --bad-poses <= --poses, "
         "0 < --min-distance <= --max-distance, non-negative noise, --max-tilt in [0, 60)");

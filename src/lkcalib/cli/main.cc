@@ -7,7 +7,9 @@
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int Run(int argc, char** argv) {
   CLI::App app{"lkcalib: calibrate a 2D laser range finder against a depth camera"};
   app.require_subcommand(1);
   std::map<CLI::App*, lkcalib::CommandRunner> runners;
@@ -42,4 +44,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (...) {
+    std::cerr << "lkcalib: internal error\n";
+    return 1;
+  }
 }

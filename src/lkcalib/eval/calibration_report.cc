@@ -103,7 +103,16 @@ std::string FormatTable(const CalibrationReport& report) {
         << ", " << r.iterations << " iterations, " << std::fixed << std::setprecision(2)
         << 1e3 * r.wall_time_s << " ms, rms " << std::setprecision(2)
         << 100.0 * method.overall_rms.orthogonal << " cm orthogonal / "
-        << 100.0 * method.overall_rms.beam << " cm beam\n";
+        << 100.0 * method.overall_rms.beam << " cm beam";
+    if (report.ground_truth) {
+      out << "; vs truth " << std::setprecision(3)
+          << RotationAngleBetween(r.depth_from_laser.rotation, report.ground_truth->rotation) *
+                 180.0 / 3.14159265358979323846
+          << " deg, " << std::setprecision(1)
+          << 1e3 * (r.depth_from_laser.translation - report.ground_truth->translation).norm()
+          << " mm";
+    }
+    out << "\n";
   }
   if (report.rejection) {
     const PoseRejectionResult& rejection = *report.rejection;
@@ -129,7 +138,8 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
     const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rotation = r.depth_from_laser.rotation;
     const Eigen::Quaterniond q(r.depth_from_laser.rotation);
     out << "  " << r.method << ":\n";
-    out << "    R: " << List(Eigen::Map<const Eigen::Matrix<double, 9, 1>>(rotation.data())) << "\n";
+    out << "    R: " << List(Eigen::Map<const Eigen::Matrix<double, 9, 1>>(rotation.data()))
+        << "\n";
     out << "    t: " << List(r.depth_from_laser.translation) << "\n";
     out << "    quaternion_xyzw: " << List(q.coeffs()) << "\n";
     out << "    converged: " << (r.converged ? "true" : "false") << "\n";
@@ -139,12 +149,20 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
     out << "    rms_beam: " << Number(method.overall_rms.beam) << "\n";
     out << "    abs_error_orthogonal: " << Stats(method.orthogonal) << "\n";
     out << "    abs_error_beam: " << Stats(method.beam) << "\n";
+    if (report.ground_truth) {
+      out << "    error_vs_ground_truth: {rotation_rad: "
+          << Number(
+                 RotationAngleBetween(r.depth_from_laser.rotation, report.ground_truth->rotation))
+          << ", translation_m: "
+          << Number((r.depth_from_laser.translation - report.ground_truth->translation).norm())
+          << "}\n";
+    }
     if (r.covariance) {
       const Eigen::Matrix<double, 6, 6, Eigen::RowMajor> covariance = *r.covariance;
       Eigen::Matrix<double, 6, 1> std_dev = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
       out << "    covariance_order: [rx, ry, rz, tx, ty, tz]   # rotation vector, depth frame\n";
-      out << "    covariance: " << List(Eigen::Map<const Eigen::Matrix<double, 36, 1>>(covariance.data()))
-          << "\n";
+      out << "    covariance: "
+          << List(Eigen::Map<const Eigen::Matrix<double, 36, 1>>(covariance.data())) << "\n";
       out << "    std_dev: " << List(std_dev) << "\n";
     }
     out << "    per_pose_rms:\n";

@@ -31,6 +31,7 @@ struct CalibrationReport {
   std::vector<int> poses_used;
   std::vector<int> poses_rejected;
   std::optional<PoseRejectionResult> rejection;
+  std::optional<RigidTransform> ground_truth;  // depth_from_laser, when known
 };
 
 // Evaluates each result on the poses used (`used`) and every pose (`all`, for per-pose RMS).

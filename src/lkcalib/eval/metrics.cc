@@ -17,7 +17,8 @@ std::vector<PointError> ComputePointErrors(const std::vector<PoseObservation>& o
       error.pose_id = pose.id;
       error.point_index = static_cast<int>(i);
       const Eigen::Vector2d& point = pose.points_in_laser[i];
-      error.orthogonal = pose.plane_in_depth.SignedDistance(depth_from_laser * LiftLaserPoint(point));
+      error.orthogonal =
+          pose.plane_in_depth.SignedDistance(depth_from_laser * LiftLaserPoint(point));
       if (!BeamResidualValue<double>(depth_from_laser.rotation, depth_from_laser.translation,
                                      pose.plane_in_depth.normal, pose.plane_in_depth.distance,
                                      point, &error.beam)) {

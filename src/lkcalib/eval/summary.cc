@@ -21,7 +21,8 @@ SummaryStatistics SummarizeAbsolute(const std::vector<double>& values) {
   stats.mean = sum / stats.count;
   if (stats.count > 1) {
     double squares = 0.0;  // two-pass for accuracy
-    for (double value : values) squares += (std::abs(value) - stats.mean) * (std::abs(value) - stats.mean);
+    for (double value : values)
+      squares += (std::abs(value) - stats.mean) * (std::abs(value) - stats.mean);
     stats.std_dev = std::sqrt(squares / (stats.count - 1));
   }
   return stats;

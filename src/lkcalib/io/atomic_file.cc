@@ -21,8 +21,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     throw InputError(path + ": cannot write: folder '" + folder.string() + "' does not exist");
   }
   const std::string temporary =
-      (folder / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid())))
-          .string();
+      (folder / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) {

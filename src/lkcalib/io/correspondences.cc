@@ -29,8 +29,8 @@ PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContex
   const Eigen::Vector3d n(normal[0], normal[1], normal[2]);
   if (std::abs(n.norm() - 1.0) > kNormalTolerance) {
     std::ostringstream message;
-    message << "expected a unit vector (|n| within " << kNormalTolerance << " of 1), got |n| = "
-            << n.norm();
+    message << "expected a unit vector (|n| within " << kNormalTolerance
+            << " of 1), got |n| = " << n.norm();
     context.Fail("plane.normal", message.str());
   }
   pose.plane_in_depth = Plane{n, distance}.Canonical();
@@ -58,7 +58,8 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
 
   const std::string format = file.String(file.Require(root, "", "format"), "format");
   if (format != kCorrespondenceFormat) {
-    file.Fail("format", std::string("expected '") + kCorrespondenceFormat + "', got '" + format + "'");
+    file.Fail("format",
+              std::string("expected '") + kCorrespondenceFormat + "', got '" + format + "'");
   }
   if (root["units"]) {
     const std::string units = file.String(root["units"], "units");
@@ -77,7 +78,8 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
   for (size_t j = 0; j < poses.size(); ++j) {
     PoseObservation pose = ParsePose(poses[j], j, file);
     if (!ids.insert(pose.id).second) {
-      file.At("pose " + std::to_string(pose.id)).Fail("id", "expected unique pose ids, got a duplicate");
+      file.At("pose " + std::to_string(pose.id))
+          .Fail("id", "expected unique pose ids, got a duplicate");
     }
     set.poses.push_back(std::move(pose));
   }

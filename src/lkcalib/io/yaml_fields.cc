@@ -1,8 +1,8 @@
 #include "lkcalib/io/yaml_fields.h"
 
 #include <cmath>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "lkcalib/common/error.h"
@@ -70,9 +70,8 @@ bool YamlContext::Bool(const YAML::Node& node, const std::string& field) const {
 
 std::vector<double> YamlContext::FiniteVector(const YAML::Node& node, const std::string& field,
                                               int size) const {
-  const std::string expected =
-      size < 0 ? std::string("a list of finite numbers")
-               : "a list of " + std::to_string(size) + " finite numbers";
+  const std::string expected = size < 0 ? std::string("a list of finite numbers")
+                                        : "a list of " + std::to_string(size) + " finite numbers";
   if (!node.IsSequence() || (size >= 0 && static_cast<int>(node.size()) != size)) {
     Fail(field, expected, node);
   }

@@ -11,7 +11,8 @@ namespace lkcalib {
 
 class YamlContext {
  public:
-  YamlContext(std::string file, std::string where) : file_(std::move(file)), where_(std::move(where)) {}
+  YamlContext(std::string file, std::string where)
+      : file_(std::move(file)), where_(std::move(where)) {}
   YamlContext At(const std::string& where) const { return YamlContext(file_, where); }
 
   [[noreturn]] void Fail(const std::string& field, const std::string& expected,

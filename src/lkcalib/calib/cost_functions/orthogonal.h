@@ -55,7 +55,8 @@ struct OrthogonalPoseResidual {
         normal_in_laser.x(), normal_in_laser.y(),
         normal.dot(Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation)));
     Eigen::Map<Eigen::Matrix<T, 3, 1>> out(residual);
-    out = pose.r_factor.cast<T>() * h_transpose_n - T(pose.distance) * pose.projected_ones.cast<T>();
+    out =
+        pose.r_factor.cast<T>() * h_transpose_n - T(pose.distance) * pose.projected_ones.cast<T>();
     return true;
   }
 
@@ -79,7 +80,8 @@ struct OrthogonalPoseTranslationResidual {
         T(normal_in_laser.x()), T(normal_in_laser.y()),
         pose.normal.cast<T>().dot(Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation)));
     Eigen::Map<Eigen::Matrix<T, 3, 1>> out(residual);
-    out = pose.r_factor.cast<T>() * h_transpose_n - T(pose.distance) * pose.projected_ones.cast<T>();
+    out =
+        pose.r_factor.cast<T>() * h_transpose_n - T(pose.distance) * pose.projected_ones.cast<T>();
     return true;
   }
 
