@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(LKCALIB_WITH_IPOPT "Build the rt-ipopt solver (coinor-libipopt-dev)" ON)
+option(LKCALIB_WITH_EMBREE "Build the simulator in sim/ (libembree-dev)" ON)
 option(LKCALIB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LKCALIB_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
 
@@ -20,6 +21,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # header-only Boost.Math
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
 
 # Debian's PCL config pulls in VTK, whose VTK::mpi target references MPI::MPI_C:
 # find MPI first so that target exists, otherwise configuring fails on a fresh
@@ -40,7 +43,22 @@ if(LKCALIB_WITH_IPOPT)
   endif()
 endif()
 
+set(LKCALIB_HAVE_EMBREE OFF)
+if(LKCALIB_WITH_EMBREE)
+  find_package(embree 3 QUIET)
+  if(embree_FOUND)
+    set(LKCALIB_HAVE_EMBREE ON)
+    message(STATUS "lkcalib: Embree ${embree_VERSION} found, building the simulator")
+  else()
+    message(WARNING "lkcalib: Embree 3 not found (apt-get install libembree-dev); "
+                    "the simulator and `lkcalib simulate` are switched off")
+  endif()
+endif()
+
 add_subdirectory(src)
+if(LKCALIB_HAVE_EMBREE)
+  add_subdirectory(sim)
+endif()
 
 if(LKCALIB_BUILD_TESTS)
   find_package(GTest)

@@ -18,6 +18,7 @@ set(LKCALIB_SOURCES
   lkcalib/io/yaml_fields.cc
   lkcalib/io/correspondences.cc
   lkcalib/io/transform_yaml.cc
+  lkcalib/io/dataset.cc
 )
 if(LKCALIB_HAVE_IPOPT)
   list(APPEND LKCALIB_SOURCES lkcalib/calib/rotation_translation_ipopt.cc)
@@ -27,7 +28,8 @@ add_library(lkcalib_core ${LKCALIB_SOURCES})
 set_target_properties(lkcalib_core PROPERTIES OUTPUT_NAME lkcalib)
 target_include_directories(lkcalib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(lkcalib_core PRIVATE -Wall -Wextra)
-target_link_libraries(lkcalib_core PUBLIC Eigen3::Eigen Ceres::ceres yaml-cpp Boost::boost)
+target_link_libraries(lkcalib_core PUBLIC Eigen3::Eigen Ceres::ceres yaml-cpp Boost::boost
+                                          opencv_core opencv_imgcodecs)
 if(LKCALIB_HAVE_IPOPT)
   target_compile_definitions(lkcalib_core PUBLIC LKCALIB_HAVE_IPOPT)
   target_link_libraries(lkcalib_core PRIVATE PkgConfig::IPOPT)
@@ -41,3 +43,9 @@ add_executable(lkcalib
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib PRIVATE lkcalib_core CLI11::CLI11)
+if(LKCALIB_HAVE_EMBREE)
+  # The simulator lives in sim/ (added after src/); its subcommand is built with it.
+  target_sources(lkcalib PRIVATE lkcalib/cli/simulate_command.cc)
+  target_compile_definitions(lkcalib PRIVATE LKCALIB_HAVE_EMBREE)
+  target_link_libraries(lkcalib PRIVATE lkcalib_sim)
+endif()

@@ -11,5 +11,8 @@ using CommandRunner = std::function<int()>;
 
 CommandRunner AddCalibrateCommand(CLI::App* app);
 CommandRunner AddGenerateCommand(CLI::App* app);
+#ifdef LKCALIB_HAVE_EMBREE
+CommandRunner AddSimulateCommand(CLI::App* app);
+#endif
 
 }  // namespace lkcalib

@@ -22,6 +22,10 @@ int Run(int argc, char** argv) {
       &lkcalib::AddCalibrateCommand);
   add("generate", "Write synthetic plane-line correspondences with known ground truth",
       &lkcalib::AddGenerateCommand);
+#ifdef LKCALIB_HAVE_EMBREE
+  add("simulate", "Simulate a laser + Kinect calibration capture (Embree) into a dataset folder",
+      &lkcalib::AddSimulateCommand);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,11 @@
+add_library(lkcalib_sim
+  scene.cc
+  targets.cc
+  kinect_model.cc
+  laser_model.cc
+  pose_sampler.cc
+  simulator.cc
+)
+target_include_directories(lkcalib_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(lkcalib_sim PRIVATE -Wall -Wextra)
+target_link_libraries(lkcalib_sim PUBLIC lkcalib_core embree Threads::Threads)

@@ -1,0 +1,274 @@
+#include "sim/kinect_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "sim/counter_random.h"
+
+namespace lkcalib::sim {
+namespace {
+
+constexpr int kTile = 4;  // 4x4 = 16 rays, one rtcIntersect16
+
+struct RayTile {
+  RTCRayHit16 rayhit;
+  alignas(64) int valid[16];
+};
+
+// Fills a 4x4 tile of primary rays at pixel (u0, v0); direction z = 1 in the depth frame
+// so that the hit distance is the depth z. Jitter offsets in px, or null.
+inline void FillTile(const RigidTransform& world_from_depth, const DepthCameraConfig& config,
+                     int u0, int v0, const float* jitter_u, const float* jitter_v, RayTile* tile) {
+  const Eigen::Matrix3f rotation = world_from_depth.rotation.cast<float>();
+  const Eigen::Vector3f origin = world_from_depth.translation.cast<float>();
+  const float inv_fx = static_cast<float>(1.0 / config.fx),
+              inv_fy = static_cast<float>(1.0 / config.fy);
+  RTCRay16& ray = tile->rayhit.ray;
+  for (int i = 0; i < 16; ++i) {
+    const int u = u0 + i % kTile, v = v0 + i / kTile;
+    tile->valid[i] = (u < config.width && v < config.height) ? -1 : 0;
+    const float du = jitter_u ? jitter_u[i] : 0.0f, dv = jitter_v ? jitter_v[i] : 0.0f;
+    const Eigen::Vector3f direction_in_depth((u + du - static_cast<float>(config.cx)) * inv_fx,
+                                             (v + dv - static_cast<float>(config.cy)) * inv_fy,
+                                             1.0f);
+    const Eigen::Vector3f direction = rotation * direction_in_depth;
+    ray.org_x[i] = origin.x();
+    ray.org_y[i] = origin.y();
+    ray.org_z[i] = origin.z();
+    ray.dir_x[i] = direction.x();
+    ray.dir_y[i] = direction.y();
+    ray.dir_z[i] = direction.z();
+    ray.tnear[i] = 0.0f;
+    ray.tfar[i] = std::numeric_limits<float>::infinity();
+    ray.mask[i] = 0xFFFFFFFFu;
+    ray.time[i] = 0.0f;
+    ray.flags[i] = 0;
+    tile->rayhit.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    tile->rayhit.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+inline void InitCoherentContext(RTCIntersectContext* context) {
+  rtcInitIntersectContext(context);
+  context->flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+}
+
+// Runs body(tile_row) over the rows of tiles on `threads` threads (interleaved rows).
+template <typename Body>
+void ForEachTileRow(int tile_rows, int threads, const Body& body) {
+  threads = std::max(1, std::min(threads, tile_rows));
+  if (threads == 1) {
+    for (int row = 0; row < tile_rows; ++row) body(row);
+    return;
+  }
+  std::vector<std::thread> workers;
+  for (int w = 0; w < threads; ++w) {
+    workers.emplace_back([&, w] {
+      for (int row = w; row < tile_rows; row += threads) body(row);
+    });
+  }
+  for (std::thread& worker : workers) worker.join();
+}
+
+}  // namespace
+
+bool DepthCameraConfig::Check(std::string* error) const {
+  if (width <= 0 || height <= 0 || width > 8192 || height > 8192) {
+    *error = "depth_camera.width/height: expected 1..8192 pixels";
+    return false;
+  }
+  if (!(fx > 0 && fy > 0 && baseline > 0 && subpixel_steps > 0)) {
+    *error = "depth_camera: expected fx, fy, baseline, subpixel_steps > 0";
+    return false;
+  }
+  if (!(min_range > 0 && max_range > min_range && max_range <= 65.0)) {
+    *error = "depth_camera.min_range/max_range: expected 0 < min < max <= 65 m";
+    return false;
+  }
+  if (!(disparity_noise_px >= 0 && lateral_jitter_px >= 0)) {
+    *error = "depth_camera: expected non-negative noise";
+    return false;
+  }
+  return true;
+}
+
+double QuantisedDepth(double z, double disparity_error_px, const DepthCameraConfig& config,
+                      int* subpixel_disparity) {
+  *subpixel_disparity = 0;
+  if (!(z > 0.0) || !std::isfinite(z)) return 0.0;
+  const double bf = config.baseline * config.fx;
+  // Single precision, exactly as the renderer computes it per pixel.
+  const float scaled =
+      static_cast<float>(config.subpixel_steps) *
+      (static_cast<float>(bf) / static_cast<float>(z) + static_cast<float>(disparity_error_px));
+  if (!(scaled > 0.5f) || !(scaled < 1e9f)) return 0.0;
+  const long k = static_cast<long>(scaled + 0.5f);  // round half up, as the renderer
+  const double quantised = bf * config.subpixel_steps / static_cast<double>(k);
+  if (quantised < config.min_range || quantised > config.max_range) return 0.0;
+  *subpixel_disparity = static_cast<int>(k);
+  return quantised;
+}
+
+DepthFrame RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth,
+                            const DepthCameraConfig& config, std::uint64_t seed,
+                            std::uint64_t stream, int threads) {
+  DepthFrame frame;
+  RenderDepthFrame(scene, world_from_depth, config, seed, stream, threads, &frame);
+  return frame;
+}
+
+void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth,
+                      const DepthCameraConfig& config, std::uint64_t seed, std::uint64_t stream,
+                      int threads, DepthFrame* output) {
+  DepthFrame& frame = *output;
+  frame.width = config.width;
+  frame.height = config.height;
+  const size_t pixels = static_cast<size_t>(config.width) * config.height;
+  // Every pixel is written below: no fill needed.
+  frame.depth_mm.resize(pixels);
+  frame.raw_disparity.resize(pixels);
+  frame.target_mask.resize(pixels);
+  const FastGaussian& gaussian = FastGaussian::Instance();
+  const int tile_rows = (config.height + kTile - 1) / kTile;
+  const int tile_columns = (config.width + kTile - 1) / kTile;
+  const std::uint32_t jitter_key = StreamKey(seed, 4 * stream);
+  const std::uint32_t noise_key = StreamKey(seed, 4 * stream + 1);  // axial noise
+  const float jitter_sigma = static_cast<float>(config.lateral_jitter_px);
+  const double disparity_sigma = config.disparity_noise_px;
+  const Eigen::Matrix3d depth_from_world_rotation = world_from_depth.rotation.transpose();
+
+  // Every valid output is one of a few hundred levels z_k = b f s / k (s = subpixel
+  // steps): tabulate millimetres and raw values once instead of per pixel.
+  const double bf = config.baseline * config.fx;
+  const int max_level =
+      static_cast<int>(std::ceil(bf * config.subpixel_steps / config.min_range)) + 2;
+  std::vector<std::uint16_t> level_mm(max_level + 1, 0), level_raw(max_level + 1, 2047);
+  for (int k = 1; k <= max_level; ++k) {
+    int check = 0;
+    const double z = QuantisedDepth(bf * config.subpixel_steps / k, 0.0, config, &check);
+    if (z <= 0.0 || check != k) continue;
+    level_mm[k] = static_cast<std::uint16_t>(std::lround(z * 1000.0));
+    const int raw = config.raw_offset - k;  // 2047 (invalid) where level_mm is 0
+    level_raw[k] = (raw >= 0 && raw < 2047) ? static_cast<std::uint16_t>(raw) : 2047;
+  }
+  std::vector<std::uint8_t> is_target;
+  for (unsigned id = 0; scene.IsValidGeometry(id); ++id)
+    is_target.push_back(scene.IsTarget(id) ? 255 : 0);
+  const double steps = config.subpixel_steps;
+
+  // Raw pointers: the output buffers cannot alias the tables, and the compiler cannot
+  // know that through the vectors.
+  const std::uint16_t* const mm_of_level = level_mm.data();
+  const std::uint16_t* const raw_of_level = level_raw.data();
+  const std::uint8_t* const target_of_geometry = is_target.data();
+  const double* const cells = gaussian.cells();
+  const float* const coarse = gaussian.coarse_cells();
+  std::uint16_t* const depth_out = frame.depth_mm.data();
+  std::uint16_t* const raw_out = frame.raw_disparity.data();
+  std::uint8_t* const mask_out = frame.target_mask.data();
+  const int width = config.width;
+
+  const float bf_f = static_cast<float>(bf), steps_f = static_cast<float>(steps);
+  const float disparity_sigma_f = static_cast<float>(disparity_sigma);
+  const float max_scaled = static_cast<float>(max_level) + 0.5f;
+  const bool axial = config.nguyen_axial_noise;
+
+  // Pointers captured by value: no reload through the closure in the inner loops.
+  ForEachTileRow(tile_rows, threads, [=, &scene, &world_from_depth, &config](int tile_row) {
+    RTCIntersectContext context;
+    InitCoherentContext(&context);
+    RayTile tile;
+    float jitter_u[16], jitter_v[16], disparity_noise[16], scaled[16];
+    std::uint32_t jitter_bits[16], noise_bits[16];
+    for (int tile_column = 0; tile_column < tile_columns; ++tile_column) {
+      const int u0 = tile_column * kTile, v0 = tile_row * kTile;
+      // Integer hashing for the 16 lanes first (vectorisable), then the table loads. One
+      // 32-bit draw gives the two jitter offsets and the disparity noise (three 10-bit
+      // cells of 1024 quantiles); the axial noise, when on, has its own draw.
+      for (int row = 0; row < kTile; ++row) {  // a tile row is 4 consecutive pixels
+        Hash32x4(jitter_key, static_cast<std::uint32_t>((v0 + row) * width + u0),
+                 jitter_bits + 4 * row);
+      }
+      for (int i = 0; i < 16; ++i) {
+        jitter_u[i] = jitter_sigma * coarse[jitter_bits[i] >> 22];
+        jitter_v[i] = jitter_sigma * coarse[(jitter_bits[i] >> 12) & 0x3FF];
+        disparity_noise[i] = disparity_sigma_f * coarse[(jitter_bits[i] >> 2) & 0x3FF];
+      }
+      FillTile(world_from_depth, config, u0, v0, jitter_sigma > 0 ? jitter_u : nullptr,
+               jitter_sigma > 0 ? jitter_v : nullptr, &tile);
+      rtcIntersect16(tile.valid, scene.handle(), &context, &tile.rayhit);
+      if (axial) {
+        for (int i = 0; i < 16; ++i) {
+          noise_bits[i] = Hash32(
+              noise_key, static_cast<std::uint32_t>((v0 + i / kTile) * width + u0 + i % kTile));
+        }
+        for (int i = 0; i < 16; ++i) {
+          if (!tile.valid[i] || tile.rayhit.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+          const int u = u0 + i % kTile, v = v0 + i / kTile;
+          const double z = tile.rayhit.ray.tfar[i];
+          // Incidence from the geometric normal, in the depth frame.
+          const Eigen::Vector3d normal =
+              depth_from_world_rotation * Eigen::Vector3d(tile.rayhit.hit.Ng_x[i],
+                                                          tile.rayhit.hit.Ng_y[i],
+                                                          tile.rayhit.hit.Ng_z[i]);
+          const Eigen::Vector3d direction((u - config.cx) / config.fx, (v - config.cy) / config.fy,
+                                          1.0);
+          const double cos_theta = std::abs(normal.normalized().dot(direction.normalized()));
+          const double theta = std::acos(std::min(1.0, cos_theta));
+          double sigma = 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4);
+          if (theta > 60.0 * 3.14159265358979323846 / 180.0) {
+            const double rest = 3.14159265358979323846 / 2 - theta;
+            sigma += 0.0001 / std::sqrt(z) * theta * theta / std::max(rest * rest, 1e-6);
+          }
+          tile.rayhit.ray.tfar[i] =
+              static_cast<float>(z + sigma * cells[(noise_bits[i] >> 4) & 0xFFF]);
+        }
+      }
+      // k = round(s (b f / z + noise)) for the 16 lanes (misses have z = inf: 0 + noise).
+      for (int i = 0; i < 16; ++i) {
+        scaled[i] = steps_f * (bf_f / tile.rayhit.ray.tfar[i] + disparity_noise[i]);
+      }
+      for (int i = 0; i < 16; ++i) {
+        if (!tile.valid[i]) continue;
+        const unsigned geometry = tile.rayhit.hit.geomID[i];
+        const bool hit = geometry != RTC_INVALID_GEOMETRY_ID;
+        const size_t index = static_cast<size_t>(v0 + i / kTile) * width + u0 + i % kTile;
+        // Target mask from the surface hit, whatever the depth's validity.
+        mask_out[index] = hit ? target_of_geometry[geometry] : 0;
+        // Level 0 is the invalid one (0 mm, raw 2047).
+        const int k = (hit && scaled[i] > 0.5f && scaled[i] < max_scaled)
+                          ? static_cast<int>(scaled[i] + 0.5f)
+                          : 0;
+        depth_out[index] = mm_of_level[k];
+        raw_out[index] = raw_of_level[k];
+      }
+    }
+  });
+}
+
+void CastBareDepthRays(const Scene& scene, const RigidTransform& world_from_depth,
+                       const DepthCameraConfig& config, std::vector<float>* distances) {
+  distances->assign(static_cast<size_t>(config.width) * config.height,
+                    std::numeric_limits<float>::infinity());
+  const int tile_rows = (config.height + kTile - 1) / kTile;
+  const int tile_columns = (config.width + kTile - 1) / kTile;
+  RTCIntersectContext context;
+  InitCoherentContext(&context);
+  RayTile tile;
+  for (int tile_row = 0; tile_row < tile_rows; ++tile_row) {
+    for (int tile_column = 0; tile_column < tile_columns; ++tile_column) {
+      const int u0 = tile_column * kTile, v0 = tile_row * kTile;
+      FillTile(world_from_depth, config, u0, v0, nullptr, nullptr, &tile);
+      rtcIntersect16(tile.valid, scene.handle(), &context, &tile.rayhit);
+      for (int i = 0; i < 16; ++i) {
+        if (!tile.valid[i]) continue;
+        (*distances)[static_cast<size_t>(v0 + i / kTile) * config.width + u0 + i % kTile] =
+            tile.rayhit.ray.tfar[i];
+      }
+    }
+  }
+}
+
+}  // namespace lkcalib::sim

@@ -1,0 +1,55 @@
+// Kinect v1 depth camera model (anchors.md, "Kinect v1 depth camera"): a pinhole at
+// 640x480 with the OpenNI default intrinsics; depth from disparity z = b f / d with the
+// disparity measured in 1/8 px steps, so every valid depth lies on z = b f / (k / 8) for an
+// integer k; Gaussian disparity noise, lateral pixel jitter and, as an option, the Nguyen
+// et al. axial noise; valid range 0.8-4.0 m, invalid = 0. Rays are cast in 4x4 tiles with
+// rtcIntersect16 (coherent), the noise comes from counter-based draws per pixel.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace lkcalib::sim {
+
+struct DepthCameraConfig {
+  int width = 640, height = 480;
+  double fx = 575.8157, fy = 575.8157, cx = 314.5, cy = 235.5;  // ROS/OpenNI defaults
+  double baseline = 0.075;                  // m, wiki.ros.org kinect_calibration/technical
+  int subpixel_steps = 8;                   // disparity quantum 1/8 px
+  double disparity_noise_px = 1.0 / 6.0;    // sigma, simkinect (Handa et al.)
+  double lateral_jitter_px = 0.5;           // sigma, simkinect's pixel shift
+  bool nguyen_axial_noise = false;          // Nguyen, Izadi & Lovell 2012 axial sigma on z
+  double min_range = 0.8, max_range = 4.0;  // m, default mode
+  int raw_offset = 1090;                    // raw 11-bit value = raw_offset - 8 d (doff, ROS)
+  bool Check(std::string* error) const;
+};
+
+struct DepthFrame {
+  int width = 0, height = 0;
+  std::vector<std::uint16_t> depth_mm;       // 0 = invalid (OpenNI/TUM convention)
+  std::vector<std::uint16_t> raw_disparity;  // 11-bit, 2047 = invalid
+  std::vector<std::uint8_t> target_mask;     // 255 where the pixel's ray hit the target
+};
+
+// Quantised depth for a true depth z and a disparity error (px); 0 when out of range.
+double QuantisedDepth(double z, double disparity_error_px, const DepthCameraConfig& config,
+                      int* subpixel_disparity);
+
+// Renders one frame; `stream` separates the noise of different frames of one seed.
+DepthFrame RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth,
+                            const DepthCameraConfig& config, std::uint64_t seed,
+                            std::uint64_t stream, int threads);
+// The same into an existing frame, reusing its buffers (no allocation when the size holds).
+void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth,
+                      const DepthCameraConfig& config, std::uint64_t seed, std::uint64_t stream,
+                      int threads, DepthFrame* frame);
+
+// The same rays with rtcIntersect16 and nothing else (the benchmark's baseline); returns
+// the hit distances (inf for misses).
+void CastBareDepthRays(const Scene& scene, const RigidTransform& world_from_depth,
+                       const DepthCameraConfig& config, std::vector<float>* distances);
+
+}  // namespace lkcalib::sim

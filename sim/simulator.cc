@@ -1,0 +1,337 @@
+#include "sim/simulator.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "lkcalib/common/error.h"
+#include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/dataset.h"
+#include "lkcalib/io/transform_yaml.h"
+#include "lkcalib/io/yaml_fields.h"
+
+namespace lkcalib::sim {
+namespace {
+
+// Strict map reading: every key must be known, so a typo is an error, not a default.
+class Section {
+ public:
+  Section(const YAML::Node& node, const YamlContext& context, std::string name,
+          std::set<std::string> keys)
+      : node_(node), context_(context), name_(std::move(name)) {
+    present_ = node_.IsDefined() && !node_.IsNull();
+    if (!present_) return;
+    if (!node_.IsMap()) context_.Fail(name_, "a map", node_);
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (!keys.count(key)) context_.Fail(name_ + "." + key, "unknown key");
+    }
+  }
+  void Get(const char* key, double* value) const {
+    if (Has(key)) *value = context_.FiniteDouble(node_[key], Field(key));
+  }
+  void Get(const char* key, int* value) const {
+    if (Has(key)) *value = context_.Integer(node_[key], Field(key));
+  }
+  void Get(const char* key, bool* value) const {
+    if (Has(key)) *value = context_.Bool(node_[key], Field(key));
+  }
+  void Get(const char* key, std::string* value) const {
+    if (Has(key)) *value = context_.String(node_[key], Field(key));
+  }
+  bool Has(const char* key) const { return present_ && node_[key].IsDefined(); }
+  YAML::Node Child(const char* key) const { return Has(key) ? node_[key] : YAML::Node(); }
+  std::string Field(const char* key) const { return name_.empty() ? key : name_ + "." + key; }
+
+ private:
+  YAML::Node node_;
+  bool present_ = false;
+  const YamlContext& context_;
+  std::string name_;
+};
+
+void Check(bool ok, const std::string& error, const YamlContext& context) {
+  if (!ok) context.Fail("config", error);
+}
+
+}  // namespace
+
+SimulationConfig ReadSimulationConfig(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  const YamlContext context(path, "");
+  SimulationConfig config;
+  const Section top(root, context, "",
+                    {"format", "seed", "threads", "poses", "write_raw_disparity", "roi_growth",
+                     "rig", "depth_camera", "laser", "target", "sampler", "scene", "description"});
+  std::string format;
+  top.Get("format", &format);
+  if (format != "lkcalib-sim/1")
+    context.Fail("format", "expected 'lkcalib-sim/1', got '" + format + "'");
+  if (top.Has("seed")) {
+    long long seed = 0;
+    if (!YAML::convert<long long>::decode(root["seed"], seed) || seed < 0) {
+      context.Fail("seed", "a non-negative integer", root["seed"]);
+    }
+    config.seed = static_cast<std::uint64_t>(seed);
+  }
+  top.Get("threads", &config.threads);
+  top.Get("poses", &config.poses);
+  top.Get("write_raw_disparity", &config.write_raw_disparity);
+  top.Get("roi_growth", &config.roi_growth);
+  if (config.threads < 1 || config.threads > 64) context.Fail("threads", "expected 1..64");
+  if (config.poses < 1 || config.poses > 1000) context.Fail("poses", "expected 1..1000");
+  if (!(config.roi_growth >= 0 && config.roi_growth <= 5))
+    context.Fail("roi_growth", "expected 0..5");
+
+  const Section rig(top.Child("rig"), context, "rig", {"depth_from_laser", "laser_height"});
+  if (rig.Has("depth_from_laser")) {
+    config.rig.depth_from_laser =
+        ParseTransform(rig.Child("depth_from_laser"), context, "rig.depth_from_laser");
+  }
+  rig.Get("laser_height", &config.rig.laser_height);
+  if (!(config.rig.laser_height > 0)) context.Fail("rig.laser_height", "expected > 0 m");
+
+  DepthCameraConfig& d = config.depth_camera;
+  const Section depth(top.Child("depth_camera"), context, "depth_camera",
+                      {"width", "height", "fx", "fy", "cx", "cy", "baseline", "subpixel_steps",
+                       "disparity_noise_px", "lateral_jitter_px", "nguyen_axial_noise", "min_range",
+                       "max_range", "raw_offset"});
+  depth.Get("width", &d.width);
+  depth.Get("height", &d.height);
+  depth.Get("fx", &d.fx);
+  depth.Get("fy", &d.fy);
+  depth.Get("cx", &d.cx);
+  depth.Get("cy", &d.cy);
+  depth.Get("baseline", &d.baseline);
+  depth.Get("subpixel_steps", &d.subpixel_steps);
+  depth.Get("disparity_noise_px", &d.disparity_noise_px);
+  depth.Get("lateral_jitter_px", &d.lateral_jitter_px);
+  depth.Get("nguyen_axial_noise", &d.nguyen_axial_noise);
+  depth.Get("min_range", &d.min_range);
+  depth.Get("max_range", &d.max_range);
+  depth.Get("raw_offset", &d.raw_offset);
+
+  LaserConfig& l = config.laser;
+  const Section laser(top.Child("laser"), context, "laser",
+                      {"angle_min", "angle_increment", "beams", "range_min", "range_max",
+                       "noise_sigma_near", "noise_near_limit", "noise_fraction_far", "bias_black",
+                       "bias_incidence_gain", "bias_reference_range", "bias_range_exponent",
+                       "dropout_max", "dropout_onset_deg", "dropout_width_deg", "min_return_cosine",
+                       "mixed_pixels", "beam_divergence", "mixed_pixel_jump"});
+  laser.Get("angle_min", &l.angle_min);
+  laser.Get("angle_increment", &l.angle_increment);
+  laser.Get("beams", &l.beams);
+  laser.Get("range_min", &l.range_min);
+  laser.Get("range_max", &l.range_max);
+  laser.Get("noise_sigma_near", &l.noise_sigma_near);
+  laser.Get("noise_near_limit", &l.noise_near_limit);
+  laser.Get("noise_fraction_far", &l.noise_fraction_far);
+  laser.Get("bias_black", &l.bias_black);
+  laser.Get("bias_incidence_gain", &l.bias_incidence_gain);
+  laser.Get("bias_reference_range", &l.bias_reference_range);
+  laser.Get("bias_range_exponent", &l.bias_range_exponent);
+  laser.Get("dropout_max", &l.dropout_max);
+  laser.Get("dropout_onset_deg", &l.dropout_onset_deg);
+  laser.Get("dropout_width_deg", &l.dropout_width_deg);
+  laser.Get("min_return_cosine", &l.min_return_cosine);
+  laser.Get("mixed_pixels", &l.mixed_pixels);
+  laser.Get("beam_divergence", &l.beam_divergence);
+  laser.Get("mixed_pixel_jump", &l.mixed_pixel_jump);
+
+  TargetConfig& t = config.target;
+  const Section target(top.Child("target"), context, "target",
+                       {"pattern", "width", "height", "square", "band_centre", "band_height",
+                        "marker_size", "albedo_black", "albedo_white"});
+  target.Get("pattern", &t.pattern);
+  target.Get("width", &t.width);
+  target.Get("height", &t.height);
+  target.Get("square", &t.square);
+  target.Get("band_centre", &t.band_centre);
+  target.Get("band_height", &t.band_height);
+  target.Get("marker_size", &t.marker_size);
+  target.Get("albedo_black", &t.albedo_black);
+  target.Get("albedo_white", &t.albedo_white);
+  l.albedo_black = t.albedo_black;  // the laser's darkness scale is the target's print
+  l.albedo_white = t.albedo_white;
+
+  PoseSamplerConfig& s = config.sampler;
+  const Section sampler(top.Child("sampler"), context, "sampler",
+                        {"min_distance", "max_distance", "max_azimuth_deg", "max_yaw_deg",
+                         "max_pitch_deg", "max_height_jitter", "max_attempts"});
+  sampler.Get("min_distance", &s.min_distance);
+  sampler.Get("max_distance", &s.max_distance);
+  sampler.Get("max_azimuth_deg", &s.max_azimuth_deg);
+  sampler.Get("max_yaw_deg", &s.max_yaw_deg);
+  sampler.Get("max_pitch_deg", &s.max_pitch_deg);
+  sampler.Get("max_height_jitter", &s.max_height_jitter);
+  sampler.Get("max_attempts", &s.max_attempts);
+
+  SceneConfig& c = config.scene;
+  const Section scene(
+      top.Child("scene"), context, "scene",
+      {"floor", "floor_albedo", "back_wall_distance", "side_wall_distance", "wall_albedo"});
+  scene.Get("floor", &c.floor);
+  scene.Get("floor_albedo", &c.floor_albedo);
+  scene.Get("back_wall_distance", &c.back_wall_distance);
+  scene.Get("side_wall_distance", &c.side_wall_distance);
+  scene.Get("wall_albedo", &c.wall_albedo);
+
+  std::string error;
+  Check(d.Check(&error), error, context);
+  Check(l.Check(&error), error, context);
+  Check(t.Check(&error), error, context);
+  Check(s.Check(&error), error, context);
+  return config;
+}
+
+void BuildCalibrationScene(const SimulationConfig& config, const RigidTransform& world_from_target,
+                           Scene* scene) {
+  Rectangle target;
+  target.world_from_surface = world_from_target;
+  target.width = config.target.width;
+  target.height = config.target.height;
+  target.albedo = MakeTargetAlbedo(config.target);
+  target.is_target = true;
+  target.name = "target";
+  scene->AddRectangle(target);
+
+  const double floor_z = -config.rig.laser_height;
+  const double far = config.scene.back_wall_distance, side = config.scene.side_wall_distance;
+  if (config.scene.floor) {
+    Rectangle floor;  // s = x, t = y, normal +z
+    floor.world_from_surface.translation = Eigen::Vector3d(-1.0, -side, floor_z);
+    floor.width = far + 1.0;
+    floor.height = 2 * side;
+    floor.uniform_albedo = config.scene.floor_albedo;
+    floor.name = "floor";
+    scene->AddRectangle(floor);
+  }
+  const double wall_height = 3.0;
+  Rectangle back;  // facing the sensors: s = -y, t = z, normal -x
+  back.world_from_surface.rotation << 0, 0, -1, -1, 0, 0, 0, 1, 0;
+  back.world_from_surface.translation = Eigen::Vector3d(far, side, floor_z);
+  back.width = 2 * side;
+  back.height = wall_height;
+  back.uniform_albedo = config.scene.wall_albedo;
+  back.name = "back wall";
+  scene->AddRectangle(back);
+  for (double sign : {-1.0, 1.0}) {
+    Rectangle wall;  // s = x, t = z, normal towards the centre
+    wall.world_from_surface.rotation.col(0) = Eigen::Vector3d::UnitX();
+    wall.world_from_surface.rotation.col(1) = Eigen::Vector3d::UnitZ();
+    wall.world_from_surface.rotation.col(2) =
+        Eigen::Vector3d::UnitX().cross(Eigen::Vector3d::UnitZ());
+    wall.world_from_surface.translation = Eigen::Vector3d(-1.0, sign * side, floor_z);
+    wall.width = far + 1.0;
+    wall.height = wall_height;
+    wall.uniform_albedo = config.scene.wall_albedo;
+    wall.name = "side wall";
+    scene->AddRectangle(wall);
+  }
+  scene->Commit();
+}
+
+void Simulate(const SimulationConfig& config, const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(fs::path(folder) / "depth", ec);
+  fs::create_directories(fs::path(folder) / "laser", ec);
+  fs::create_directories(fs::path(folder) / "masks", ec);
+  if (ec) throw InputError(folder + ": cannot create the dataset folder: " + ec.message());
+
+  const RigidTransform& depth_from_laser = config.rig.depth_from_laser;
+  const RigidTransform world_from_depth = depth_from_laser.Inverse();  // world = laser frame
+  const RigidTransform world_from_laser;                               // identity
+  const std::vector<RigidTransform> targets = SampleTargetPoses(
+      config.poses, config.sampler, config.target, config.rig, config.depth_camera, config.seed);
+
+  Dataset dataset;
+  dataset.folder = folder;
+  dataset.source = "simulated: lkcalib simulate, target " + config.target.pattern + ", seed " +
+                   std::to_string(config.seed);
+  const DepthCameraConfig& camera = config.depth_camera;
+  dataset.depth_camera = {camera.width, camera.height, camera.fx,       camera.fy,
+                          camera.cx,    camera.cy,     camera.baseline, 0.001};
+  dataset.laser = {config.laser.angle_min, config.laser.angle_increment, config.laser.beams,
+                   config.laser.range_min, config.laser.range_max};
+  dataset.depth_from_laser = depth_from_laser;
+  const bool show_progress = isatty(STDERR_FILENO);
+
+  for (int j = 0; j < config.poses; ++j) {
+    Scene scene;
+    BuildCalibrationScene(config, targets[j], &scene);
+    const DepthFrame frame =
+        RenderDepthFrame(scene, world_from_depth, camera, config.seed,
+                         static_cast<std::uint64_t>(2 * j + 1), config.threads);
+    const LaserScan scan = SimulateScan(scene, world_from_laser, config.laser, config.seed,
+                                        static_cast<std::uint64_t>(2 * j + 2));
+    std::ostringstream stem;
+    stem << std::setw(3) << std::setfill('0') << j;
+    DatasetPose pose;
+    pose.id = j;
+    pose.depth = "depth/" + stem.str() + ".png";
+    pose.laser = "laser/" + stem.str() + ".csv";
+    WritePng16(dataset.Path(pose.depth), frame.width, frame.height, frame.depth_mm);
+    if (config.write_raw_disparity) {
+      pose.depth_raw = "depth/" + stem.str() + "_raw.png";
+      WritePng16(dataset.Path(pose.depth_raw), frame.width, frame.height, frame.raw_disparity);
+    }
+    LaserScanRecord record;
+    int first = -1, last = -1;
+    for (int beam = 0; beam < config.laser.beams; ++beam) {
+      record.angles.push_back(config.laser.angle_min + beam * config.laser.angle_increment);
+      record.ranges.push_back(scan.valid[beam] ? std::optional<double>(scan.ranges[beam])
+                                               : std::nullopt);
+      record.intensities.push_back(scan.valid[beam] ? std::optional<double>(scan.intensities[beam])
+                                                    : std::nullopt);
+      if (scan.on_target[beam]) {
+        if (first < 0) first = beam;
+        last = beam;
+      }
+    }
+    WriteFileAtomically(dataset.Path(pose.laser), FormatLaserCsv(record));
+
+    PoseGroundTruth truth;
+    const Eigen::Vector3d normal_in_depth = depth_from_laser.rotation * targets[j].rotation.col(2);
+    const Eigen::Vector3d origin_in_depth = depth_from_laser * targets[j].translation;
+    truth.plane_in_depth = Plane{normal_in_depth, normal_in_depth.dot(origin_in_depth)}.Canonical();
+    truth.mask = "masks/" + stem.str() + ".png";
+    truth.laser_beams = {std::max(first, 0), std::max(last, 0)};
+    WritePng8(dataset.Path(truth.mask), frame.width, frame.height, frame.target_mask);
+    pose.ground_truth = truth;
+
+    // A hurried user's box: the target's box grown so it takes in floor and background.
+    int u_min = frame.width, v_min = frame.height, u_max = -1, v_max = -1;
+    for (int v = 0; v < frame.height; ++v) {
+      for (int u = 0; u < frame.width; ++u) {
+        if (!frame.target_mask[static_cast<size_t>(v) * frame.width + u]) continue;
+        u_min = std::min(u_min, u);
+        v_min = std::min(v_min, v);
+        u_max = std::max(u_max, u);
+        v_max = std::max(v_max, v);
+      }
+    }
+    if (u_max >= 0) {
+      const int grow_u = static_cast<int>(std::lround(config.roi_growth * (u_max - u_min)));
+      const int grow_v = static_cast<int>(std::lround(config.roi_growth * (v_max - v_min)));
+      RegionOfInterest roi;
+      roi.box = std::array<int, 4>{std::max(0, u_min - grow_u), std::max(0, v_min - grow_v),
+                                   std::min(frame.width - 1, u_max + grow_u),
+                                   std::min(frame.height - 1, v_max + grow_v)};
+      pose.roi = roi;
+    }
+    dataset.poses.push_back(pose);
+    if (show_progress)
+      std::cerr << "\rsimulate: pose " << j + 1 << "/" << config.poses << std::flush;
+  }
+  if (show_progress) std::cerr << "\n";
+  WriteManifest(dataset);
+}
+
+}  // namespace lkcalib::sim

@@ -1,0 +1,83 @@
+#include "sim/targets.h"
+
+#include <cmath>
+
+namespace lkcalib::sim {
+namespace {
+
+// Colour of a chessboard of `columns` x `rows` squares whose lower-left corner is at
+// (s0, t0); white outside. The lower-left square is black.
+bool IsBlackSquare(double s, double t, double s0, double t0, int columns, int rows, double square) {
+  const double i = std::floor((s - s0) / square);
+  const double j = std::floor((t - t0) / square);
+  if (i < 0 || j < 0 || i >= columns || j >= rows) return false;
+  return (static_cast<long>(i) + static_cast<long>(j)) % 2 == 0;
+}
+
+}  // namespace
+
+bool TargetConfig::Check(std::string* error) const {
+  if (pattern != "chessboard" && pattern != "modified") {
+    *error = "target.pattern: expected 'chessboard' or 'modified', got '" + pattern + "'";
+    return false;
+  }
+  if (!(width > 0.1 && height > 0.1 && square > 0.005 && square < std::min(width, height))) {
+    *error = "target: expected width, height > 0.1 m and 5 mm < square < the board";
+    return false;
+  }
+  if (pattern == "modified" && !(band_height > 0 && band_centre - band_height / 2 > 0 &&
+                                 band_centre + band_height / 2 < height)) {
+    *error = "target.band_centre/band_height: expected the band inside the board";
+    return false;
+  }
+  if (!(albedo_black >= 0 && albedo_black < albedo_white && albedo_white <= 1)) {
+    *error = "target.albedo_black/albedo_white: expected 0 <= black < white <= 1";
+    return false;
+  }
+  return true;
+}
+
+double BandBottom(const TargetConfig& config) {
+  return config.pattern == "modified" ? config.band_centre - config.band_height / 2 : 0.0;
+}
+
+double BandTop(const TargetConfig& config) {
+  return config.pattern == "modified" ? config.band_centre + config.band_height / 2 : config.height;
+}
+
+AlbedoFunction MakeTargetAlbedo(const TargetConfig& config) {
+  const double black = config.albedo_black, white = config.albedo_white;
+  const double square = config.square;
+  const int columns = static_cast<int>(std::floor(config.width / square + 1e-9));
+  const double s0 = 0.5 * (config.width - columns * square);  // centred, white margin
+  if (config.pattern == "chessboard") {
+    const int rows = static_cast<int>(std::floor(config.height / square + 1e-9));
+    const double t0 = 0.5 * (config.height - rows * square);
+    return [=](double s, double t) {
+      return IsBlackSquare(s, t, s0, t0, columns, rows, square) ? black : white;
+    };
+  }
+  // Modified: chessboard below the band (from the same margin as the plain board), white
+  // band, and a row of square markers centred in the part above the band.
+  const double margin = s0;
+  const double band_bottom = BandBottom(config), band_top = BandTop(config);
+  const int rows = static_cast<int>(std::floor((band_bottom - margin) / square + 1e-9));
+  const double t0 = band_bottom - rows * square;
+  const double marker = config.marker_size;
+  const double marker_t0 = 0.5 * (band_top + config.height) - 0.5 * marker;
+  const int num_markers = 3;
+  const double marker_gap = (config.width - num_markers * marker) / (num_markers + 1);
+  return [=](double s, double t) {
+    if (t < band_bottom) return IsBlackSquare(s, t, s0, t0, columns, rows, square) ? black : white;
+    if (t <= band_top) return white;
+    if (t >= marker_t0 && t < marker_t0 + marker) {
+      for (int k = 0; k < num_markers; ++k) {
+        const double m0 = marker_gap + k * (marker + marker_gap);
+        if (s >= m0 && s < m0 + marker) return black;
+      }
+    }
+    return white;
+  };
+}
+
+}  // namespace lkcalib::sim

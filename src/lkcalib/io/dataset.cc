@@ -1,0 +1,346 @@
+#include "lkcalib/io/dataset.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <sstream>
+
+#include "lkcalib/common/error.h"
+#include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/transform_yaml.h"
+#include "lkcalib/io/yaml_fields.h"
+
+namespace lkcalib {
+namespace {
+
+std::string Number(double value) {
+  std::ostringstream out;
+  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
+  return out.str();
+}
+
+Plane ParsePlane(const YAML::Node& node, const YamlContext& context, const std::string& field) {
+  const std::vector<double> n =
+      context.FiniteVector(context.Require(node, field, "normal"), field + ".normal", 3);
+  const double d =
+      context.FiniteDouble(context.Require(node, field, "distance"), field + ".distance");
+  const Eigen::Vector3d normal(n[0], n[1], n[2]);
+  if (std::abs(normal.norm() - 1.0) > 1e-3)
+    context.Fail(field + ".normal", "expected a unit vector");
+  return Plane{normal, d}.Canonical();
+}
+
+std::array<int, 2> ParseBeamInterval(const YAML::Node& node, const YamlContext& context,
+                                     const std::string& field, int beams) {
+  if (!node.IsSequence() || node.size() != 2)
+    context.Fail(field, "[first, last] beam indices", node);
+  const int first = context.Integer(node[0], field + "[0]");
+  const int last = context.Integer(node[1], field + "[1]");
+  if (first < 0 || last < first || last >= beams) {
+    context.Fail(field, "expected 0 <= first <= last < " + std::to_string(beams));
+  }
+  return {first, last};
+}
+
+RegionOfInterest ParseRoi(const YAML::Node& node, const YamlContext& context,
+                          const DepthIntrinsics& depth) {
+  RegionOfInterest roi;
+  if (!node.IsMap()) context.Fail("roi", "a map with box or polygon", node);
+  if (node["box"]) {
+    const std::vector<double> b = context.FiniteVector(node["box"], "roi.box", 4);
+    std::array<int, 4> box{};
+    for (int k = 0; k < 4; ++k) box[k] = static_cast<int>(std::lround(b[k]));
+    if (box[0] < 0 || box[1] < 0 || box[2] < box[0] || box[3] < box[1] || box[2] >= depth.width ||
+        box[3] >= depth.height) {
+      context.Fail("roi.box", "expected [u_min, v_min, u_max, v_max] inside the image");
+    }
+    roi.box = box;
+  } else if (node["polygon"]) {
+    const YAML::Node polygon = node["polygon"];
+    if (!polygon.IsSequence() || polygon.size() < 3)
+      context.Fail("roi.polygon", "at least 3 [u, v] vertices", polygon);
+    for (size_t i = 0; i < polygon.size(); ++i) {
+      const std::vector<double> uv =
+          context.FiniteVector(polygon[i], "roi.polygon[" + std::to_string(i) + "]", 2);
+      roi.polygon.push_back({uv[0], uv[1]});
+    }
+  } else {
+    context.Fail("roi", "expected a box or a polygon key");
+  }
+  return roi;
+}
+
+}  // namespace
+
+bool RegionOfInterest::Contains(double u, double v) const {
+  if (box) return u >= (*box)[0] && u <= (*box)[2] && v >= (*box)[1] && v <= (*box)[3];
+  bool inside = false;  // even-odd rule
+  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const auto& a = polygon[i];
+    const auto& b = polygon[j];
+    if ((a[1] > v) != (b[1] > v) && u < (b[0] - a[0]) * (v - a[1]) / (b[1] - a[1]) + a[0])
+      inside = !inside;
+  }
+  return inside;
+}
+
+std::string Dataset::Path(const std::string& relative) const {
+  return (std::filesystem::path(folder) / relative).string();
+}
+
+Dataset ReadDataset(const std::string& folder) {
+  const std::string manifest = (std::filesystem::path(folder) / "dataset.yaml").string();
+  const YAML::Node root = LoadYamlFile(manifest);
+  const YamlContext file(manifest, "");
+  if (!root.IsMap()) file.Fail("document", "a map", root);
+  const std::string format = file.String(file.Require(root, "", "format"), "format");
+  if (format != kDatasetFormat)
+    file.Fail("format", std::string("expected '") + kDatasetFormat + "', got '" + format + "'");
+  Dataset dataset;
+  dataset.folder = folder;
+  if (root["source"]) dataset.source = file.String(root["source"], "source");
+
+  const YAML::Node depth = file.Require(root, "", "depth_camera");
+  DepthIntrinsics& d = dataset.depth_camera;
+  d.width = file.Integer(file.Require(depth, "depth_camera", "width"), "depth_camera.width");
+  d.height = file.Integer(file.Require(depth, "depth_camera", "height"), "depth_camera.height");
+  d.fx = file.FiniteDouble(file.Require(depth, "depth_camera", "fx"), "depth_camera.fx");
+  d.fy = file.FiniteDouble(file.Require(depth, "depth_camera", "fy"), "depth_camera.fy");
+  d.cx = file.FiniteDouble(file.Require(depth, "depth_camera", "cx"), "depth_camera.cx");
+  d.cy = file.FiniteDouble(file.Require(depth, "depth_camera", "cy"), "depth_camera.cy");
+  if (depth["baseline"]) d.baseline = file.FiniteDouble(depth["baseline"], "depth_camera.baseline");
+  d.depth_scale = file.FiniteDouble(file.Require(depth, "depth_camera", "depth_scale"),
+                                    "depth_camera.depth_scale");
+  if (d.width <= 0 || d.height <= 0 || !(d.fx > 0) || !(d.fy > 0) || !(d.depth_scale > 0)) {
+    file.Fail("depth_camera", "expected positive width, height, fx, fy and depth_scale");
+  }
+
+  const YAML::Node laser = file.Require(root, "", "laser");
+  LaserGeometry& l = dataset.laser;
+  l.angle_min = file.FiniteDouble(file.Require(laser, "laser", "angle_min"), "laser.angle_min");
+  l.angle_increment =
+      file.FiniteDouble(file.Require(laser, "laser", "angle_increment"), "laser.angle_increment");
+  l.beams = file.Integer(file.Require(laser, "laser", "beams"), "laser.beams");
+  l.range_min = file.FiniteDouble(file.Require(laser, "laser", "range_min"), "laser.range_min");
+  l.range_max = file.FiniteDouble(file.Require(laser, "laser", "range_max"), "laser.range_max");
+  if (l.beams <= 0 || !(l.angle_increment != 0) || !(l.range_max > l.range_min)) {
+    file.Fail("laser", "expected beams > 0, angle_increment != 0, range_max > range_min");
+  }
+
+  if (root["ground_truth"]) {
+    const YAML::Node truth = root["ground_truth"];
+    dataset.depth_from_laser =
+        ParseTransform(file.Require(truth, "ground_truth", "depth_from_laser"), file,
+                       "ground_truth.depth_from_laser");
+  }
+
+  const YAML::Node poses = file.Require(root, "", "poses");
+  if (!poses.IsSequence()) file.Fail("poses", "a list of poses", poses);
+  std::set<int> ids;
+  for (size_t j = 0; j < poses.size(); ++j) {
+    const YAML::Node node = poses[j];
+    const YamlContext at_index = file.At("poses[" + std::to_string(j) + "]");
+    DatasetPose pose;
+    pose.id = at_index.Integer(at_index.Require(node, "", "id"), "id");
+    const YamlContext context = file.At("pose " + std::to_string(pose.id));
+    if (!ids.insert(pose.id).second)
+      context.Fail("id", "expected unique pose ids, got a duplicate");
+    pose.depth = context.String(context.Require(node, "", "depth"), "depth");
+    pose.laser = context.String(context.Require(node, "", "laser"), "laser");
+    if (node["depth_raw"]) pose.depth_raw = context.String(node["depth_raw"], "depth_raw");
+    if (node["roi"]) pose.roi = ParseRoi(node["roi"], context, d);
+    if (node["laser_beams"])
+      pose.laser_beams = ParseBeamInterval(node["laser_beams"], context, "laser_beams", l.beams);
+    if (node["ground_truth"]) {
+      const YAML::Node truth = node["ground_truth"];
+      PoseGroundTruth gt;
+      gt.plane_in_depth = ParsePlane(context.Require(truth, "ground_truth", "plane"), context,
+                                     "ground_truth.plane");
+      if (truth["mask"]) gt.mask = context.String(truth["mask"], "ground_truth.mask");
+      if (truth["laser_beams"]) {
+        gt.laser_beams =
+            ParseBeamInterval(truth["laser_beams"], context, "ground_truth.laser_beams", l.beams);
+      }
+      pose.ground_truth = gt;
+    }
+    dataset.poses.push_back(pose);
+  }
+  return dataset;
+}
+
+std::string FormatManifest(const Dataset& dataset) {
+  std::ostringstream out;
+  const DepthIntrinsics& d = dataset.depth_camera;
+  const LaserGeometry& l = dataset.laser;
+  out << "format: " << kDatasetFormat << "\n";
+  if (!dataset.source.empty()) out << "source: \"" << dataset.source << "\"\n";
+  out << "depth_camera: {width: " << d.width << ", height: " << d.height << ", fx: " << Number(d.fx)
+      << ", fy: " << Number(d.fy) << ", cx: " << Number(d.cx) << ", cy: " << Number(d.cy)
+      << ", baseline: " << Number(d.baseline) << ", depth_scale: " << Number(d.depth_scale)
+      << "}   # PNG value x depth_scale = m\n";
+  out << "laser: {angle_min: " << Number(l.angle_min)
+      << ", angle_increment: " << Number(l.angle_increment) << ", beams: " << l.beams
+      << ", range_min: " << Number(l.range_min) << ", range_max: " << Number(l.range_max)
+      << "}   # rad, m\n";
+  if (dataset.depth_from_laser) {
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> r = dataset.depth_from_laser->rotation;
+    const Eigen::Vector3d& t = dataset.depth_from_laser->translation;
+    out << "ground_truth:\n  depth_from_laser: {R: [";
+    for (int i = 0; i < 9; ++i) out << (i ? ", " : "") << Number(r.data()[i]);
+    out << "], t: [" << Number(t.x()) << ", " << Number(t.y()) << ", " << Number(t.z()) << "]}\n";
+  }
+  out << "poses:\n";
+  for (const DatasetPose& pose : dataset.poses) {
+    out << "  - id: " << pose.id << "\n    depth: " << pose.depth << "\n    laser: " << pose.laser
+        << "\n";
+    if (!pose.depth_raw.empty()) out << "    depth_raw: " << pose.depth_raw << "\n";
+    if (pose.roi && pose.roi->box) {
+      const auto& b = *pose.roi->box;
+      out << "    roi: {box: [" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << "]}\n";
+    } else if (pose.roi) {
+      out << "    roi: {polygon: [";
+      for (size_t i = 0; i < pose.roi->polygon.size(); ++i) {
+        out << (i ? ", " : "") << "[" << Number(pose.roi->polygon[i][0]) << ", "
+            << Number(pose.roi->polygon[i][1]) << "]";
+      }
+      out << "]}\n";
+    }
+    if (pose.laser_beams)
+      out << "    laser_beams: [" << (*pose.laser_beams)[0] << ", " << (*pose.laser_beams)[1]
+          << "]\n";
+    if (pose.ground_truth) {
+      const PoseGroundTruth& gt = *pose.ground_truth;
+      const Eigen::Vector3d& n = gt.plane_in_depth.normal;
+      out << "    ground_truth:\n      plane: {normal: [" << Number(n.x()) << ", " << Number(n.y())
+          << ", " << Number(n.z()) << "], distance: " << Number(gt.plane_in_depth.distance)
+          << "}\n";
+      if (!gt.mask.empty()) out << "      mask: " << gt.mask << "\n";
+      out << "      laser_beams: [" << gt.laser_beams[0] << ", " << gt.laser_beams[1] << "]\n";
+    }
+  }
+  return out.str();
+}
+
+void WriteManifest(const Dataset& dataset) {
+  WriteFileAtomically(dataset.Path("dataset.yaml"), FormatManifest(dataset));
+}
+
+LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geometry) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open laser scan");
+  std::string line;
+  if (!std::getline(in, line))
+    throw InputError(path + ": header: expected a header line, got an empty file");
+  LaserScanRecord scan;
+  int line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ',')) fields.push_back(field);
+    if (line.back() == ',') fields.emplace_back();
+    const std::string where = path + ": line " + std::to_string(line_number) + ": ";
+    if (fields.size() < 3) throw InputError(where + "expected index,angle,range[,intensity]");
+    auto parse = [&](const std::string& text, const char* name) -> std::optional<double> {
+      if (text.empty()) return std::nullopt;
+      size_t used = 0;
+      double value = 0.0;
+      try {
+        value = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || !std::isfinite(value)) {
+        throw InputError(where + name + ": expected a finite number or empty, got '" + text + "'");
+      }
+      return value;
+    };
+    const std::optional<double> index = parse(fields[0], "index");
+    if (!index || *index != static_cast<double>(scan.angles.size())) {
+      throw InputError(where + "index: expected " + std::to_string(scan.angles.size()) + ", got '" +
+                       fields[0] + "'");
+    }
+    const std::optional<double> angle = parse(fields[1], "angle");
+    if (!angle) throw InputError(where + "angle: expected a number");
+    std::optional<double> range = parse(fields[2], "range");
+    if (range && (*range < 0.0)) throw InputError(where + "range: expected >= 0 metres or empty");
+    scan.angles.push_back(*angle);
+    scan.ranges.push_back(range);
+    scan.intensities.push_back(fields.size() > 3 ? parse(fields[3], "intensity") : std::nullopt);
+  }
+  if (static_cast<int>(scan.angles.size()) != geometry.beams) {
+    throw InputError(path + ": beams: expected " + std::to_string(geometry.beams) +
+                     " rows (laser.beams), got " + std::to_string(scan.angles.size()));
+  }
+  return scan;
+}
+
+std::string FormatLaserCsv(const LaserScanRecord& scan) {
+  std::ostringstream out;
+  out << "index,angle,range,intensity\n";
+  out << std::setprecision(std::numeric_limits<double>::max_digits10);
+  for (size_t i = 0; i < scan.angles.size(); ++i) {
+    out << i << "," << scan.angles[i] << ",";
+    if (scan.ranges[i]) out << *scan.ranges[i];
+    out << ",";
+    if (scan.intensities[i]) out << *scan.intensities[i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics) {
+  const cv::Mat image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
+  if (image.empty()) throw InputError(path + ": cannot read a PNG");
+  if (image.type() != CV_16UC1)
+    throw InputError(path + ": expected a 16-bit single-channel depth PNG");
+  if (image.cols != intrinsics.width || image.rows != intrinsics.height) {
+    throw InputError(path + ": size: expected " + std::to_string(intrinsics.width) + "x" +
+                     std::to_string(intrinsics.height) + " (depth_camera), got " +
+                     std::to_string(image.cols) + "x" + std::to_string(image.rows));
+  }
+  DepthImage depth;
+  depth.width = image.cols;
+  depth.height = image.rows;
+  depth.values.assign(image.begin<std::uint16_t>(), image.end<std::uint16_t>());
+  return depth;
+}
+
+namespace {
+template <typename T>
+void WritePng(const std::string& path, int width, int height, const std::vector<T>& values,
+              int type) {
+  const cv::Mat image(height, width, type, const_cast<T*>(values.data()));
+  std::vector<unsigned char> buffer;
+  if (!cv::imencode(".png", image, buffer))
+    throw std::runtime_error(path + ": PNG encoding failed");
+  WriteFileAtomically(path, std::string(buffer.begin(), buffer.end()));
+}
+}  // namespace
+
+void WritePng16(const std::string& path, int width, int height,
+                const std::vector<std::uint16_t>& values) {
+  WritePng(path, width, height, values, CV_16UC1);
+}
+
+void WritePng8(const std::string& path, int width, int height,
+               const std::vector<std::uint8_t>& values) {
+  WritePng(path, width, height, values, CV_8UC1);
+}
+
+std::vector<std::uint8_t> ReadPng8(const std::string& path, int width, int height) {
+  const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  if (image.empty()) throw InputError(path + ": cannot read a PNG");
+  if (image.cols != width || image.rows != height)
+    throw InputError(path + ": size: expected the depth image's size");
+  return std::vector<std::uint8_t>(image.begin<std::uint8_t>(), image.end<std::uint8_t>());
+}
+
+}  // namespace lkcalib

@@ -1,0 +1,85 @@
+// The depth sensor model against bare ray casting, in one binary (issue "Simulator"):
+//   build/tests/sim_benchmark --benchmark_min_time=0.5
+// BM_RenderDepthFrame: a full 640x480 frame of the calibration scene through the Kinect
+// model; BM_EmbreeBareIntersect16: the same rays with bare rtcIntersect16. Goal: the
+// model costs at most 25 % on top. BM_LaserScan: one 682-beam scan, goal well under 1 ms.
+#include <benchmark/benchmark.h>
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include "sim/simulator.h"
+
+namespace lkcalib::sim {
+namespace {
+
+struct Fixture {
+  SimulationConfig config;  // the paper's chessboard capture
+  Scene scene;
+  RigidTransform world_from_depth;
+  Fixture()
+      : config(ReadSimulationConfig(std::string(LKCALIB_SOURCE_DIR) +
+                                    "/experiments/sim/paper_chessboard.yaml")) {
+    const std::vector<RigidTransform> poses = SampleTargetPoses(
+        1, config.sampler, config.target, config.rig, config.depth_camera, /*seed=*/3);
+    BuildCalibrationScene(config, poses[0], &scene);
+    world_from_depth = config.rig.depth_from_laser.Inverse();
+  }
+};
+
+Fixture& Shared() {
+  static Fixture fixture;
+  return fixture;
+}
+
+void SetFlushToZero() {
+  _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+  _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+}
+
+void BM_EmbreeBareIntersect16(benchmark::State& state) {
+  SetFlushToZero();
+  Fixture& f = Shared();
+  std::vector<float> distances;
+  for (auto _ : state) {
+    CastBareDepthRays(f.scene, f.world_from_depth, f.config.depth_camera, &distances);
+    benchmark::DoNotOptimize(distances.data());
+  }
+  state.counters["rays/s"] =
+      benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Argument 1: the paper config's sensor model; 0: the same without lateral jitter (its
+// rays are then exactly the bare benchmark's), to show what the jitter costs Embree.
+void BM_RenderDepthFrame(benchmark::State& state) {
+  SetFlushToZero();
+  Fixture& f = Shared();
+  DepthCameraConfig camera = f.config.depth_camera;
+  if (state.range(0) == 0) camera.lateral_jitter_px = 0.0;
+  std::uint64_t frame = 0;
+  DepthFrame depth;  // reused, as the bare benchmark reuses its buffer
+  for (auto _ : state) {
+    RenderDepthFrame(f.scene, f.world_from_depth, camera, 1, ++frame, 1, &depth);
+    benchmark::DoNotOptimize(depth.depth_mm.data());
+  }
+  state.counters["rays/s"] =
+      benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_LaserScan(benchmark::State& state) {
+  SetFlushToZero();
+  Fixture& f = Shared();
+  std::uint64_t scan = 0;
+  for (auto _ : state) {
+    LaserScan result = SimulateScan(f.scene, RigidTransform(), f.config.laser, 1, ++scan);
+    benchmark::DoNotOptimize(result.ranges.data());
+  }
+}
+
+BENCHMARK(BM_EmbreeBareIntersect16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderDepthFrame)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LaserScan)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace lkcalib::sim
+
+BENCHMARK_MAIN();

@@ -1,0 +1,181 @@
+// The simulator end to end on the shipped paper configs: what issue "Simulator" asks a
+// new user to find in the datasets.
+#include "sim/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "lkcalib/common/error.h"
+#include "lkcalib/io/dataset.h"
+#include "sim/sim_test_util.h"
+
+namespace lkcalib::sim {
+namespace {
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// RMS distance of the valid laser points on the target from the true target line (the
+// true plane mapped to the laser frame), over every pose.
+double LaserResidualRms(const Dataset& dataset) {
+  double sum = 0.0;
+  int count = 0;
+  const RigidTransform laser_from_depth = dataset.depth_from_laser->Inverse();
+  for (const DatasetPose& pose : dataset.poses) {
+    const LaserScanRecord scan = ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);
+    const Plane& plane = pose.ground_truth->plane_in_depth;
+    const Eigen::Vector3d normal_in_laser = laser_from_depth.rotation * plane.normal;
+    const double distance_in_laser =
+        plane.distance + normal_in_laser.dot(laser_from_depth.translation);
+    // Margin of 2 beams off each end keeps the mixed pixels at the edges out.
+    for (int beam = pose.ground_truth->laser_beams[0] + 2;
+         beam <= pose.ground_truth->laser_beams[1] - 2; ++beam) {
+      if (!scan.ranges[beam]) continue;
+      const Eigen::Vector3d p(*scan.ranges[beam] * std::cos(scan.angles[beam]),
+                              *scan.ranges[beam] * std::sin(scan.angles[beam]), 0.0);
+      const double residual = normal_in_laser.dot(p) - distance_in_laser;
+      sum += residual * residual;
+      ++count;
+    }
+  }
+  return std::sqrt(sum / count);
+}
+
+class PaperSimulation : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    chessboard_ = FreshFolder("paper_chessboard");
+    modified_ = FreshFolder("paper_modified");
+    Simulate(ReadSimulationConfig(SourcePath("experiments/sim/paper_chessboard.yaml")),
+             chessboard_);
+    Simulate(ReadSimulationConfig(SourcePath("experiments/sim/paper_modified.yaml")), modified_);
+  }
+  static std::string chessboard_, modified_;
+};
+std::string PaperSimulation::chessboard_, PaperSimulation::modified_;
+
+TEST_F(PaperSimulation, EveryDepthLiesOnTheQuantisationLattice) {
+  for (const std::string& folder : {chessboard_, modified_}) {
+    const Dataset dataset = ReadDataset(folder);
+    ASSERT_EQ(dataset.poses.size(), 16u);
+    const double bf8 = 8 * dataset.depth_camera.baseline * dataset.depth_camera.fx;
+    for (const DatasetPose& pose : dataset.poses) {
+      const DepthImage depth = ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera);
+      int valid = 0;
+      for (std::uint16_t mm : depth.values) {
+        if (mm == 0) continue;
+        ++valid;
+        const double k = std::round(bf8 / (mm / 1000.0));
+        ASSERT_LE(std::abs(1000 * bf8 / k - mm), 0.5) << folder << " pose " << pose.id << " " << mm;
+        ASSERT_GE(mm, 800);
+        ASSERT_LE(mm, 4000);
+      }
+      EXPECT_GT(valid, 20000) << pose.id;
+    }
+  }
+}
+
+TEST_F(PaperSimulation, GroundTruthPlanesReproduceTheRenderedTarget) {
+  for (const std::string& folder : {chessboard_, modified_}) {
+    const Dataset dataset = ReadDataset(folder);
+    const DepthIntrinsics& k = dataset.depth_camera;
+    for (const DatasetPose& pose : dataset.poses) {
+      const DepthImage depth = ReadDepthPng(dataset.Path(pose.depth), k);
+      const std::vector<std::uint8_t> mask =
+          ReadPng8(dataset.Path(pose.ground_truth->mask), k.width, k.height);
+      double sum = 0.0, sum_squares = 0.0;
+      int count = 0;
+      for (int v = 0; v < k.height; ++v) {
+        for (int u = 0; u < k.width; ++u) {
+          const size_t i = static_cast<size_t>(v) * k.width + u;
+          if (!mask[i] || depth.values[i] == 0) continue;
+          const double z = depth.values[i] * k.depth_scale;
+          const Eigen::Vector3d p(z * (u - k.cx) / k.fx, z * (v - k.cy) / k.fy, z);
+          const double residual = pose.ground_truth->plane_in_depth.SignedDistance(p);
+          sum += residual;
+          sum_squares += residual * residual;
+          ++count;
+        }
+      }
+      ASSERT_GT(count, 5000) << pose.id;
+      const double mean = sum / count, rms = std::sqrt(sum_squares / count);
+      // Within the noise: quantisation steps of 3-25 mm at 1.2-3.5 m, 1/6 px disparity
+      // noise and 0.5 px jitter (which smear the target's edges onto the background).
+      EXPECT_LT(std::abs(mean), 0.01) << folder << " pose " << pose.id;
+      EXPECT_LT(rms, 0.06) << folder << " pose " << pose.id;
+    }
+  }
+}
+
+TEST_F(PaperSimulation, ChessboardLaserResidualsAtLeastThreeTimesTheModifiedTargets) {
+  const double chessboard = LaserResidualRms(ReadDataset(chessboard_));
+  const double modified = LaserResidualRms(ReadDataset(modified_));
+  EXPECT_GT(chessboard, 3.0 * modified) << "chessboard " << chessboard << " modified " << modified;
+  std::cout << "laser residual rms about the true line: chessboard " << chessboard
+            << " m, modified " << modified << " m, ratio " << chessboard / modified << "\n";
+}
+
+TEST_F(PaperSimulation, EveryPoseCrossesTheScanPlaneOnTheTarget) {
+  for (const std::string& folder : {chessboard_, modified_}) {
+    const Dataset dataset = ReadDataset(folder);
+    for (const DatasetPose& pose : dataset.poses) {
+      const auto& beams = pose.ground_truth->laser_beams;
+      EXPECT_GT(beams[1] - beams[0], 20) << pose.id;  // 80 cm at 3 m is ~ 43 beams
+      ASSERT_TRUE(pose.roi.has_value());
+    }
+  }
+}
+
+TEST(Simulate, SameConfigAndSeedGiveIdenticalFilesOnOneOrTwoThreads) {
+  SimulationConfig config =
+      ReadSimulationConfig(SourcePath("experiments/sim/paper_chessboard.yaml"));
+  config.poses = 3;
+  const std::string one = FreshFolder("threads1"), two = FreshFolder("threads2");
+  config.threads = 1;
+  Simulate(config, one);
+  config.threads = 2;
+  Simulate(config, two);
+  for (const char* file : {"dataset.yaml", "depth/000.png", "depth/002.png", "depth/001_raw.png",
+                           "laser/000.csv", "laser/002.csv", "masks/001.png"}) {
+    const std::string a = Slurp(one + "/" + file);
+    ASSERT_FALSE(a.empty()) << file;
+    EXPECT_EQ(a, Slurp(two + "/" + file)) << file;
+  }
+}
+
+TEST(ReadSimulationConfig, UnknownKeysAndBadValuesNameTheField) {
+  const std::string folder = FreshFolder("bad_config");
+  auto error_of = [&](const std::string& text) {
+    const std::string path = folder + "/c.yaml";
+    std::ofstream(path) << text;
+    try {
+      ReadSimulationConfig(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("format: lkcalib-sim/1\nlaser: {bais_black: 0.1}\n")
+                .find("laser.bais_black: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of("format: lkcalib-sim/1\ntarget: {pattern: stripes}\n").find("target.pattern"),
+            std::string::npos);
+  EXPECT_NE(error_of("format: lkcalib-sim/1\ndepth_camera: {fx: .nan}\n")
+                .find("depth_camera.fx: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of("format: other/1\n").find("format: expected 'lkcalib-sim/1'"),
+            std::string::npos);
+  EXPECT_NE(error_of("format: lkcalib-sim/1\nposes: 0\n").find("poses: expected 1..1000"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace lkcalib::sim
