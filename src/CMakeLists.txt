@@ -19,6 +19,10 @@ set(LKCALIB_SOURCES
   lkcalib/io/correspondences.cc
   lkcalib/io/transform_yaml.cc
   lkcalib/io/dataset.cc
+  lkcalib/extraction/depth_plane.cc
+  lkcalib/extraction/laser_line.cc
+  lkcalib/extraction/extract.cc
+  lkcalib/eval/kruskal_wallis.cc
 )
 if(LKCALIB_HAVE_IPOPT)
   list(APPEND LKCALIB_SOURCES lkcalib/calib/rotation_translation_ipopt.cc)
@@ -29,7 +33,11 @@ set_target_properties(lkcalib_core PROPERTIES OUTPUT_NAME lkcalib)
 target_include_directories(lkcalib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(lkcalib_core PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib_core PUBLIC Eigen3::Eigen Ceres::ceres yaml-cpp Boost::boost
-                                          opencv_core opencv_imgcodecs)
+                                          opencv_core opencv_imgcodecs
+                                   PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+                                           ${PCL_SEGMENTATION_LIBRARIES})
+target_include_directories(lkcalib_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(lkcalib_core PRIVATE ${PCL_DEFINITIONS})
 if(LKCALIB_HAVE_IPOPT)
   target_compile_definitions(lkcalib_core PUBLIC LKCALIB_HAVE_IPOPT)
   target_link_libraries(lkcalib_core PRIVATE PkgConfig::IPOPT)
@@ -40,6 +48,8 @@ add_executable(lkcalib
   lkcalib/cli/main.cc
   lkcalib/cli/calibrate_command.cc
   lkcalib/cli/generate_command.cc
+  lkcalib/cli/extract_command.cc
+  lkcalib/cli/experiment_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib PRIVATE lkcalib_core CLI11::CLI11)

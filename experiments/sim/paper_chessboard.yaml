@@ -7,7 +7,7 @@ seed: 2014
 threads: 2              # output is identical on any thread count
 poses: 16               # P: 16 poses per target
 write_raw_disparity: true
-roi_growth: 0.35        # the user's rough box: target box grown 35 % each side (uncertain)
+roi_growth: 0.25        # the user's rough box: target box grown 25 % each side (uncertain)
 rig:
   # p_depth = R p_laser + t. Laser x forward, y left, z up; depth x right, y down, z
   # forward; laser 10 cm below the Kinect (P, Figure 5; the 10 cm is uncertain).

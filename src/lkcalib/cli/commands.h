@@ -11,6 +11,8 @@ using CommandRunner = std::function<int()>;
 
 CommandRunner AddCalibrateCommand(CLI::App* app);
 CommandRunner AddGenerateCommand(CLI::App* app);
+CommandRunner AddExtractCommand(CLI::App* app);
+CommandRunner AddExperimentCommand(CLI::App* app);
 #ifdef LKCALIB_HAVE_EMBREE
 CommandRunner AddSimulateCommand(CLI::App* app);
 #endif

@@ -22,6 +22,11 @@ int Run(int argc, char** argv) {
       &lkcalib::AddCalibrateCommand);
   add("generate", "Write synthetic plane-line correspondences with known ground truth",
       &lkcalib::AddGenerateCommand);
+  add("extract", "Extract plane-line correspondences (RANSAC plane, laser line) from a dataset",
+      &lkcalib::AddExtractCommand);
+  add("experiment",
+      "Run an experiment config: simulate, extract, calibrate, tables (paper Tables 1-3)",
+      &lkcalib::AddExperimentCommand);
 #ifdef LKCALIB_HAVE_EMBREE
   add("simulate", "Simulate a laser + Kinect calibration capture (Embree) into a dataset folder",
       &lkcalib::AddSimulateCommand);

@@ -1,0 +1,124 @@
+#include "lkcalib/extraction/depth_plane.h"
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lkcalib {
+
+bool PlaneExtractionOptions::Check(std::string* error) const {
+  if (!(distance_threshold > 0) || max_iterations <= 0 || min_inliers < 3) {
+    *error = "extraction: expected plane_threshold > 0, ransac_iterations > 0, min_inliers >= 3";
+    return false;
+  }
+  return true;
+}
+
+std::vector<Eigen::Vector3d> BackProject(const DepthImage& depth, const DepthIntrinsics& k,
+                                         const std::optional<RegionOfInterest>& roi) {
+  std::vector<Eigen::Vector3d> points;
+  for (int v = 0; v < depth.height; ++v) {
+    for (int u = 0; u < depth.width; ++u) {
+      const std::uint16_t value = depth.values[static_cast<size_t>(v) * depth.width + u];
+      if (value == 0 || (roi && !roi->Contains(u, v))) continue;
+      const double z = value * k.depth_scale;
+      points.emplace_back(z * (u - k.cx) / k.fx, z * (v - k.cy) / k.fy, z);
+    }
+  }
+  return points;
+}
+
+std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& points,
+                                       const PlaneExtractionOptions& options,
+                                       std::vector<int>* inlier_indices) {
+  if (static_cast<int>(points.size()) < options.min_inliers) return std::nullopt;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->reserve(points.size());
+  for (const Eigen::Vector3d& p : points) {
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                   static_cast<float>(p.z())));
+  }
+  // Deterministic: SACSegmentation's samplers are seeded with a fixed value unless asked
+  // for random seeds (setRandom / the model's `random` flag), which we never do.
+  pcl::SACSegmentation<pcl::PointXYZ> segmentation;
+  segmentation.setOptimizeCoefficients(false);  // refined below, in double precision
+  segmentation.setModelType(pcl::SACMODEL_PLANE);
+  segmentation.setMethodType(pcl::SAC_RANSAC);
+  segmentation.setDistanceThreshold(options.distance_threshold);
+  segmentation.setMaxIterations(options.max_iterations);
+  segmentation.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  segmentation.segment(inliers, coefficients);
+  if (static_cast<int>(inliers.indices.size()) < options.min_inliers) return std::nullopt;
+
+  // Least squares on the inliers: the plane through their centroid normal to the
+  // direction of least spread.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int index : inliers.indices) centroid += points[index];
+  centroid /= static_cast<double>(inliers.indices.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (int index : inliers.indices) {
+    const Eigen::Vector3d q = points[index] - centroid;
+    scatter += q * q.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  const Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
+
+  PlaneFit fit;
+  fit.plane_in_depth = Plane{normal, normal.dot(centroid)}.Canonical();
+  fit.num_points = static_cast<int>(points.size());
+  fit.num_inliers = static_cast<int>(inliers.indices.size());
+  fit.inlier_ratio = static_cast<double>(fit.num_inliers) / fit.num_points;
+  fit.centroid = centroid;
+  fit.rms = std::sqrt(std::max(0.0, solver.eigenvalues()(0)) / fit.num_inliers);
+  if (inlier_indices) inlier_indices->assign(inliers.indices.begin(), inliers.indices.end());
+  return fit;
+}
+
+std::optional<PlaneFit> FitTargetPlane(const std::vector<Eigen::Vector3d>& points,
+                                       const DepthIntrinsics& /*k*/,
+                                       const PlaneExtractionOptions& options,
+                                       std::vector<int>* inliers) {
+  const double min_cosine = std::cos(options.max_view_angle_deg * 3.14159265358979323846 / 180.0);
+  std::vector<int> remaining(points.size());
+  for (size_t i = 0; i < points.size(); ++i) remaining[i] = static_cast<int>(i);
+  std::optional<PlaneFit> best;
+  std::vector<int> best_inliers;
+  for (int round = 0; round < options.max_planes; ++round) {
+    std::vector<Eigen::Vector3d> subset;
+    subset.reserve(remaining.size());
+    for (int index : remaining) subset.push_back(points[index]);
+    std::vector<int> found;
+    const std::optional<PlaneFit> fit = FitPlaneRansac(subset, options, &found);
+    if (!fit) break;
+    const double facing = std::abs(fit->plane_in_depth.normal.dot(fit->centroid.normalized()));
+    if (facing >= min_cosine && (!best || fit->num_inliers > best->num_inliers)) {
+      best = fit;
+      best->num_points = static_cast<int>(points.size());
+      best->inlier_ratio = static_cast<double>(best->num_inliers) / best->num_points;
+      best_inliers.clear();
+      for (int i : found) best_inliers.push_back(remaining[i]);
+    }
+    std::vector<char> taken(subset.size(), 0);
+    for (int i : found) taken[i] = 1;
+    std::vector<int> next;
+    for (size_t i = 0; i < remaining.size(); ++i) {
+      if (!taken[i]) next.push_back(remaining[i]);
+    }
+    remaining.swap(next);
+  }
+  if (best && inliers) {
+    std::sort(best_inliers.begin(), best_inliers.end());
+    *inliers = best_inliers;
+  }
+  return best;
+}
+
+}  // namespace lkcalib

@@ -1,0 +1,54 @@
+// Depth side of the paper's Section 2.2: the user's rough region of the target in a depth
+// image is back-projected with the pinhole model (Eq. 1 with R_K = I, t_K = 0: x = z (u -
+// c_u) / f_u, y = z (v - c_v) / f_v), the target plane found by PCL's RANSAC
+// (SACSegmentation, SACMODEL_PLANE) and refined by least squares on its inliers.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lkcalib/geometry/plane.h"
+#include "lkcalib/io/dataset.h"
+
+namespace lkcalib {
+
+struct PlaneExtractionOptions {
+  double distance_threshold = 0.02;  // RANSAC inlier distance, metres
+  int max_iterations = 1000;
+  int min_inliers = 200;
+  int max_planes = 3;
+  double max_view_angle_deg = 70.0;
+  bool Check(std::string* error) const;
+};
+
+struct PlaneFit {
+  Plane plane_in_depth;  // n . p = d, d >= 0
+  int num_points = 0;    // valid points in the region
+  int num_inliers = 0;
+  double inlier_ratio = 0.0;
+  double rms = 0.0;  // of the inliers about the refined plane, metres
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // of the inliers
+};
+
+// Valid depth pixels inside the region (the whole image when there is none), metres.
+std::vector<Eigen::Vector3d> BackProject(const DepthImage& depth, const DepthIntrinsics& intrinsics,
+                                         const std::optional<RegionOfInterest>& roi);
+
+// The target's plane in a user's region: up to `max_planes` planes found one after the
+// other by RANSAC (each on what the previous left); of those that face the camera (normal
+// within max_view_angle_deg of the line of sight to their centroid — the floor and the
+// side walls are seen at grazing angles) the largest wins. `inliers` (optional) gets the winner's
+// indices into `points`.
+std::optional<PlaneFit> FitTargetPlane(const std::vector<Eigen::Vector3d>& points,
+                                       const DepthIntrinsics& intrinsics,
+                                       const PlaneExtractionOptions& options,
+                                       std::vector<int>* inliers = nullptr);
+
+// One RANSAC plane refined by least squares. Empty when too few points or inliers;
+// `inliers` (optional) gets the inlier indices.
+std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& points,
+                                       const PlaneExtractionOptions& options,
+                                       std::vector<int>* inliers = nullptr);
+
+}  // namespace lkcalib

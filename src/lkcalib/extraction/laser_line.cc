@@ -1,0 +1,135 @@
+#include "lkcalib/extraction/laser_line.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "lkcalib/common/random.h"
+
+namespace lkcalib {
+
+bool LineExtractionOptions::Check(std::string* error) const {
+  if (!(ransac_threshold > 0) || ransac_iterations <= 0 || min_points < 2 || max_gap_beams < 0 ||
+      !(min_length >= 0) || trim_beams < 0) {
+    *error = "extraction: expected laser_line_threshold > 0 and positive line parameters";
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::pair<int, Eigen::Vector2d>> ScanPoints(const LaserScanRecord& scan) {
+  std::vector<std::pair<int, Eigen::Vector2d>> points;
+  for (size_t i = 0; i < scan.angles.size(); ++i) {
+    if (!scan.ranges[i] || *scan.ranges[i] <= 0.0) continue;
+    points.emplace_back(
+        static_cast<int>(i),
+        *scan.ranges[i] * Eigen::Vector2d(std::cos(scan.angles[i]), std::sin(scan.angles[i])));
+  }
+  return points;
+}
+
+std::optional<LineFit> FitLine(const LaserScanRecord& scan, std::array<int, 2> beams,
+                               const LineExtractionOptions& options) {
+  LineFit fit;
+  fit.beams = {beams[0] + options.trim_beams, beams[1] - options.trim_beams};
+  for (const auto& [beam, point] : ScanPoints(scan)) {
+    if (beam >= fit.beams[0] && beam <= fit.beams[1]) fit.raw_points.push_back(point);
+  }
+  if (static_cast<int>(fit.raw_points.size()) < options.min_points) return std::nullopt;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : fit.raw_points) centroid += p;
+  centroid /= static_cast<double>(fit.raw_points.size());
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector2d& p : fit.raw_points)
+    scatter += (p - centroid) * (p - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
+  fit.point = centroid;
+  fit.direction = solver.eigenvectors().col(1).normalized();
+  if (fit.direction.y() < 0) fit.direction = -fit.direction;  // a fixed orientation
+  const Eigen::Vector2d normal(-fit.direction.y(), fit.direction.x());
+  double squares = 0.0;
+  for (const Eigen::Vector2d& p : fit.raw_points) {
+    const double along = (p - centroid).dot(fit.direction);
+    squares += std::pow((p - centroid).dot(normal), 2);
+    fit.points.push_back(
+        options.project_onto_line ? Eigen::Vector2d(centroid + along * fit.direction) : p);
+  }
+  fit.rms = std::sqrt(squares / fit.raw_points.size());
+  return fit;
+}
+
+std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
+                                                  const Eigen::Vector3d& target_centroid_in_depth,
+                                                  const LineExtractionOptions& options) {
+  std::vector<std::pair<int, Eigen::Vector2d>> remaining = ScanPoints(scan);
+  Random random(options.seed);
+  // Depth centroid as range and bearing in a forward-looking laser (depth z forward,
+  // x right; laser x forward, y left).
+  const double target_range = target_centroid_in_depth.norm();
+  const double target_bearing =
+      std::atan2(-target_centroid_in_depth.x(), target_centroid_in_depth.z());
+  double best_score = std::numeric_limits<double>::infinity();
+  std::optional<std::array<int, 2>> best;
+  for (int round = 0; round < 12 && static_cast<int>(remaining.size()) >= options.min_points;
+       ++round) {
+    // RANSAC for the line with most inliers among the remaining points.
+    std::vector<int> best_inliers;
+    for (int iteration = 0; iteration < options.ransac_iterations; ++iteration) {
+      const size_t a = random.Index(remaining.size()), b = random.Index(remaining.size());
+      if (a == b) continue;
+      const Eigen::Vector2d p = remaining[a].second, q = remaining[b].second;
+      if ((q - p).norm() < 1e-3) continue;
+      const Eigen::Vector2d direction = (q - p).normalized();
+      const Eigen::Vector2d normal(-direction.y(), direction.x());
+      std::vector<int> inliers;
+      for (size_t i = 0; i < remaining.size(); ++i) {
+        if (std::abs((remaining[i].second - p).dot(normal)) < options.ransac_threshold) {
+          inliers.push_back(static_cast<int>(i));
+        }
+      }
+      if (inliers.size() > best_inliers.size()) best_inliers = inliers;
+    }
+    if (static_cast<int>(best_inliers.size()) < options.min_points) break;
+    // Contiguous runs of inliers along the beam index.
+    size_t start = 0;
+    for (size_t i = 1; i <= best_inliers.size(); ++i) {
+      const bool split = i == best_inliers.size() ||
+                         remaining[best_inliers[i]].first - remaining[best_inliers[i - 1]].first >
+                             options.max_gap_beams + 1;
+      if (!split) continue;
+      const int count = static_cast<int>(i - start);
+      const Eigen::Vector2d first = remaining[best_inliers[start]].second;
+      const Eigen::Vector2d last = remaining[best_inliers[i - 1]].second;
+      if (count >= options.min_points && (last - first).norm() >= options.min_length) {
+        Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+        for (size_t k = start; k < i; ++k) centroid += remaining[best_inliers[k]].second;
+        centroid /= count;
+        const double range = centroid.norm();
+        const double bearing = std::atan2(centroid.y(), centroid.x());
+        const double score =
+            std::abs(range - target_range) + target_range * std::abs(bearing - target_bearing);
+        if (score < best_score) {
+          best_score = score;
+          best = std::array<int, 2>{remaining[best_inliers[start]].first,
+                                    remaining[best_inliers[i - 1]].first};
+        }
+      }
+      start = i;
+    }
+    // Remove this line's inliers and look for the next.
+    std::vector<std::pair<int, Eigen::Vector2d>> next;
+    size_t k = 0;
+    for (size_t i = 0; i < remaining.size(); ++i) {
+      if (k < best_inliers.size() && best_inliers[k] == static_cast<int>(i)) {
+        ++k;
+        continue;
+      }
+      next.push_back(remaining[i]);
+    }
+    remaining.swap(next);
+  }
+  return best;
+}
+
+}  // namespace lkcalib

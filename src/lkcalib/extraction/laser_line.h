@@ -1,0 +1,52 @@
+// Laser side of the paper's Section 2.2: the target's beams (an interval given by the
+// user, or found automatically by sequential line RANSAC over the scan, keeping the
+// segment that best matches the depth plane), a least-squares line through them and the
+// points projected onto it, the n points p~_L of Eq. (4).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lkcalib/io/dataset.h"
+
+namespace lkcalib {
+
+struct LineExtractionOptions {
+  double ransac_threshold = 0.07;  // m; wide enough to keep a chessboard's crenels on the line
+  int ransac_iterations = 300;
+  int min_points = 10;
+  int max_gap_beams = 3;          // a segment is contiguous up to this many missing beams
+  double min_length = 0.2;        // m
+  int trim_beams = 1;             // beams dropped at each end (mixed pixels)
+  bool project_onto_line = true;  // the paper's correction; off keeps the raw points
+  std::uint64_t seed = 1;
+  bool Check(std::string* error) const;
+};
+
+struct LineFit {
+  std::array<int, 2> beams{};                       // first, last beam used
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();  // on the line (the centroid)
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
+  std::vector<Eigen::Vector2d> raw_points;  // laser frame, metres
+  std::vector<Eigen::Vector2d> points;      // projected onto the line (or raw)
+  double rms = 0.0;                         // raw points about the line
+};
+
+// Valid points of a scan, with their beam indices.
+std::vector<std::pair<int, Eigen::Vector2d>> ScanPoints(const LaserScanRecord& scan);
+
+// Least-squares line (total least squares) through the scan's beams [first, last].
+std::optional<LineFit> FitLine(const LaserScanRecord& scan, std::array<int, 2> beams,
+                               const LineExtractionOptions& options);
+
+// Finds the target's segment: sequential RANSAC lines, split into contiguous runs; the
+// run whose centroid's range and bearing best match the depth plane's centroid (the
+// sensors are taken to face the same way, within ~20 deg) wins.
+std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
+                                                  const Eigen::Vector3d& target_centroid_in_depth,
+                                                  const LineExtractionOptions& options);
+
+}  // namespace lkcalib
