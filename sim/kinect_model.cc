@@ -23,8 +23,9 @@ inline void FillTile(const RigidTransform& world_from_depth, const DepthCameraCo
                      int u0, int v0, const float* jitter_u, const float* jitter_v, RayTile* tile) {
   const Eigen::Matrix3f rotation = world_from_depth.rotation.cast<float>();
   const Eigen::Vector3f origin = world_from_depth.translation.cast<float>();
-  const float inv_fx = static_cast<float>(1.0 / config.fx),
-              inv_fy = static_cast<float>(1.0 / config.fy);
+  // Rays through the unit's true pinhole (its own focal length when set).
+  const float inv_fx = static_cast<float>(1.0 / (config.unit_fx > 0 ? config.unit_fx : config.fx));
+  const float inv_fy = static_cast<float>(1.0 / (config.unit_fy > 0 ? config.unit_fy : config.fy));
   RTCRay16& ray = tile->rayhit.ray;
   for (int i = 0; i < 16; ++i) {
     const int u = u0 + i % kTile, v = v0 + i / kTile;
@@ -85,6 +86,10 @@ bool DepthCameraConfig::Check(std::string* error) const {
   }
   if (!(min_range > 0 && max_range > min_range && max_range <= 65.0)) {
     *error = "depth_camera.min_range/max_range: expected 0 < min < max <= 65 m";
+    return false;
+  }
+  if (!(unit_fx >= 0 && unit_fy >= 0 && std::isfinite(unit_disparity_offset_px))) {
+    *error = "depth_camera.unit_fx/unit_fy: expected >= 0 (0 = nominal)";
     return false;
   }
   if (!(disparity_noise_px >= 0 && lateral_jitter_px >= 0)) {
@@ -170,7 +175,12 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
   std::uint8_t* const mask_out = frame.target_mask.data();
   const int width = config.width;
 
-  const float bf_f = static_cast<float>(bf), steps_f = static_cast<float>(steps);
+  // The unit measures disparity with its own focal length and offset; the levels above
+  // convert with the nominal ones.
+  const float bf_f =
+      static_cast<float>(config.baseline * (config.unit_fx > 0 ? config.unit_fx : config.fx));
+  const float steps_f = static_cast<float>(steps);
+  const float offset_f = static_cast<float>(config.unit_disparity_offset_px);
   const float disparity_sigma_f = static_cast<float>(disparity_sigma);
   const float max_scaled = static_cast<float>(max_level) + 0.5f;
   const bool axial = config.nguyen_axial_noise;
@@ -228,7 +238,7 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
       }
       // k = round(s (b f / z + noise)) for the 16 lanes (misses have z = inf: 0 + noise).
       for (int i = 0; i < 16; ++i) {
-        scaled[i] = steps_f * (bf_f / tile.rayhit.ray.tfar[i] + disparity_noise[i]);
+        scaled[i] = steps_f * (bf_f / tile.rayhit.ray.tfar[i] + offset_f + disparity_noise[i]);
       }
       for (int i = 0; i < 16; ++i) {
         if (!tile.valid[i]) continue;

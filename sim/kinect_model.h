@@ -24,6 +24,12 @@ struct DepthCameraConfig {
   bool nguyen_axial_noise = false;          // Nguyen, Izadi & Lovell 2012 axial sigma on z
   double min_range = 0.8, max_range = 4.0;  // m, default mode
   int raw_offset = 1090;                    // raw 11-bit value = raw_offset - 8 d (doff, ROS)
+  // The unit's own calibration, unknown to the driver, which converts with the nominal
+  // fx and baseline above: its true focal length (0 = nominal; real units 571-594 px) and
+  // a disparity offset (px; 0.25 px puts 4 m off by ~9 cm, the error of the common raw
+  // to metres fit). The output stays on the nominal lattice z = b fx / (k / 8).
+  double unit_fx = 0.0, unit_fy = 0.0;
+  double unit_disparity_offset_px = 0.0;
   bool Check(std::string* error) const;
 };
 

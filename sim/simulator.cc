@@ -63,7 +63,10 @@ void Check(bool ok, const std::string& error, const YamlContext& context) {
 }  // namespace
 
 SimulationConfig ReadSimulationConfig(const std::string& path) {
-  const YAML::Node root = LoadYamlFile(path);
+  return ParseSimulationConfig(LoadYamlFile(path), path);
+}
+
+SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string& path) {
   const YamlContext context(path, "");
   SimulationConfig config;
   const Section top(root, context, "",
@@ -98,10 +101,11 @@ SimulationConfig ReadSimulationConfig(const std::string& path) {
   if (!(config.rig.laser_height > 0)) context.Fail("rig.laser_height", "expected > 0 m");
 
   DepthCameraConfig& d = config.depth_camera;
-  const Section depth(top.Child("depth_camera"), context, "depth_camera",
-                      {"width", "height", "fx", "fy", "cx", "cy", "baseline", "subpixel_steps",
-                       "disparity_noise_px", "lateral_jitter_px", "nguyen_axial_noise", "min_range",
-                       "max_range", "raw_offset"});
+  const Section depth(
+      top.Child("depth_camera"), context, "depth_camera",
+      {"width", "height", "fx", "fy", "cx", "cy", "baseline", "subpixel_steps",
+       "disparity_noise_px", "lateral_jitter_px", "nguyen_axial_noise", "min_range", "max_range",
+       "raw_offset", "unit_fx", "unit_fy", "unit_disparity_offset_px"});
   depth.Get("width", &d.width);
   depth.Get("height", &d.height);
   depth.Get("fx", &d.fx);
@@ -116,6 +120,9 @@ SimulationConfig ReadSimulationConfig(const std::string& path) {
   depth.Get("min_range", &d.min_range);
   depth.Get("max_range", &d.max_range);
   depth.Get("raw_offset", &d.raw_offset);
+  depth.Get("unit_fx", &d.unit_fx);
+  depth.Get("unit_fy", &d.unit_fy);
+  depth.Get("unit_disparity_offset_px", &d.unit_disparity_offset_px);
 
   LaserConfig& l = config.laser;
   const Section laser(top.Child("laser"), context, "laser",

@@ -4,6 +4,8 @@
 // written as an `lkcalib-dataset/1` folder with the ground truth.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <string>
 
@@ -38,6 +40,9 @@ struct SimulationConfig {
 
 // Reads and checks a simulation config; InputError names the file and the field.
 SimulationConfig ReadSimulationConfig(const std::string& path);
+// The same from a YAML tree (e.g. a config with an experiment's overlay); `source` names
+// it in errors.
+SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string& source);
 
 // Writes the dataset into `folder` (created if needed).
 void Simulate(const SimulationConfig& config, const std::string& folder);

@@ -44,3 +44,10 @@ if(LKCALIB_HAVE_EMBREE)
     target_compile_definitions(sim_benchmark PRIVATE LKCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endif()
+
+if(LKCALIB_HAVE_EMBREE)
+  add_test(NAME ExperimentPaper.TablesCheckAndMatchCommittedResults
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/run_paper_experiment.sh
+                   $<TARGET_FILE:lkcalib> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ExperimentPaper.TablesCheckAndMatchCommittedResults PROPERTIES TIMEOUT 300)
+endif()

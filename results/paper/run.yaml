@@ -1,6 +1,6 @@
 command: "lkcalib experiment experiments/paper.yaml --out results/paper"
-date: 2026-12-13T13:44:37Z
-git_revision: e0c1c573157847f1bf22eaa9455db9498481f3db
+date: 2026-12-13T13:49:43Z
+git_revision: 439131c8a8fa774e4bdd4f1dff3941398be939e9
 methods: [linear, t, rt, rt-ipopt, beam]
 extraction: {plane_threshold: 0.02, ransac_iterations: 1000, laser_line_threshold: 0.07, project_onto_line: true}
 leave_one_pose_out: true
@@ -8,68 +8,66 @@ targets:
   - name: chessboard
     simulate: experiments/sim/paper_chessboard.yaml
     resolved_config: |
-      # The paper's chessboard capture (Devaux et al. 2014, Section 3.1): 16 poses of an
-      # 80 x 80 cm board with 89 mm squares, low-cost 2-D laser below a Kinect on a robot.
-      # Sources: anchors.md (A), the paper (P). Values marked uncertain are ours.
       format: lkcalib-sim/1
       description: paper chessboard target, 16 poses
       seed: 2014
-      threads: 2              # output is identical on any thread count
-      poses: 16               # P: 16 poses per target
+      threads: 2
+      poses: 16
       write_raw_disparity: true
-      roi_growth: 0.25        # the user's rough box: target box grown 25 % each side (uncertain)
+      roi_growth: 0.25
       rig:
-        # p_depth = R p_laser + t. Laser x forward, y left, z up; depth x right, y down, z
-        # forward; laser 10 cm below the Kinect (P, Figure 5; the 10 cm is uncertain).
         depth_from_laser: {R: [0, -1, 0, 0, 0, -1, 1, 0, 0], t: [0.0, 0.10, 0.0]}
-        laser_height: 0.45    # m above the floor (uncertain)
+        laser_height: 0.45
       depth_camera:
-        width: 640            # A: Kinect v1 depth at 640 x 480
+        width: 640
         height: 480
-        fx: 575.8157          # A: ROS/OpenNI default intrinsics
+        fx: 575.8157
         fy: 575.8157
         cx: 314.5
         cy: 235.5
-        baseline: 0.075       # A: b ~ 7.5 cm (wiki.ros.org kinect_calibration/technical)
-        subpixel_steps: 8     # A: disparity in 1/8 px steps
-        disparity_noise_px: 0.1667   # A: simkinect sigma 1/6 px
-        lateral_jitter_px: 0.5       # A: simkinect pixel shift sigma 0.5 px
-        nguyen_axial_noise: false    # A: Nguyen et al. 2012 model, off (disparity noise covers it)
-        min_range: 0.8        # A: default mode 0.8-4.0 m
+        baseline: 0.075
+        subpixel_steps: 8
+        disparity_noise_px: 0.1667
+        lateral_jitter_px: 0.5
+        nguyen_axial_noise: false
+        min_range: 0.8
         max_range: 4.0
-        raw_offset: 1090      # raw = 1090 - 8 d (doff, ROS kinect_calibration; uncertain)
+        raw_offset: 1090
+        unit_fx: 590
+        unit_fy: 590
+        unit_disparity_offset_px: 0.25
       laser:
-        angle_min: -2.0862    # A: SCIP 2.0, steps 44..725 of 1024, front step 384
-        angle_increment: 0.0061359   # A: 2 pi / 1024
+        angle_min: -2.0862
+        angle_increment: 0.0061359
         beams: 682
-        range_min: 0.02       # A: 20-5600 mm
+        range_min: 0.02
         range_max: 5.6
-        noise_sigma_near: 0.005      # A: URG-04LX +-10 mm to 1 m, taken as a 2-sigma bound (uncertain)
+        noise_sigma_near: 0.005
         noise_near_limit: 1.0
-        noise_fraction_far: 0.005    # A: +-1 % of range beyond 1 m, 2 sigma (uncertain)
-        bias_black: 0.0325           # black reads 3.25 cm long at 2 m, 0 deg (uncertain) ...
-        bias_incidence_gain: 5.0     # ... x (1 + 5 (1/cos - 1)): 5.76 cm at 2 m, 30 deg (P, Fig. 4)
+        noise_fraction_far: 0.005
+        bias_black: 0.0325
+        bias_incidence_gain: 5.0
         bias_reference_range: 2.0
-        bias_range_exponent: 1.0     # crenels grow with distance (P); linear is uncertain
-        dropout_max: 0.8             # dark squares lose returns ...
-        dropout_onset_deg: 30.0      # ... from about 30 deg of incidence (P, Figure 4)
+        bias_range_exponent: 1.0
+        dropout_max: 0.8
+        dropout_onset_deg: 30.0
         dropout_width_deg: 4.0
         min_return_cosine: 0.02
-        mixed_pixels: true           # A: footprint < 20 mm at 2 m
+        mixed_pixels: true
         beam_divergence: 0.01
         mixed_pixel_jump: 0.10
       target:
         pattern: chessboard
-        width: 0.80           # P: 80 x 80 cm
+        width: 0.80
         height: 0.80
-        square: 0.089         # P: 89 x 89 mm
-        albedo_black: 0.05    # near-infrared albedo of print and paper (uncertain)
+        square: 0.089
+        albedo_black: 0.05
         albedo_white: 0.90
       sampler:
-        min_distance: 1.2     # m; P: "different distances"; full board in view from ~1.2 m
+        min_distance: 1.2
         max_distance: 3.0
         max_azimuth_deg: 15
-        max_yaw_deg: 35       # P: "different orientations"; losses from 30 deg are in the data
+        max_yaw_deg: 35
         max_pitch_deg: 25
         max_height_jitter: 0.03
       scene:
@@ -81,72 +79,69 @@ targets:
   - name: modified
     simulate: experiments/sim/paper_modified.yaml
     resolved_config: |
-      # The paper's modified-target capture (Devaux et al. 2014, Figure 3 right, Section 3.1):
-      # 16 poses of an 80 x 80 cm board, white band across the scan line, markers above, 89 mm
-      # chessboard below, low-cost 2-D laser below a Kinect on a robot.
-      # Sources: anchors.md (A), the paper (P). Values marked uncertain are ours.
       format: lkcalib-sim/1
       description: paper modified target (white band where the laser crosses), 16 poses
       seed: 2015
-      threads: 2              # output is identical on any thread count
-      poses: 16               # P: 16 poses per target
+      threads: 2
+      poses: 16
       write_raw_disparity: true
-      roi_growth: 0.25        # the user's rough box: target box grown 25 % each side (uncertain)
+      roi_growth: 0.25
       rig:
-        # p_depth = R p_laser + t. Laser x forward, y left, z up; depth x right, y down, z
-        # forward; laser 10 cm below the Kinect (P, Figure 5; the 10 cm is uncertain).
         depth_from_laser: {R: [0, -1, 0, 0, 0, -1, 1, 0, 0], t: [0.0, 0.10, 0.0]}
-        laser_height: 0.45    # m above the floor (uncertain)
+        laser_height: 0.45
       depth_camera:
-        width: 640            # A: Kinect v1 depth at 640 x 480
+        width: 640
         height: 480
-        fx: 575.8157          # A: ROS/OpenNI default intrinsics
+        fx: 575.8157
         fy: 575.8157
         cx: 314.5
         cy: 235.5
-        baseline: 0.075       # A: b ~ 7.5 cm (wiki.ros.org kinect_calibration/technical)
-        subpixel_steps: 8     # A: disparity in 1/8 px steps
-        disparity_noise_px: 0.1667   # A: simkinect sigma 1/6 px
-        lateral_jitter_px: 0.5       # A: simkinect pixel shift sigma 0.5 px
-        nguyen_axial_noise: false    # A: Nguyen et al. 2012 model, off (disparity noise covers it)
-        min_range: 0.8        # A: default mode 0.8-4.0 m
+        baseline: 0.075
+        subpixel_steps: 8
+        disparity_noise_px: 0.1667
+        lateral_jitter_px: 0.5
+        nguyen_axial_noise: false
+        min_range: 0.8
         max_range: 4.0
-        raw_offset: 1090      # raw = 1090 - 8 d (doff, ROS kinect_calibration; uncertain)
+        raw_offset: 1090
+        unit_fx: 590
+        unit_fy: 590
+        unit_disparity_offset_px: 0.25
       laser:
-        angle_min: -2.0862    # A: SCIP 2.0, steps 44..725 of 1024, front step 384
-        angle_increment: 0.0061359   # A: 2 pi / 1024
+        angle_min: -2.0862
+        angle_increment: 0.0061359
         beams: 682
-        range_min: 0.02       # A: 20-5600 mm
+        range_min: 0.02
         range_max: 5.6
-        noise_sigma_near: 0.005      # A: URG-04LX +-10 mm to 1 m, taken as a 2-sigma bound (uncertain)
+        noise_sigma_near: 0.005
         noise_near_limit: 1.0
-        noise_fraction_far: 0.005    # A: +-1 % of range beyond 1 m, 2 sigma (uncertain)
-        bias_black: 0.0325           # black reads 3.25 cm long at 2 m, 0 deg (uncertain) ...
-        bias_incidence_gain: 5.0     # ... x (1 + 5 (1/cos - 1)): 5.76 cm at 2 m, 30 deg (P, Fig. 4)
+        noise_fraction_far: 0.005
+        bias_black: 0.0325
+        bias_incidence_gain: 5.0
         bias_reference_range: 2.0
-        bias_range_exponent: 1.0     # crenels grow with distance (P); linear is uncertain
-        dropout_max: 0.8             # dark squares lose returns ...
-        dropout_onset_deg: 30.0      # ... from about 30 deg of incidence (P, Figure 4)
+        bias_range_exponent: 1.0
+        dropout_max: 0.8
+        dropout_onset_deg: 30.0
         dropout_width_deg: 4.0
         min_return_cosine: 0.02
-        mixed_pixels: true           # A: footprint < 20 mm at 2 m
+        mixed_pixels: true
         beam_divergence: 0.01
         mixed_pixel_jump: 0.10
       target:
         pattern: modified
-        width: 0.80           # P: 80 x 80 cm
+        width: 0.80
         height: 0.80
-        square: 0.089         # P: 89 x 89 mm
-        band_centre: 0.40     # P, Fig. 3 right: white band where the scan plane crosses (uncertain size)
+        square: 0.089
+        band_centre: 0.40
         band_height: 0.16
-        marker_size: 0.089    # P: visual markers above the band
-        albedo_black: 0.05    # near-infrared albedo of print and paper (uncertain)
+        marker_size: 0.089
+        albedo_black: 0.05
         albedo_white: 0.90
       sampler:
-        min_distance: 1.2     # m; P: "different distances"; full board in view from ~1.2 m
+        min_distance: 1.2
         max_distance: 3.0
         max_azimuth_deg: 15
-        max_yaw_deg: 35       # P: "different orientations"; losses from 30 deg are in the data
+        max_yaw_deg: 35
         max_pitch_deg: 25
         max_height_jitter: 0.03
       scene:

@@ -37,7 +37,25 @@ struct TargetSpec {
   std::string name;
   std::string simulate;  // sim config path (resolved), or
   std::string dataset;   // dataset folder (resolved)
+  YAML::Node overlay;    // merged over the sim config (Basalt-style), may be null
 };
+
+// `overlay` merged into `base`, maps recursively, anything else replaced.
+YAML::Node Merge(const YAML::Node& base, const YAML::Node& overlay) {
+  if (!overlay.IsDefined() || overlay.IsNull()) return YAML::Clone(base);
+  if (!base.IsDefined() || !base.IsMap() || !overlay.IsMap()) return YAML::Clone(overlay);
+  YAML::Node merged = YAML::Clone(base);
+  for (const auto& entry : overlay) {
+    const std::string key = entry.first.as<std::string>();
+    merged[key] = Merge(base[key], entry.second);
+  }
+  return merged;
+}
+
+// The sim config a target resolves to: its file with the experiment's overlay.
+YAML::Node ResolvedSimConfig(const TargetSpec& spec) {
+  return Merge(LoadYamlFile(spec.simulate), spec.overlay);
+}
 
 struct ExperimentConfig {
   std::string path;
@@ -141,6 +159,11 @@ ExperimentConfig ReadExperimentConfig(const std::string& path) {
     spec.name = context.String(context.Require(targets[i], field, "name"), field + ".name");
     if (targets[i]["simulate"]) {
       spec.simulate = Resolve(path, context.String(targets[i]["simulate"], field + ".simulate"));
+      if (targets[i]["overlay"]) {
+        spec.overlay = targets[i]["overlay"];
+        if (!spec.overlay.IsMap())
+          context.Fail(field + ".overlay", "a map merged over the sim config", spec.overlay);
+      }
     } else if (targets[i]["dataset"]) {
       spec.dataset = Resolve(path, context.String(targets[i]["dataset"], field + ".dataset"));
     } else {
@@ -288,7 +311,7 @@ TargetRun RunTarget(const TargetSpec& spec, const ExperimentConfig& config, cons
 #ifdef LKCALIB_HAVE_EMBREE
     folder = (out / "datasets" / spec.name).string();
     fs::remove_all(folder);
-    sim::Simulate(sim::ReadSimulationConfig(spec.simulate), folder);
+    sim::Simulate(sim::ParseSimulationConfig(ResolvedSimConfig(spec), spec.simulate), folder);
 #else
     throw InputError(config.path + ": target " + spec.name +
                      ": simulate: this build has no simulator (Embree not found)");
@@ -521,17 +544,27 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
           << "metrics: **" << (linear_worse && worst_p < 1e-6 ? "holds" : "does not hold")
           << "** (largest p " << PValue(worst_p) << ").\n";
     }
+    // Every pair of nonlinear methods, in both metrics; name the pairs that differ.
     double smallest_p = 1.0;
+    std::string significant;
     for (size_t a = 0; a < nonlinear.size(); ++a) {
       for (size_t b = a + 1; b < nonlinear.size(); ++b) {
-        for (const char* metric : {"orthogonal", "beam"})
-          smallest_p = std::min(smallest_p, PairP(run, nonlinear[a], nonlinear[b], metric));
+        double pair_p = 1.0;
+        for (const char* metric : {"orthogonal", "beam"}) {
+          pair_p = std::min(pair_p, PairP(run, nonlinear[a], nonlinear[b], metric));
+        }
+        smallest_p = std::min(smallest_p, pair_p);
+        if (pair_p <= 0.05) {
+          significant += (significant.empty() ? "" : ", ") + nonlinear[a] + " vs " + nonlinear[b] +
+                         " p " + PValue(pair_p);
+        }
       }
     }
     out << "- " << run.name
         << ": no significant difference among the nonlinear methods (p > 0.05): **"
-        << (smallest_p > 0.05 ? "holds" : "does not hold") << "** (smallest p "
-        << PValue(smallest_p) << ").\n";
+        << (smallest_p > 0.05 ? "holds" : "does not hold") << "** ("
+        << (significant.empty() ? "smallest p " + PValue(smallest_p) : "differing: " + significant)
+        << ").\n";
     bool within = true;
     std::string worst;
     for (const std::string& m : nonlinear) {
@@ -657,7 +690,9 @@ int RunExperiment(const std::string& config_path, const std::string& out_folder)
     run << "  - name: " << spec.name << "\n";
     if (!spec.simulate.empty()) {
       run << "    simulate: " << spec.simulate << "\n    resolved_config: |\n";
-      std::ifstream in(spec.simulate);
+      YAML::Emitter emitter;
+      emitter << ResolvedSimConfig(spec);
+      std::istringstream in(emitter.c_str());
       std::string line;
       while (std::getline(in, line)) run << "      " << line << "\n";
     } else {
