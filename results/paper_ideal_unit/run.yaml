@@ -1,6 +1,6 @@
 command: "lkcalib experiment experiments/paper_ideal_unit.yaml --out results/paper_ideal_unit"
-date: 2026-12-13T13:49:47Z
-git_revision: 439131c8a8fa774e4bdd4f1dff3941398be939e9
+date: 2026-12-13T13:52:40Z
+git_revision: 7af9cc067397a579171ba48e6a7f9e11e96848eb
 methods: [linear, t, rt, rt-ipopt, beam]
 extraction: {plane_threshold: 0.02, ransac_iterations: 1000, laser_line_threshold: 0.07, project_onto_line: true}
 leave_one_pose_out: true
