@@ -126,22 +126,22 @@ DepthFrame RenderDepthFrame(const Scene& scene, const RigidTransform& world_from
 
 void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth,
                       const DepthCameraConfig& config, std::uint64_t seed, std::uint64_t stream,
-                      int threads, DepthFrame* output) {
+                      int threads, DepthFrame* output, const DepthOutputs& outputs) {
   DepthFrame& frame = *output;
   frame.width = config.width;
   frame.height = config.height;
   const size_t pixels = static_cast<size_t>(config.width) * config.height;
   // Every pixel is written below: no fill needed.
   frame.depth_mm.resize(pixels);
-  frame.raw_disparity.resize(pixels);
-  frame.target_mask.resize(pixels);
+  frame.raw_disparity.resize(outputs.raw_disparity ? pixels : 0);
+  frame.target_mask.resize(outputs.target_mask ? pixels : 0);
+  const bool want_raw = outputs.raw_disparity, want_mask = outputs.target_mask;
   const FastGaussian& gaussian = FastGaussian::Instance();
   const int tile_rows = (config.height + kTile - 1) / kTile;
   const int tile_columns = (config.width + kTile - 1) / kTile;
   const std::uint32_t jitter_key = StreamKey(seed, 4 * stream);
   const std::uint32_t noise_key = StreamKey(seed, 4 * stream + 1);  // axial noise
   const float jitter_sigma = static_cast<float>(config.lateral_jitter_px);
-  const double disparity_sigma = config.disparity_noise_px;
   const Eigen::Matrix3d depth_from_world_rotation = world_from_depth.rotation.transpose();
 
   // Every valid output is one of a few hundred levels z_k = b f s / k (s = subpixel
@@ -170,6 +170,15 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
   const std::uint8_t* const target_of_geometry = is_target.data();
   const double* const cells = gaussian.cells();
   const float* const coarse = gaussian.coarse_cells();
+  // The draws' tables scaled once a frame: jitter in px, disparity noise (plus the unit's
+  // offset) in subpixel steps, so a lane costs one load each.
+  std::array<float, 1024> jitter_table{}, noise_table{};
+  for (int i = 0; i < 1024; ++i) {
+    jitter_table[i] = static_cast<float>(config.lateral_jitter_px) * coarse[i];
+    noise_table[i] = static_cast<float>(config.subpixel_steps) *
+                     (static_cast<float>(config.unit_disparity_offset_px) +
+                      static_cast<float>(config.disparity_noise_px) * coarse[i]);
+  }
   std::uint16_t* const depth_out = frame.depth_mm.data();
   std::uint16_t* const raw_out = frame.raw_disparity.data();
   std::uint8_t* const mask_out = frame.target_mask.data();
@@ -179,9 +188,7 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
   // convert with the nominal ones.
   const float bf_f =
       static_cast<float>(config.baseline * (config.unit_fx > 0 ? config.unit_fx : config.fx));
-  const float steps_f = static_cast<float>(steps);
-  const float offset_f = static_cast<float>(config.unit_disparity_offset_px);
-  const float disparity_sigma_f = static_cast<float>(disparity_sigma);
+  const float steps_bf = static_cast<float>(steps) * bf_f;
   const float max_scaled = static_cast<float>(max_level) + 0.5f;
   const bool axial = config.nguyen_axial_noise;
 
@@ -202,9 +209,9 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
                  jitter_bits + 4 * row);
       }
       for (int i = 0; i < 16; ++i) {
-        jitter_u[i] = jitter_sigma * coarse[jitter_bits[i] >> 22];
-        jitter_v[i] = jitter_sigma * coarse[(jitter_bits[i] >> 12) & 0x3FF];
-        disparity_noise[i] = disparity_sigma_f * coarse[(jitter_bits[i] >> 2) & 0x3FF];
+        jitter_u[i] = jitter_table[jitter_bits[i] >> 22];
+        jitter_v[i] = jitter_table[(jitter_bits[i] >> 12) & 0x3FF];
+        disparity_noise[i] = noise_table[(jitter_bits[i] >> 2) & 0x3FF];
       }
       FillTile(world_from_depth, config, u0, v0, jitter_sigma > 0 ? jitter_u : nullptr,
                jitter_sigma > 0 ? jitter_v : nullptr, &tile);
@@ -238,21 +245,41 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
       }
       // k = round(s (b f / z + noise)) for the 16 lanes (misses have z = inf: 0 + noise).
       for (int i = 0; i < 16; ++i) {
-        scaled[i] = steps_f * (bf_f / tile.rayhit.ray.tfar[i] + offset_f + disparity_noise[i]);
+        scaled[i] = steps_bf / tile.rayhit.ray.tfar[i] + disparity_noise[i];
       }
+      // Level 0 is the invalid one (0 mm, raw 2047); misses and out-of-range give it.
+      int level[16];
       for (int i = 0; i < 16; ++i) {
-        if (!tile.valid[i]) continue;
-        const unsigned geometry = tile.rayhit.hit.geomID[i];
-        const bool hit = geometry != RTC_INVALID_GEOMETRY_ID;
-        const size_t index = static_cast<size_t>(v0 + i / kTile) * width + u0 + i % kTile;
-        // Target mask from the surface hit, whatever the depth's validity.
-        mask_out[index] = hit ? target_of_geometry[geometry] : 0;
-        // Level 0 is the invalid one (0 mm, raw 2047).
-        const int k = (hit && scaled[i] > 0.5f && scaled[i] < max_scaled)
-                          ? static_cast<int>(scaled[i] + 0.5f)
-                          : 0;
-        depth_out[index] = mm_of_level[k];
-        raw_out[index] = raw_of_level[k];
+        const bool hit = tile.rayhit.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+        level[i] = (hit && scaled[i] > 0.5f && scaled[i] < max_scaled)
+                       ? static_cast<int>(scaled[i] + 0.5f)
+                       : 0;
+      }
+      const bool full_tile = u0 + kTile <= width && v0 + kTile <= config.height;
+      if (full_tile && !want_raw && !want_mask) {
+        // The common case of a sensor-only frame: four stores of four pixels.
+        for (int row = 0; row < kTile; ++row) {
+          std::uint16_t* out = depth_out + static_cast<size_t>(v0 + row) * width + u0;
+          for (int column = 0; column < kTile; ++column)
+            out[column] = mm_of_level[level[row * kTile + column]];
+        }
+        continue;
+      }
+      for (int row = 0; row < kTile; ++row) {
+        if (v0 + row >= config.height) break;
+        const size_t row_start = static_cast<size_t>(v0 + row) * width + u0;
+        const int columns = std::min(kTile, width - u0);
+        for (int column = 0; column < columns; ++column) {
+          const int i = row * kTile + column;
+          depth_out[row_start + column] = mm_of_level[level[i]];
+          if (want_raw) raw_out[row_start + column] = raw_of_level[level[i]];
+          if (want_mask) {
+            // Target mask from the surface hit, whatever the depth's validity.
+            const unsigned geometry = tile.rayhit.hit.geomID[i];
+            mask_out[row_start + column] =
+                geometry != RTC_INVALID_GEOMETRY_ID ? target_of_geometry[geometry] : 0;
+          }
+        }
       }
     }
   });

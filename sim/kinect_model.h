@@ -48,10 +48,18 @@ double QuantisedDepth(double z, double disparity_error_px, const DepthCameraConf
 DepthFrame RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth,
                             const DepthCameraConfig& config, std::uint64_t seed,
                             std::uint64_t stream, int threads);
-// The same into an existing frame, reusing its buffers (no allocation when the size holds).
+// Which images to produce besides the depth: the raw disparity and the target mask are
+// extras of the simulator (the mask is ground truth, not sensor output).
+struct DepthOutputs {
+  bool raw_disparity = true;
+  bool target_mask = true;
+};
+
+// The same into an existing frame, reusing its buffers (no allocation when the size
+// holds); the images not asked for are left empty.
 void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth,
                       const DepthCameraConfig& config, std::uint64_t seed, std::uint64_t stream,
-                      int threads, DepthFrame* frame);
+                      int threads, DepthFrame* frame, const DepthOutputs& outputs = DepthOutputs());
 
 // The same rays with rtcIntersect16 and nothing else (the benchmark's baseline); returns
 // the hit distances (inf for misses).

@@ -48,17 +48,20 @@ void BM_EmbreeBareIntersect16(benchmark::State& state) {
       benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// Argument 1: the paper config's sensor model; 0: the same without lateral jitter (its
-// rays are then exactly the bare benchmark's), to show what the jitter costs Embree.
+// The paper config's sensor model producing the depth image. Argument 0: as is; 1: without
+// lateral jitter (its rays are then exactly the bare benchmark's), to show what the jitter
+// costs Embree; 2: also the raw disparity and the target mask, as `lkcalib simulate`.
 void BM_RenderDepthFrame(benchmark::State& state) {
   SetFlushToZero();
   Fixture& f = Shared();
   DepthCameraConfig camera = f.config.depth_camera;
-  if (state.range(0) == 0) camera.lateral_jitter_px = 0.0;
+  if (state.range(0) == 1) camera.lateral_jitter_px = 0.0;
+  DepthOutputs outputs;
+  outputs.raw_disparity = outputs.target_mask = state.range(0) == 2;
   std::uint64_t frame = 0;
   DepthFrame depth;  // reused, as the bare benchmark reuses its buffer
   for (auto _ : state) {
-    RenderDepthFrame(f.scene, f.world_from_depth, camera, 1, ++frame, 1, &depth);
+    RenderDepthFrame(f.scene, f.world_from_depth, camera, 1, ++frame, 1, &depth, outputs);
     benchmark::DoNotOptimize(depth.depth_mm.data());
   }
   state.counters["rays/s"] =
@@ -76,7 +79,7 @@ void BM_LaserScan(benchmark::State& state) {
 }
 
 BENCHMARK(BM_EmbreeBareIntersect16)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RenderDepthFrame)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderDepthFrame)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LaserScan)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -530,15 +530,20 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
       for (const SolverResult& result : run.results) {
         if (result.method != "rt") continue;
         const double degrees =
-            RotationAngleBetween(result.depth_from_laser.rotation, run.ground_truth->rotation) * 180 / 3.14159265358979323846;
-        const double millimetres = 1000 * (result.depth_from_laser.translation - run.ground_truth->translation).norm();
+            RotationAngleBetween(result.depth_from_laser.rotation, run.ground_truth->rotation) *
+            180 / 3.14159265358979323846;
+        const double millimetres =
+            1000 * (result.depth_from_laser.translation - run.ground_truth->translation).norm();
         out << "- " << run.name << ": `rt` reprojects with a mean orthogonal error of "
-            << Fixed(100 * MeanError(run, "rt", "orthogonal", false), 2) << " cm, yet it is " << Fixed(degrees, 2)
-            << "° and " << Fixed(millimetres, 1) << " mm from the true depth_from_laser.\n";
+            << Fixed(100 * MeanError(run, "rt", "orthogonal", false), 2) << " cm, yet it is "
+            << Fixed(degrees, 2) << "° and " << Fixed(millimetres, 1)
+            << " mm from the true depth_from_laser.\n";
       }
     }
-    out << "\nA small in-sample reprojection error does not mean an accurate extrinsic: a depth error "
-           "the rigid model cannot represent (a scale, a disparity offset) is absorbed by the weakly "
+    out << "\nA small in-sample reprojection error does not mean an accurate extrinsic: a depth "
+           "error "
+           "the rigid model cannot represent (a scale, a disparity offset) is absorbed by the "
+           "weakly "
            "observed directions (the laser's tilt and height), and the residual stays small.\n\n";
   }
   // Findings, in words, from the numbers above.
