@@ -18,6 +18,7 @@
 #include "lkcalib/calib/registry.h"
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
+#include "lkcalib/common/format.h"
 #include "lkcalib/eval/kruskal_wallis.h"
 #include "lkcalib/eval/metrics.h"
 #include "lkcalib/eval/summary.h"
@@ -112,18 +113,6 @@ const char* PaperName(const std::string& method) {
   if (method == "rt-ipopt") return "R & t opt. (Ipopt, H)";
   if (method == "beam") return "beam opt.";
   return "?";
-}
-
-std::string Number(double value) {
-  std::ostringstream out;
-  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
-  return out.str();
-}
-
-std::string Fixed(double value, int digits) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << value;
-  return out.str();
 }
 
 std::string PValue(double p) {
@@ -375,7 +364,7 @@ Outputs BuildTables(const std::vector<TargetRun>& runs, const ExperimentConfig& 
         const std::vector<double>& values = Values(s, metric);
         for (size_t i = 0; i < values.size(); ++i) {
           errors << run.name << "," << method << "," << metric << "," << s.pose[i] << ","
-                 << s.point[i] << "," << Number(values[i]) << "\n";
+                 << s.point[i] << "," << RoundTrip(values[i]) << "\n";
         }
       }
     }
@@ -418,7 +407,7 @@ Outputs BuildTables(const std::vector<TargetRun>& runs, const ExperimentConfig& 
               KruskalWallis({Values(samples.at(config.methods[a]), metric),
                              Values(samples.at(config.methods[b]), metric)});
           t2 << run.name << "," << metric << "," << config.methods[a] << "," << config.methods[b]
-             << "," << Number(kw.h) << "," << Number(kw.p) << "\n";
+             << "," << RoundTrip(kw.h) << "," << RoundTrip(kw.p) << "\n";
         }
       }
     }
@@ -436,7 +425,7 @@ Outputs BuildTables(const std::vector<TargetRun>& runs, const ExperimentConfig& 
         const auto& b = lopo ? second->lopo : second->in_sample;
         const KruskalWallisResult kw =
             KruskalWallis({Values(a.at(method), metric), Values(b.at(method), metric)});
-        t3 << method << "," << metric << "," << Number(kw.h) << "," << Number(kw.p) << "\n";
+        t3 << method << "," << metric << "," << RoundTrip(kw.h) << "," << RoundTrip(kw.p) << "\n";
       }
     }
   }

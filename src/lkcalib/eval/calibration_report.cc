@@ -6,21 +6,16 @@
 #include <limits>
 #include <sstream>
 
+#include "lkcalib/common/format.h"
+
 namespace lkcalib {
 namespace {
-
-// Shortest decimal that round-trips (%.17g) keeps files byte-stable and exact.
-std::string Number(double value) {
-  std::ostringstream out;
-  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
-  return out.str();
-}
 
 template <typename Vector>
 std::string List(const Vector& values) {
   std::string text = "[";
   for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(values.size()); ++i) {
-    text += (i ? ", " : "") + Number(values[i]);
+    text += (i ? ", " : "") + RoundTrip(values[i]);
   }
   return text + "]";
 }
@@ -32,8 +27,8 @@ std::string IdList(const std::vector<int>& ids) {
 }
 
 std::string Stats(const SummaryStatistics& stats) {
-  return "{mean: " + Number(stats.mean) + ", std: " + Number(stats.std_dev) +
-         ", min: " + Number(stats.min) + ", max: " + Number(stats.max) + "}";
+  return "{mean: " + RoundTrip(stats.mean) + ", std: " + RoundTrip(stats.std_dev) +
+         ", min: " + RoundTrip(stats.min) + ", max: " + RoundTrip(stats.max) + "}";
 }
 
 }  // namespace
@@ -144,17 +139,17 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
     out << "    quaternion_xyzw: " << List(q.coeffs()) << "\n";
     out << "    converged: " << (r.converged ? "true" : "false") << "\n";
     out << "    iterations: " << r.iterations << "\n";
-    out << "    final_cost: " << Number(r.final_cost) << "\n";
-    out << "    rms_orthogonal: " << Number(method.overall_rms.orthogonal) << "\n";
-    out << "    rms_beam: " << Number(method.overall_rms.beam) << "\n";
+    out << "    final_cost: " << RoundTrip(r.final_cost) << "\n";
+    out << "    rms_orthogonal: " << RoundTrip(method.overall_rms.orthogonal) << "\n";
+    out << "    rms_beam: " << RoundTrip(method.overall_rms.beam) << "\n";
     out << "    abs_error_orthogonal: " << Stats(method.orthogonal) << "\n";
     out << "    abs_error_beam: " << Stats(method.beam) << "\n";
     if (report.ground_truth) {
       out << "    error_vs_ground_truth: {rotation_rad: "
-          << Number(
+          << RoundTrip(
                  RotationAngleBetween(r.depth_from_laser.rotation, report.ground_truth->rotation))
           << ", translation_m: "
-          << Number((r.depth_from_laser.translation - report.ground_truth->translation).norm())
+          << RoundTrip((r.depth_from_laser.translation - report.ground_truth->translation).norm())
           << "}\n";
     }
     if (r.covariance) {
@@ -167,8 +162,8 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
     }
     out << "    per_pose_rms:\n";
     for (const PoseRms& pose : method.pose_rms) {
-      out << "      - {id: " << pose.pose_id << ", orthogonal: " << Number(pose.orthogonal)
-          << ", beam: " << Number(pose.beam) << "}\n";
+      out << "      - {id: " << pose.pose_id << ", orthogonal: " << RoundTrip(pose.orthogonal)
+          << ", beam: " << RoundTrip(pose.beam) << "}\n";
     }
   }
   out << "poses_used: " << IdList(report.poses_used) << "\n";
@@ -176,7 +171,8 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
   if (report.rejection) {
     const PoseRejectionResult& rejection = *report.rejection;
     out << "pose_rejection:\n";
-    out << "  threshold: " << Number(rejection.threshold) << "   # per-pose rms, orthogonal, m\n";
+    out << "  threshold: " << RoundTrip(rejection.threshold)
+        << "   # per-pose rms, orthogonal, m\n";
     out << "  threshold_automatic: " << (rejection.threshold_automatic ? "true" : "false") << "\n";
     out << "  subsets_tried: " << rejection.subsets_tried << "\n";
     out << "  subsets_exhaustive: " << (rejection.subsets_exhaustive ? "true" : "false") << "\n";

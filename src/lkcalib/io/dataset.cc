@@ -10,18 +10,13 @@
 #include <sstream>
 
 #include "lkcalib/common/error.h"
+#include "lkcalib/common/format.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/transform_yaml.h"
 #include "lkcalib/io/yaml_fields.h"
 
 namespace lkcalib {
 namespace {
-
-std::string Number(double value) {
-  std::ostringstream out;
-  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
-  return out.str();
-}
 
 Plane ParsePlane(const YAML::Node& node, const YamlContext& context, const std::string& field) {
   const std::vector<double> n =
@@ -178,20 +173,21 @@ std::string FormatManifest(const Dataset& dataset) {
   const LaserGeometry& l = dataset.laser;
   out << "format: " << kDatasetFormat << "\n";
   if (!dataset.source.empty()) out << "source: \"" << dataset.source << "\"\n";
-  out << "depth_camera: {width: " << d.width << ", height: " << d.height << ", fx: " << Number(d.fx)
-      << ", fy: " << Number(d.fy) << ", cx: " << Number(d.cx) << ", cy: " << Number(d.cy)
-      << ", baseline: " << Number(d.baseline) << ", depth_scale: " << Number(d.depth_scale)
-      << "}   # PNG value x depth_scale = m\n";
-  out << "laser: {angle_min: " << Number(l.angle_min)
-      << ", angle_increment: " << Number(l.angle_increment) << ", beams: " << l.beams
-      << ", range_min: " << Number(l.range_min) << ", range_max: " << Number(l.range_max)
+  out << "depth_camera: {width: " << d.width << ", height: " << d.height
+      << ", fx: " << RoundTrip(d.fx) << ", fy: " << RoundTrip(d.fy) << ", cx: " << RoundTrip(d.cx)
+      << ", cy: " << RoundTrip(d.cy) << ", baseline: " << RoundTrip(d.baseline)
+      << ", depth_scale: " << RoundTrip(d.depth_scale) << "}   # PNG value x depth_scale = m\n";
+  out << "laser: {angle_min: " << RoundTrip(l.angle_min)
+      << ", angle_increment: " << RoundTrip(l.angle_increment) << ", beams: " << l.beams
+      << ", range_min: " << RoundTrip(l.range_min) << ", range_max: " << RoundTrip(l.range_max)
       << "}   # rad, m\n";
   if (dataset.depth_from_laser) {
     const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> r = dataset.depth_from_laser->rotation;
     const Eigen::Vector3d& t = dataset.depth_from_laser->translation;
     out << "ground_truth:\n  depth_from_laser: {R: [";
-    for (int i = 0; i < 9; ++i) out << (i ? ", " : "") << Number(r.data()[i]);
-    out << "], t: [" << Number(t.x()) << ", " << Number(t.y()) << ", " << Number(t.z()) << "]}\n";
+    for (int i = 0; i < 9; ++i) out << (i ? ", " : "") << RoundTrip(r.data()[i]);
+    out << "], t: [" << RoundTrip(t.x()) << ", " << RoundTrip(t.y()) << ", " << RoundTrip(t.z())
+        << "]}\n";
   }
   out << "poses:\n";
   for (const DatasetPose& pose : dataset.poses) {
@@ -204,8 +200,8 @@ std::string FormatManifest(const Dataset& dataset) {
     } else if (pose.roi) {
       out << "    roi: {polygon: [";
       for (size_t i = 0; i < pose.roi->polygon.size(); ++i) {
-        out << (i ? ", " : "") << "[" << Number(pose.roi->polygon[i][0]) << ", "
-            << Number(pose.roi->polygon[i][1]) << "]";
+        out << (i ? ", " : "") << "[" << RoundTrip(pose.roi->polygon[i][0]) << ", "
+            << RoundTrip(pose.roi->polygon[i][1]) << "]";
       }
       out << "]}\n";
     }
@@ -215,9 +211,9 @@ std::string FormatManifest(const Dataset& dataset) {
     if (pose.ground_truth) {
       const PoseGroundTruth& gt = *pose.ground_truth;
       const Eigen::Vector3d& n = gt.plane_in_depth.normal;
-      out << "    ground_truth:\n      plane: {normal: [" << Number(n.x()) << ", " << Number(n.y())
-          << ", " << Number(n.z()) << "], distance: " << Number(gt.plane_in_depth.distance)
-          << "}\n";
+      out << "    ground_truth:\n      plane: {normal: [" << RoundTrip(n.x()) << ", "
+          << RoundTrip(n.y()) << ", " << RoundTrip(n.z())
+          << "], distance: " << RoundTrip(gt.plane_in_depth.distance) << "}\n";
       if (!gt.mask.empty()) out << "      mask: " << gt.mask << "\n";
       out << "      laser_beams: [" << gt.laser_beams[0] << ", " << gt.laser_beams[1] << "]\n";
     }
