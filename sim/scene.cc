@@ -45,7 +45,7 @@ int Scene::AddRectangle(const Rectangle& rectangle) {
 }
 
 void Scene::AddBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double albedo,
-                   const std::string& name) {
+                   const std::string& name, const RigidTransform& world_from_box) {
   const Eigen::Vector3d size = hi - lo;
   // Each face: origin, s axis, t axis (right-handed so the normal points outwards).
   struct Face {
@@ -64,9 +64,10 @@ void Scene::AddBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double 
   };
   for (const Face& face : faces) {
     Rectangle rectangle;
-    rectangle.world_from_surface.rotation << face.s_axis, face.t_axis,
-        face.s_axis.cross(face.t_axis);
-    rectangle.world_from_surface.translation = face.origin;
+    Eigen::Matrix3d box_from_surface;
+    box_from_surface << face.s_axis, face.t_axis, face.s_axis.cross(face.t_axis);
+    rectangle.world_from_surface.rotation = world_from_box.rotation * box_from_surface;
+    rectangle.world_from_surface.translation = world_from_box * face.origin;
     rectangle.width = face.width;
     rectangle.height = face.height;
     rectangle.uniform_albedo = albedo;

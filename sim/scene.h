@@ -52,9 +52,10 @@ class Scene {
 
   // Adds a rectangle (two triangles); returns its index. Call Commit() after the last.
   int AddRectangle(const Rectangle& rectangle);
-  // An axis-aligned box (six rectangles) of uniform albedo, e.g. a table leg.
+  // A box (six rectangles) of uniform albedo, e.g. a table leg: axis-aligned in its own
+  // frame between min_corner and max_corner, placed by world_from_box.
   void AddBox(const Eigen::Vector3d& min_corner, const Eigen::Vector3d& max_corner, double albedo,
-              const std::string& name);
+              const std::string& name, const RigidTransform& world_from_box = RigidTransform());
   void Commit();
 
   // Nearest hit along origin + t * direction (direction unit), t in [t_min, t_max].

@@ -180,9 +180,42 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   sampler.Get("max_attempts", &s.max_attempts);
 
   SceneConfig& c = config.scene;
-  const Section scene(
-      top.Child("scene"), context, "scene",
-      {"floor", "floor_albedo", "back_wall_distance", "side_wall_distance", "wall_albedo"});
+  const Section scene(top.Child("scene"), context, "scene",
+                      {"floor", "floor_albedo", "back_wall_distance", "side_wall_distance",
+                       "wall_albedo", "furniture"});
+  if (scene.Has("furniture")) {
+    const YAML::Node list = scene.Child("furniture");
+    if (!list.IsSequence()) context.Fail("scene.furniture", "a list of tables and chairs", list);
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string name = "scene.furniture[" + std::to_string(i) + "]";
+      const Section item(
+          list[i], context, name,
+          {"kind", "x", "y", "yaw_deg", "width", "depth", "height", "leg", "albedo"});
+      Furniture piece;
+      item.Get("kind", &piece.kind);
+      if (piece.kind == "chair") {
+        piece.width = piece.depth = 0.45;
+        piece.height = 0.45;
+        piece.leg = 0.03;
+      }
+      item.Get("x", &piece.x);
+      item.Get("y", &piece.y);
+      item.Get("yaw_deg", &piece.yaw_deg);
+      item.Get("width", &piece.width);
+      item.Get("depth", &piece.depth);
+      item.Get("height", &piece.height);
+      item.Get("leg", &piece.leg);
+      item.Get("albedo", &piece.albedo);
+      if (piece.kind != "table" && piece.kind != "chair") {
+        context.Fail(name + ".kind", "expected 'table' or 'chair', got '" + piece.kind + "'");
+      }
+      if (!(piece.width > 2 * piece.leg && piece.depth > 2 * piece.leg && piece.height > 0.05 &&
+            piece.leg > 0)) {
+        context.Fail(name, "expected width and depth > 2 legs, height > 5 cm, leg > 0");
+      }
+      config.scene.furniture.push_back(piece);
+    }
+  }
   scene.Get("floor", &c.floor);
   scene.Get("floor_albedo", &c.floor_albedo);
   scene.Get("back_wall_distance", &c.back_wall_distance);
@@ -241,7 +274,34 @@ void BuildCalibrationScene(const SimulationConfig& config, const RigidTransform&
     wall.name = "side wall";
     scene->AddRectangle(wall);
   }
+  for (const Furniture& piece : config.scene.furniture) AddFurniture(piece, floor_z, scene);
   scene->Commit();
+}
+
+void AddFurniture(const Furniture& piece, double floor_z, Scene* scene) {
+  RigidTransform world_from_piece;
+  world_from_piece.rotation =
+      Eigen::AngleAxisd(piece.yaw_deg * 3.14159265358979323846 / 180.0, Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
+  world_from_piece.translation = Eigen::Vector3d(piece.x, piece.y, floor_z);
+  const double hx = piece.depth / 2, hy = piece.width / 2, top = 0.03;
+  // The top (table) or seat (chair) as a thin slab on four legs at its corners.
+  scene->AddBox(Eigen::Vector3d(-hx, -hy, piece.height - top),
+                Eigen::Vector3d(hx, hy, piece.height), piece.albedo, piece.kind + " top",
+                world_from_piece);
+  for (double sx : {-1.0, 1.0}) {
+    for (double sy : {-1.0, 1.0}) {
+      const Eigen::Vector3d corner(sx * (hx - piece.leg / 2), sy * (hy - piece.leg / 2), 0.0);
+      scene->AddBox(corner - Eigen::Vector3d(piece.leg / 2, piece.leg / 2, 0),
+                    corner + Eigen::Vector3d(piece.leg / 2, piece.leg / 2, piece.height - top),
+                    piece.albedo, piece.kind + " leg", world_from_piece);
+    }
+  }
+  if (piece.kind == "chair") {  // a backrest at the far side (+x of the chair)
+    scene->AddBox(Eigen::Vector3d(hx - piece.leg, -hy, piece.height),
+                  Eigen::Vector3d(hx, hy, piece.height + 0.45), piece.albedo, "chair back",
+                  world_from_piece);
+  }
 }
 
 void Simulate(const SimulationConfig& config, const std::string& folder) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim/kinect_model.h"
 #include "sim/laser_model.h"
@@ -16,7 +17,19 @@
 
 namespace lkcalib::sim {
 
+// A piece of furniture for the fusion scenarios (the paper's Figure 8: a table the laser
+// sees only by its legs). Position of its centre on the floor, world frame (x forward,
+// y left), and its yaw; sizes in metres.
+struct Furniture {
+  std::string kind = "table";  // "table" or "chair"
+  double x = 2.0, y = 0.0, yaw_deg = 0.0;
+  double width = 1.2, depth = 0.8, height = 0.75;  // table top / chair seat size and height
+  double leg = 0.05;                               // square leg section
+  double albedo = 0.4;
+};
+
 struct SceneConfig {
+  std::vector<Furniture> furniture;  // none in the calibration captures
   bool floor = true;
   double floor_albedo = 0.3;
   double back_wall_distance = 4.5;  // m ahead of the laser
@@ -46,6 +59,9 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
 
 // Writes the dataset into `folder` (created if needed).
 void Simulate(const SimulationConfig& config, const std::string& folder);
+
+// A table or chair standing on the floor at z = floor_z.
+void AddFurniture(const Furniture& piece, double floor_z, Scene* scene);
 
 // The calibration scene with the target at world_from_target.
 void BuildCalibrationScene(const SimulationConfig& config, const RigidTransform& world_from_target,

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/sim_test_util.h"
+#include "sim/simulator.h"
 #include "sim/targets.h"
 
 namespace lkcalib::sim {
@@ -108,6 +109,40 @@ TEST(LaserModel, NoiseFollowsTheSpecAndErrorReturnsAreInvalid) {
   scene.Commit();
   const LaserScan scan = SimulateScan(scene, RigidTransform(), laser, 3, 0);
   for (std::uint8_t valid : scan.valid) EXPECT_EQ(valid, 0);
+}
+
+}  // namespace
+}  // namespace lkcalib::sim
+
+namespace lkcalib::sim {
+namespace {
+
+TEST(Furniture, TheLaserSeesATablesLegsButNotItsTop) {
+  // The paper's Figure 8: a scan plane below the table top crosses only the legs.
+  Scene scene;
+  Furniture table;  // 1.2 x 0.8 m, 0.75 m high, 2 m ahead
+  AddFurniture(table, /*floor_z=*/-0.30, &scene);
+  scene.Commit();
+  LaserConfig laser;
+  SilenceLaser(&laser);
+  laser.bias_black = 0.0;  // exact ranges: where the returns are is the point here
+  const LaserScan scan = SimulateScan(scene, RigidTransform(), laser, 1, 0);
+  int hits = 0;
+  for (int beam = 0; beam < laser.beams; ++beam) {
+    if (!scan.valid[beam]) continue;
+    ++hits;
+    const double angle = laser.angle_min + beam * laser.angle_increment;
+    const Eigen::Vector2d p = scan.ranges[beam] * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    // Every return is on a leg: at the corners of the 0.8 x 1.2 m footprint.
+    EXPECT_NEAR(std::abs(p.y()), 0.6 - 0.025, 0.03) << beam;
+    EXPECT_GT(p.x(), 1.55);
+  }
+  EXPECT_GT(hits, 4);
+  // A depth ray through the top sees it.
+  const Hit top =
+      scene.Intersect(Eigen::Vector3d(0, 0, 0.9), Eigen::Vector3d(1, 0, -0.2).normalized(), 0, 10);
+  ASSERT_TRUE(top.valid);
+  EXPECT_NEAR(top.point.z(), 0.45, 1e-6);  // the top's upper face: 0.75 m above the floor
 }
 
 }  // namespace

@@ -179,3 +179,18 @@ TEST(ReadSimulationConfig, UnknownKeysAndBadValuesNameTheField) {
 
 }  // namespace
 }  // namespace lkcalib::sim
+
+namespace lkcalib::sim {
+namespace {
+
+TEST(ReadSimulationConfig, TableSceneHasItsFurniture) {
+  const SimulationConfig config =
+      ReadSimulationConfig(SourcePath("experiments/sim/table_scene.yaml"));
+  ASSERT_EQ(config.scene.furniture.size(), 2u);
+  EXPECT_EQ(config.scene.furniture[0].kind, "table");
+  EXPECT_EQ(config.scene.furniture[1].kind, "chair");
+  EXPECT_DOUBLE_EQ(config.scene.furniture[1].height, 0.45);  // the chair's defaults
+}
+
+}  // namespace
+}  // namespace lkcalib::sim
