@@ -36,6 +36,7 @@ if(LKCALIB_BUILD_BENCHMARKS)
 endif()
 
 if(LKCALIB_HAVE_EMBREE)
+  lkcalib_test(pipeline_cli_test cli/extract_experiment_command_test.cc)
   lkcalib_test(sim_test sim/kinect_model_test.cc sim/laser_model_test.cc sim/simulator_test.cc)
   target_link_libraries(sim_test PRIVATE lkcalib_sim)
   if(benchmark_FOUND)

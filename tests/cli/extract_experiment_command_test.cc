@@ -1,0 +1,125 @@
+// End-to-end runs of `lkcalib simulate`, `extract` and `experiment`: the happy path and
+// the one-line exit-2 errors for bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+class PipelineCommands : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() /
+              ("lkcalib_pipeline_" +
+               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+  std::string Path(const std::string& name) const { return (folder_ / name).string(); }
+  CommandRun Lkcalib(const std::string& arguments) const {
+    const std::string out = Path("stdout.txt"), err = Path("stderr.txt");
+    const int status = std::system(
+        (std::string(LKCALIB_BINARY) + " " + arguments + " > " + out + " 2> " + err).c_str());
+    return {WEXITSTATUS(status), Slurp(out), Slurp(err)};
+  }
+  // A small simulated dataset (6 poses of the modified target).
+  void Simulate(const std::string& folder) const {
+    std::ofstream config(Path("sim.yaml"));
+    config << Slurp(std::string(LKCALIB_SOURCE_DIR) + "/experiments/sim/paper_modified.yaml")
+           << "\n";
+    config.close();
+    std::string text = Slurp(Path("sim.yaml"));
+    text.replace(text.find("poses: 16"), 9, "poses: 6 ");
+    std::ofstream(Path("sim.yaml")) << text;
+    ASSERT_EQ(Lkcalib("simulate --config " + Path("sim.yaml") + " --out " + folder).exit_code, 0);
+  }
+  fs::path folder_;
+};
+
+TEST_F(PipelineCommands, SimulateExtractCalibrate) {
+  Simulate(Path("ds"));
+  const CommandRun extract =
+      Lkcalib("extract --dataset " + Path("ds") + " --out " + Path("c.yaml"));
+  ASSERT_EQ(extract.exit_code, 0) << extract.err;
+  EXPECT_NE(extract.out.find("wrote"), std::string::npos);
+  const CommandRun calibrate =
+      Lkcalib("calibrate --correspondences " + Path("c.yaml") + " --output " + Path("cal.yaml"));
+  EXPECT_EQ(calibrate.exit_code, 0) << calibrate.err;
+}
+
+TEST_F(PipelineCommands, MalformedLaserCsvExits2NamingFileAndLine) {
+  Simulate(Path("ds"));
+  std::string csv = Slurp(Path("ds/laser/002.csv"));
+  const size_t line = csv.find("\n10,");
+  const size_t end = csv.find('\n', line + 1);
+  csv.replace(line + 1, end - line - 1, "10,-2.0,nan,");
+  std::ofstream(Path("ds/laser/002.csv")) << csv;
+  std::ofstream(Path("c.yaml")) << "old\n";
+  const CommandRun run = Lkcalib("extract --dataset " + Path("ds") + " --out " + Path("c.yaml"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("laser/002.csv: line 12: range: expected a finite number"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(Slurp(Path("c.yaml")), "old\n");
+}
+
+TEST_F(PipelineCommands, MissingManifestKeyExits2) {
+  Simulate(Path("ds"));
+  std::string manifest = Slurp(Path("ds/dataset.yaml"));
+  manifest.replace(manifest.find("depth_scale: 0.001"), 18, "scale: 0.001");
+  std::ofstream(Path("ds/dataset.yaml")) << manifest;
+  const CommandRun run = Lkcalib("extract --dataset " + Path("ds") + " --out " + Path("c.yaml"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("dataset.yaml: depth_camera.depth_scale: missing key"), std::string::npos)
+      << run.err;
+}
+
+TEST_F(PipelineCommands, BadSimulationConfigExits2AndWritesNothing) {
+  std::ofstream(Path("bad.yaml")) << "format: lkcalib-sim/1\nlaser: {beams: -3}\n";
+  const CommandRun run =
+      Lkcalib("simulate --config " + Path("bad.yaml") + " --out " + Path("never"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("bad.yaml"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(Path("never")));
+}
+
+TEST_F(PipelineCommands, BadExperimentConfigExits2) {
+  std::ofstream(Path("e.yaml"))
+      << "format: lkcalib-experiment/1\ntargets:\n  - name: a\n    simulate: x.yaml\n"
+         "table3: [a, b]\n";
+  const CommandRun run = Lkcalib("experiment " + Path("e.yaml") + " --out " + Path("out"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("e.yaml: table3: expected names listed in targets, got 'b'"),
+            std::string::npos)
+      << run.err;
+}
+
+TEST_F(PipelineCommands, HelpOnEveryPipelineSubcommand) {
+  for (const char* sub : {"simulate", "extract", "experiment"}) {
+    const CommandRun run = Lkcalib(std::string(sub) + " --help");
+    EXPECT_EQ(run.exit_code, 0) << sub;
+    EXPECT_NE(run.out.find("--"), std::string::npos) << sub;
+  }
+}
+
+}  // namespace
