@@ -637,9 +637,37 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
     }
     out << "\n";
   }
-  out << "\nIn-sample errors are what the paper reports; leave-one-pose-out errors are larger, the "
-         "more so "
-         "for the methods with more freedom (the linear solution's 9 parameters).\n\n";
+  out << "\nIn-sample errors are what the paper reports. Leave-one-pose-out over in-sample mean "
+         "(orthogonal):";
+  for (const TargetRun& run : runs) {
+    if (run.lopo.empty()) continue;
+    out << " " << run.name << ":";
+    for (const std::string& m : config.methods) {
+      out << " " << m << " "
+          << Fixed(MeanError(run, m, "orthogonal", true) / MeanError(run, m, "orthogonal", false),
+                   2);
+    }
+    out << ";";
+  }
+  out << " a ratio above 1 is error the in-sample figure hides.\n";
+  // rt and rt-ipopt minimise the same cost: where a fold's minima differ, say so.
+  if (std::count(config.methods.begin(), config.methods.end(), "rt") &&
+      std::count(config.methods.begin(), config.methods.end(), "rt-ipopt")) {
+    for (const TargetRun& run : runs) {
+      if (run.lopo.empty()) continue;
+      const double a = MeanError(run, "rt", "orthogonal", true),
+                   b = MeanError(run, "rt-ipopt", "orthogonal", true);
+      if (std::abs(a - b) > 1e-4) {
+        out << "\n"
+            << run.name << ": leave-one-pose-out, `rt` and `rt-ipopt` differ (" << Fixed(100 * a, 2)
+            << " vs " << Fixed(100 * b, 2)
+            << " cm): in some folds the two solvers, which minimise the same cost, end in "
+            << "different local minima, the sign of a flat, ill-conditioned cost (see the ground "
+               "truth above).\n";
+      }
+    }
+  }
+  out << "\n";
   out << "## Files\n\n- `errors.csv`: `target,method,metric,pose,point,error_m`, one row per laser "
          "point, "
          "method and metric (absolute error, the sample of every statistic); `errors_lopo.csv` "

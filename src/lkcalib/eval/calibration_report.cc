@@ -1,6 +1,8 @@
 #include "lkcalib/eval/calibration_report.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -115,6 +117,41 @@ std::string FormatTable(const CalibrationReport& report) {
         << " cm rms (" << (rejection.threshold_automatic ? "automatic" : "given") << "), "
         << rejection.subsets_tried << (rejection.subsets_exhaustive ? " (all)" : " sampled")
         << " subsets; rejected " << IdList(rejection.rejected_ids) << "\n";
+  }
+  const MethodReport* rt = nullptr;
+  const MethodReport* rt_ipopt = nullptr;
+  for (const MethodReport& method : report.methods) {
+    if (method.result.method == "rt") rt = &method;
+    if (method.result.method == "rt-ipopt") rt_ipopt = &method;
+  }
+  if (rt && rt->result.covariance) {
+    // The weakest directions: largest eigenvalues of the rotation and translation blocks.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> rotation(
+        rt->result.covariance->topLeftCorner<3, 3>());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> translation(
+        rt->result.covariance->bottomRightCorner<3, 3>());
+    const Eigen::Vector3d axis = translation.eigenvectors().col(2);
+    out << "rt 1-sigma (from the residuals): rotation up to " << std::setprecision(3)
+        << std::sqrt(std::max(0.0, rotation.eigenvalues()(2))) * 180.0 / 3.14159265358979323846
+        << " deg, translation up to " << std::setprecision(1)
+        << 1e3 * std::sqrt(std::max(0.0, translation.eigenvalues()(2))) << " mm along ["
+        << std::setprecision(2) << axis.x() << ", " << axis.y() << ", " << axis.z()
+        << "] (depth frame)\n";
+  }
+  if (rt && rt_ipopt) {
+    const double angle = RotationAngleBetween(rt->result.depth_from_laser.rotation,
+                                              rt_ipopt->result.depth_from_laser.rotation);
+    const double shift =
+        (rt->result.depth_from_laser.translation - rt_ipopt->result.depth_from_laser.translation)
+            .norm();
+    if (angle > 1e-5 || shift > 1e-5) {
+      out << "WARNING: rt and rt-ipopt minimise the same cost but ended " << std::setprecision(3)
+          << angle * 180.0 / 3.14159265358979323846 << " deg / " << std::setprecision(1)
+          << 1e3 * shift << " mm apart (final costs " << std::setprecision(6)
+          << rt->result.final_cost << " and " << rt_ipopt->result.final_cost
+          << "): the cost is flat or has several minima; the lower one is "
+          << (rt->result.final_cost <= rt_ipopt->result.final_cost ? "rt" : "rt-ipopt") << "\n";
+    }
   }
   return out.str();
 }
