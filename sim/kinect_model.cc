@@ -65,6 +65,7 @@ void ForEachTileRow(int tile_rows, int threads, const Body& body) {
     return;
   }
   std::vector<std::thread> workers;
+  workers.reserve(threads);
   for (int w = 0; w < threads; ++w) {
     workers.emplace_back([&, w] {
       for (int row = w; row < tile_rows; row += threads) body(row);
@@ -104,12 +105,13 @@ double QuantisedDepth(double z, double disparity_error_px, const DepthCameraConf
   *subpixel_disparity = 0;
   if (!(z > 0.0) || !std::isfinite(z)) return 0.0;
   const double bf = config.baseline * config.fx;
-  // Single precision, exactly as the renderer computes it per pixel.
-  const float scaled =
-      static_cast<float>(config.subpixel_steps) *
-      (static_cast<float>(bf) / static_cast<float>(z) + static_cast<float>(disparity_error_px));
+  // Single precision, exactly as the renderer computes it per pixel: s b f / z + s e.
+  const float steps = static_cast<float>(config.subpixel_steps);
+  const float scaled = steps * static_cast<float>(bf) / static_cast<float>(z) +
+                       steps * static_cast<float>(disparity_error_px);
   if (!(scaled > 0.5f) || !(scaled < 1e9f)) return 0.0;
-  const long k = static_cast<long>(scaled + 0.5f);  // round half up, as the renderer
+  // Round half up; scaled > 0.5 here, so the cast is a floor of a positive number.
+  const long k = static_cast<long>(scaled + 0.5f);  // NOLINT(bugprone-incorrect-roundings)
   const double quantised = bf * config.subpixel_steps / static_cast<double>(k);
   if (quantised < config.min_range || quantised > config.max_range) return 0.0;
   *subpixel_disparity = static_cast<int>(k);
@@ -206,7 +208,7 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
       // cells of 1024 quantiles); the axial noise, when on, has its own draw.
       for (int row = 0; row < kTile; ++row) {  // a tile row is 4 consecutive pixels
         Hash32x4(jitter_key, static_cast<std::uint32_t>((v0 + row) * width + u0),
-                 jitter_bits + 4 * row);
+                 jitter_bits + static_cast<std::ptrdiff_t>(4 * row));
       }
       for (int i = 0; i < 16; ++i) {
         jitter_u[i] = jitter_table[jitter_bits[i] >> 22];
@@ -251,9 +253,10 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
       int level[16];
       for (int i = 0; i < 16; ++i) {
         const bool hit = tile.rayhit.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-        level[i] = (hit && scaled[i] > 0.5f && scaled[i] < max_scaled)
-                       ? static_cast<int>(scaled[i] + 0.5f)
-                       : 0;
+        level[i] =
+            (hit && scaled[i] > 0.5f && scaled[i] < max_scaled)
+                ? static_cast<int>(scaled[i] + 0.5f)  // NOLINT(bugprone-incorrect-roundings): > 0
+                : 0;
       }
       const bool full_tile = u0 + kTile <= width && v0 + kTile <= config.height;
       if (full_tile && !want_raw && !want_mask) {

@@ -23,7 +23,7 @@ namespace {
 class Section {
  public:
   Section(const YAML::Node& node, const YamlContext& context, std::string name,
-          std::set<std::string> keys)
+          const std::set<std::string>& keys)
       : node_(node), context_(context), name_(std::move(name)) {
     present_ = node_.IsDefined() && !node_.IsNull();
     if (!present_) return;
@@ -335,9 +335,9 @@ void Simulate(const SimulationConfig& config, const std::string& folder) {
     BuildCalibrationScene(config, targets[j], &scene);
     const DepthFrame frame =
         RenderDepthFrame(scene, world_from_depth, camera, config.seed,
-                         static_cast<std::uint64_t>(2 * j + 1), config.threads);
+                         2 * static_cast<std::uint64_t>(j) + 1, config.threads);
     const LaserScan scan = SimulateScan(scene, world_from_laser, config.laser, config.seed,
-                                        static_cast<std::uint64_t>(2 * j + 2));
+                                        2 * static_cast<std::uint64_t>(j) + 2);
     std::ostringstream stem;
     stem << std::setw(3) << std::setfill('0') << j;
     DatasetPose pose;

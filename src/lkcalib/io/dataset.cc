@@ -254,7 +254,12 @@ LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geome
         used = 0;
       }
       if (used != text.size() || !std::isfinite(value)) {
-        throw InputError(where + name + ": expected a finite number or empty, got '" + text + "'");
+        std::string message = where;
+        message.append(name)
+            .append(": expected a finite number or empty, got '")
+            .append(text)
+            .append("'");
+        throw InputError(message);
       }
       return value;
     };
