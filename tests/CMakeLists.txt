@@ -24,6 +24,10 @@ lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wa
 lkcalib_test(extraction_test extraction/extraction_test.cc)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc)
 lkcalib_test(cli_test cli/calibrate_command_test.cc)
+lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc)
+target_link_libraries(real_data_test PRIVATE opencv_calib3d opencv_imgproc ${PCL_COMMON_LIBRARIES}
+                                             ${PCL_IO_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
+target_include_directories(real_data_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
 if(LKCALIB_BUILD_BENCHMARKS)
   find_package(benchmark)

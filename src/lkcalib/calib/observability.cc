@@ -72,7 +72,7 @@ ObservabilityReport CheckObservability(const std::vector<PoseObservation>& obser
             << "): unobservable are the translation along "
             << FormatDirection(report.normal_directions.col(1)) << " and "
             << FormatDirection(report.normal_directions.col(2))
-            << " (depth frame) and the rotation about the common normal; tilt the target "
+            << " (frame of the planes) and the rotation about the common normal; tilt the target "
                "differently between poses";
     throw InputError(message.str());
   }
@@ -81,8 +81,8 @@ ObservabilityReport CheckObservability(const std::vector<PoseObservation>& obser
     std::ostringstream message;
     message << Prefix(options) << "plane normals do not span 3-D (all within " << std::fixed
             << std::setprecision(2) << spread3_deg
-            << " deg rms of perpendicular to a = " << FormatDirection(a) << ", depth frame; need > "
-            << options.min_normal_spread_deg
+            << " deg rms of perpendicular to a = " << FormatDirection(a)
+            << ", frame of the planes; need > " << options.min_normal_spread_deg
             << " deg): unobservable are the translation along a and the tilts of the scan plane "
                "that move the laser points along a; tilt the target towards and away from a too";
     throw InputError(message.str());
