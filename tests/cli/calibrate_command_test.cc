@@ -1,6 +1,5 @@
 // End-to-end runs of the `lkcalib` executable: exit codes, messages, files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,46 +8,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/cli_test_fixture.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-class CalibrateCommand : public ::testing::Test {
- protected:
-  void SetUp() override {
-    folder_ = fs::temp_directory_path() /
-              ("lkcalib_cli_" +
-               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-
-  std::string Path(const std::string& name) const { return (folder_ / name).string(); }
-
-  CommandRun Lkcalib(const std::string& arguments) const {
-    const std::string out = Path("stdout.txt"), err = Path("stderr.txt");
-    const std::string command =
-        std::string(LKCALIB_BINARY) + " " + arguments + " > " + out + " 2> " + err;
-    const int status = std::system(command.c_str());
-    return {WEXITSTATUS(status), Slurp(out), Slurp(err)};
-  }
-
-  static std::string Slurp(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-  }
-
-  fs::path folder_;
-};
+using CalibrateCommand = lkcalib::CliTest;
+using lkcalib::CommandRun;
+using lkcalib::Slurp;
 
 TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
   ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code,

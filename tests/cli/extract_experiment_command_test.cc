@@ -1,47 +1,23 @@
 // End-to-end runs of `lkcalib simulate`, `extract` and `experiment`: the happy path and
 // the one-line exit-2 errors for bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "cli/cli_test_fixture.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
+using lkcalib::CommandRun;
+using lkcalib::Slurp;
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-class PipelineCommands : public ::testing::Test {
+class PipelineCommands : public lkcalib::CliTest {
  protected:
-  void SetUp() override {
-    folder_ = fs::temp_directory_path() /
-              ("lkcalib_pipeline_" +
-               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-  std::string Path(const std::string& name) const { return (folder_ / name).string(); }
-  CommandRun Lkcalib(const std::string& arguments) const {
-    const std::string out = Path("stdout.txt"), err = Path("stderr.txt");
-    const int status = std::system(
-        (std::string(LKCALIB_BINARY) + " " + arguments + " > " + out + " 2> " + err).c_str());
-    return {WEXITSTATUS(status), Slurp(out), Slurp(err)};
-  }
   // A small simulated dataset (6 poses of the modified target).
   void Simulate(const std::string& folder) const {
     std::ofstream config(Path("sim.yaml"));
@@ -53,7 +29,6 @@ class PipelineCommands : public ::testing::Test {
     std::ofstream(Path("sim.yaml")) << text;
     ASSERT_EQ(Lkcalib("simulate --config " + Path("sim.yaml") + " --out " + folder).exit_code, 0);
   }
-  fs::path folder_;
 };
 
 TEST_F(PipelineCommands, SimulateExtractCalibrate) {
