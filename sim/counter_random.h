@@ -81,9 +81,7 @@ class FastGaussian {
       coarse_cells_[i] = static_cast<float>(InverseNormalCdf((i + 0.5) / 1024));
   }
 
-  // The quantile of cell `index` (12 bits) of 4096 equiprobable cells: one load, for the
-  // per-pixel draws of the depth renderer (a step of ~0.001 sigma near the centre).
-  double Cell(std::uint32_t index) const { return cells_[index & (kTableSize - 1)]; }
+  // The quantiles of 4096 equiprobable cells (12-bit index): one load a draw.
   const double* cells() const { return cells_.data(); }
   // The same with 1024 cells (10-bit index), so that one 32-bit draw can feed three.
   const float* coarse_cells() const { return coarse_cells_.data(); }

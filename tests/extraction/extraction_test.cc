@@ -31,8 +31,7 @@ TEST(FitTargetPlane, FindsTheTargetNotTheFloor) {
   const Plane truth = Plane{Eigen::Vector3d(0.3, -0.2, 1.0).normalized(), 2.0}.Canonical();
   int target_points = 0;
   const std::vector<Eigen::Vector3d> points = TargetAndFloor(truth, &target_points);
-  const std::optional<PlaneFit> fit =
-      FitTargetPlane(points, DepthIntrinsics(), PlaneExtractionOptions());
+  const std::optional<PlaneFit> fit = FitTargetPlane(points, PlaneExtractionOptions());
   ASSERT_TRUE(fit.has_value());
   EXPECT_LT(std::acos(std::min(1.0, fit->plane_in_depth.normal.dot(truth.normal))), 0.01);
   EXPECT_NEAR(fit->plane_in_depth.distance, truth.distance, 0.005);

@@ -32,10 +32,6 @@ LinearSystem BuildLinearSystem(const std::vector<PoseObservation>& observations)
   return system;
 }
 
-Eigen::Matrix<double, 9, 1> LinearSystemSingularValues(const LinearSystem& system) {
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(system.matrix).singularValues();
-}
-
 RigidTransform LinearSolver::TransformFromH(const Eigen::Matrix3d& h_matrix) {
   const Eigen::Vector3d h1 = h_matrix.col(0);
   const Eigen::Vector3d h2 = h_matrix.col(1);

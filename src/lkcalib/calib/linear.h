@@ -19,9 +19,6 @@ struct LinearSystem {
 
 LinearSystem BuildLinearSystem(const std::vector<PoseObservation>& observations);
 
-// Singular values of the compressed system, largest first.
-Eigen::Matrix<double, 9, 1> LinearSystemSingularValues(const LinearSystem& system);
-
 // Needs at least kMinPoses poses whose system has full rank 9; otherwise throws
 // InputError naming what is missing.
 class LinearSolver {

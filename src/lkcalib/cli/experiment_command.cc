@@ -271,7 +271,7 @@ void WriteFigureData(const TargetRun& run, int pose_id, const ExtractionOptions&
     const std::vector<Eigen::Vector3d> cloud =
         BackProject(depth, run.dataset.depth_camera, pose.roi);
     std::vector<int> inliers;
-    FitTargetPlane(cloud, run.dataset.depth_camera, options.plane, &inliers);
+    FitTargetPlane(cloud, options.plane, &inliers);
     std::vector<char> is_inlier(cloud.size(), 0);
     for (int i : inliers) is_inlier[i] = 1;
     std::ostringstream out;

@@ -83,7 +83,6 @@ std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& point
 }
 
 std::optional<PlaneFit> FitTargetPlane(const std::vector<Eigen::Vector3d>& points,
-                                       const DepthIntrinsics& /*k*/,
                                        const PlaneExtractionOptions& options,
                                        std::vector<int>* inliers) {
   const double min_cosine = std::cos(options.max_view_angle_deg * 3.14159265358979323846 / 180.0);

@@ -41,7 +41,6 @@ std::vector<Eigen::Vector3d> BackProject(const DepthImage& depth, const DepthInt
 // side walls are seen at grazing angles) the largest wins. `inliers` (optional) gets the winner's
 // indices into `points`.
 std::optional<PlaneFit> FitTargetPlane(const std::vector<Eigen::Vector3d>& points,
-                                       const DepthIntrinsics& intrinsics,
                                        const PlaneExtractionOptions& options,
                                        std::vector<int>* inliers = nullptr);
 

@@ -10,8 +10,7 @@ ExtractionResult ExtractCorrespondences(const Dataset& dataset, const Extraction
     extraction.id = pose.id;
     const DepthImage depth = ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera);
     const std::vector<Eigen::Vector3d> cloud = BackProject(depth, dataset.depth_camera, pose.roi);
-    const std::optional<PlaneFit> plane =
-        FitTargetPlane(cloud, dataset.depth_camera, options.plane);
+    const std::optional<PlaneFit> plane = FitTargetPlane(cloud, options.plane);
     if (!plane) {
       extraction.problem = "no plane with enough inliers in the region";
       result.poses.push_back(extraction);
