@@ -22,13 +22,13 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # header-only Boost.Math
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+# OpenCV: the real-data test (chessboard corners, solvePnP) only.
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc calib3d)
+find_package(PNG REQUIRED)  # depth PNGs: libpng directly (OpenCV imgcodecs pulls GDAL)
 
-# Debian's PCL config pulls in VTK, whose VTK::mpi target references MPI::MPI_C:
-# find MPI first so that target exists, otherwise configuring fails on a fresh
-# machine (see ../shared/docs/design.md).
-find_package(MPI COMPONENTS C)
-find_package(PCL 1.10 REQUIRED COMPONENTS common sample_consensus segmentation io)
+# Only the components lkcalib links (no io: its config pulls VTK, whose VTK::mpi target
+# needs MPI::MPI_C; the real-data test finds PCL io itself, see tests/).
+find_package(PCL 1.10 REQUIRED COMPONENTS common sample_consensus)
 
 # ---- Optional dependencies: switch themselves off, loudly --------------------
 set(LKCALIB_HAVE_IPOPT OFF)
@@ -55,6 +55,7 @@ if(LKCALIB_WITH_EMBREE)
   endif()
 endif()
 
+add_subdirectory(sim/synthetic)
 add_subdirectory(src)
 if(LKCALIB_HAVE_EMBREE)
   add_subdirectory(sim)

@@ -26,3 +26,4 @@ extraction:
 leave_one_pose_out: true
 table3: [chessboard, modified]  # Table 3 compares these two
 figure_pose: 3                  # the pose shown in Figures 1, 2 and 4
+reference: paper/reference.yaml   # the paper's Table 1, set beside ours in the README

@@ -16,3 +16,4 @@ extraction:
 leave_one_pose_out: true
 table3: [chessboard, modified]
 figure_pose: 3
+reference: paper/reference.yaml   # the paper's Table 1, set beside ours in the README

@@ -1,3 +1,5 @@
+# The Embree simulator; its Embree-free part (sim/synthetic/) is built in any case from
+# the top CMakeLists.
 add_library(lkcalib_sim
   scene.cc
   targets.cc
@@ -8,4 +10,4 @@ add_library(lkcalib_sim
 )
 target_include_directories(lkcalib_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(lkcalib_sim PRIVATE -Wall -Wextra)
-target_link_libraries(lkcalib_sim PUBLIC lkcalib_core embree Threads::Threads)
+target_link_libraries(lkcalib_sim PUBLIC lkcalib_io lkcalib_sim_synthetic embree Threads::Threads)

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "lkcalib/calib/synthetic_correspondences.h"
 #include "sim/kinect_model.h"
+#include "sim/synthetic/synthetic_correspondences.h"
 #include "sim/targets.h"
 
 namespace lkcalib::sim {

@@ -11,20 +11,22 @@
 #include <sstream>
 
 #include "lkcalib/common/error.h"
+#include "lkcalib/common/format.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/dataset.h"
-#include "lkcalib/io/transform_yaml.h"
+#include "lkcalib/io/geometry_yaml.h"
 #include "lkcalib/io/yaml_fields.h"
 
 namespace lkcalib::sim {
 namespace {
 
 // Strict map reading: every key must be known, so a typo is an error, not a default.
+// Every value read, or defaulted, is recorded in `resolved` (the config as parsed).
 class Section {
  public:
   Section(const YAML::Node& node, const YamlContext& context, std::string name,
-          const std::set<std::string>& keys)
-      : node_(node), context_(context), name_(std::move(name)) {
+          const std::set<std::string>& keys, YAML::Node resolved)
+      : node_(node), context_(context), name_(std::move(name)), resolved_(resolved) {
     present_ = node_.IsDefined() && !node_.IsNull();
     if (!present_) return;
     if (!node_.IsMap()) context_.Fail(name_, "a map", node_);
@@ -35,15 +37,19 @@ class Section {
   }
   void Get(const char* key, double* value) const {
     if (Has(key)) *value = context_.FiniteDouble(node_[key], Field(key));
+    resolved_[key] = *value;
   }
   void Get(const char* key, int* value) const {
     if (Has(key)) *value = context_.Integer(node_[key], Field(key));
+    resolved_[key] = *value;
   }
   void Get(const char* key, bool* value) const {
     if (Has(key)) *value = context_.Bool(node_[key], Field(key));
+    resolved_[key] = *value;
   }
   void Get(const char* key, std::string* value) const {
     if (Has(key)) *value = context_.String(node_[key], Field(key));
+    resolved_[key] = *value;
   }
   bool Has(const char* key) const { return present_ && node_[key].IsDefined(); }
   YAML::Node Child(const char* key) const { return Has(key) ? node_[key] : YAML::Node(); }
@@ -54,6 +60,7 @@ class Section {
   bool present_ = false;
   const YamlContext& context_;
   std::string name_;
+  mutable YAML::Node resolved_;  // a handle: writes reach the caller's tree
 };
 
 void Check(bool ok, const std::string& error, const YamlContext& context) {
@@ -63,15 +70,30 @@ void Check(bool ok, const std::string& error, const YamlContext& context) {
 }  // namespace
 
 SimulationConfig ReadSimulationConfig(const std::string& path) {
-  return ParseSimulationConfig(LoadYamlFile(path), path);
+  return ParseSimulationConfig(LoadYamlWithBase(path), path);
+}
+
+std::string DescribeUnitError(const DepthCameraConfig& camera) {
+  std::string text;
+  auto add = [&text](const char* name, double value, const char* unit) {
+    text += (text.empty() ? "" : ", ") + std::string(name) + " " + Fixed(value, 2) + " " + unit;
+  };
+  if (camera.unit_fx > 0 && camera.unit_fx != camera.fx) add("unit_fx", camera.unit_fx, "px");
+  if (camera.unit_fy > 0 && camera.unit_fy != camera.fy) add("unit_fy", camera.unit_fy, "px");
+  if (camera.unit_disparity_offset_px != 0)
+    add("unit_disparity_offset_px", camera.unit_disparity_offset_px, "px");
+  return text;
 }
 
 SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string& path) {
   const YamlContext context(path, "");
   SimulationConfig config;
+  YAML::Node& resolved = config.resolved;
+  resolved = YAML::Node(YAML::NodeType::Map);
   const Section top(root, context, "",
                     {"format", "seed", "threads", "poses", "write_raw_disparity", "roi_growth",
-                     "rig", "depth_camera", "laser", "target", "sampler", "scene", "description"});
+                     "rig", "depth_camera", "laser", "target", "sampler", "scene", "description"},
+                    resolved);
   std::string format;
   top.Get("format", &format);
   if (format != "lkcalib-sim/1")
@@ -83,6 +105,7 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
     }
     config.seed = static_cast<std::uint64_t>(seed);
   }
+  resolved["seed"] = config.seed;
   top.Get("threads", &config.threads);
   top.Get("poses", &config.poses);
   top.Get("write_raw_disparity", &config.write_raw_disparity);
@@ -92,20 +115,23 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   if (!(config.roi_growth >= 0 && config.roi_growth <= 5))
     context.Fail("roi_growth", "expected 0..5");
 
-  const Section rig(top.Child("rig"), context, "rig", {"depth_from_laser", "laser_height"});
+  const Section rig(top.Child("rig"), context, "rig", {"depth_from_laser", "laser_height"},
+                    resolved["rig"]);
   if (rig.Has("depth_from_laser")) {
     config.rig.depth_from_laser =
         ParseTransform(rig.Child("depth_from_laser"), context, "rig.depth_from_laser");
   }
+  resolved["rig"]["depth_from_laser"] =
+      LoadYamlString(FormatTransform(config.rig.depth_from_laser), "");
   rig.Get("laser_height", &config.rig.laser_height);
   if (!(config.rig.laser_height > 0)) context.Fail("rig.laser_height", "expected > 0 m");
 
   DepthCameraConfig& d = config.depth_camera;
-  const Section depth(
-      top.Child("depth_camera"), context, "depth_camera",
-      {"width", "height", "fx", "fy", "cx", "cy", "baseline", "subpixel_steps",
-       "disparity_noise_px", "lateral_jitter_px", "nguyen_axial_noise", "min_range", "max_range",
-       "raw_offset", "unit_fx", "unit_fy", "unit_disparity_offset_px"});
+  const Section depth(top.Child("depth_camera"), context, "depth_camera",
+                      {"width", "height", "fx", "fy", "cx", "cy", "baseline", "subpixel_steps",
+                       "disparity_noise_px", "lateral_jitter_px", "nguyen_axial_noise", "min_range",
+                       "max_range", "raw_offset", "unit_fx", "unit_fy", "unit_disparity_offset_px"},
+                      resolved["depth_camera"]);
   depth.Get("width", &d.width);
   depth.Get("height", &d.height);
   depth.Get("fx", &d.fx);
@@ -130,7 +156,8 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
                        "noise_sigma_near", "noise_near_limit", "noise_fraction_far", "bias_black",
                        "bias_incidence_gain", "bias_reference_range", "bias_range_exponent",
                        "dropout_max", "dropout_onset_deg", "dropout_width_deg", "min_return_cosine",
-                       "mixed_pixels", "beam_divergence", "mixed_pixel_jump"});
+                       "mixed_pixels", "beam_divergence", "mixed_pixel_jump"},
+                      resolved["laser"]);
   laser.Get("angle_min", &l.angle_min);
   laser.Get("angle_increment", &l.angle_increment);
   laser.Get("beams", &l.beams);
@@ -154,7 +181,8 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   TargetConfig& t = config.target;
   const Section target(top.Child("target"), context, "target",
                        {"pattern", "width", "height", "square", "band_centre", "band_height",
-                        "marker_size", "albedo_black", "albedo_white"});
+                        "marker_size", "albedo_black", "albedo_white"},
+                       resolved["target"]);
   target.Get("pattern", &t.pattern);
   target.Get("width", &t.width);
   target.Get("height", &t.height);
@@ -170,7 +198,8 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   PoseSamplerConfig& s = config.sampler;
   const Section sampler(top.Child("sampler"), context, "sampler",
                         {"min_distance", "max_distance", "max_azimuth_deg", "max_yaw_deg",
-                         "max_pitch_deg", "max_height_jitter", "max_attempts"});
+                         "max_pitch_deg", "max_height_jitter", "max_attempts"},
+                        resolved["sampler"]);
   sampler.Get("min_distance", &s.min_distance);
   sampler.Get("max_distance", &s.max_distance);
   sampler.Get("max_azimuth_deg", &s.max_azimuth_deg);
@@ -182,15 +211,17 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   SceneConfig& c = config.scene;
   const Section scene(top.Child("scene"), context, "scene",
                       {"floor", "floor_albedo", "back_wall_distance", "side_wall_distance",
-                       "wall_albedo", "furniture"});
+                       "wall_albedo", "furniture"},
+                      resolved["scene"]);
   if (scene.Has("furniture")) {
     const YAML::Node list = scene.Child("furniture");
     if (!list.IsSequence()) context.Fail("scene.furniture", "a list of tables and chairs", list);
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string name = "scene.furniture[" + std::to_string(i) + "]";
-      const Section item(
-          list[i], context, name,
-          {"kind", "x", "y", "yaw_deg", "width", "depth", "height", "leg", "albedo"});
+      YAML::Node resolved_item(YAML::NodeType::Map);
+      const Section item(list[i], context, name,
+                         {"kind", "x", "y", "yaw_deg", "width", "depth", "height", "leg", "albedo"},
+                         resolved_item);
       Furniture piece;
       item.Get("kind", &piece.kind);
       if (piece.kind == "chair") {
@@ -214,6 +245,7 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
         context.Fail(name, "expected width and depth > 2 legs, height > 5 cm, leg > 0");
       }
       config.scene.furniture.push_back(piece);
+      resolved["scene"]["furniture"].push_back(resolved_item);
     }
   }
   scene.Get("floor", &c.floor);

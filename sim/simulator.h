@@ -49,9 +49,16 @@ struct SimulationConfig {
   TargetConfig target;
   PoseSamplerConfig sampler;
   SceneConfig scene;
+  // Every key as parsed, defaults filled in: the provenance an experiment records.
+  YAML::Node resolved;
 };
 
-// Reads and checks a simulation config; InputError names the file and the field.
+// "unit_fx 590 px, ..." when the simulated Kinect has its own calibration error; empty
+// when it matches its nominal calibration.
+std::string DescribeUnitError(const DepthCameraConfig& camera);
+
+// Reads and checks a simulation config (a `base: FILE` is loaded first and the file merged
+// over it); InputError names the file and the field.
 SimulationConfig ReadSimulationConfig(const std::string& path);
 // The same from a YAML tree (e.g. a config with an experiment's overlay); `source` names
 // it in errors.

@@ -1,48 +1,99 @@
-set(LKCALIB_SOURCES
-  lkcalib/geometry/rigid_transform.cc
-  lkcalib/calib/types.cc
-  lkcalib/calib/linear.cc
-  lkcalib/calib/pose_compression.cc
-  lkcalib/calib/ceres_common.cc
-  lkcalib/calib/translation_only.cc
-  lkcalib/calib/rotation_translation.cc
-  lkcalib/calib/beam.cc
-  lkcalib/calib/observability.cc
-  lkcalib/calib/registry.cc
-  lkcalib/calib/pose_rejection.cc
-  lkcalib/calib/synthetic_correspondences.cc
-  lkcalib/eval/metrics.cc
-  lkcalib/eval/summary.cc
-  lkcalib/eval/calibration_report.cc
-  lkcalib/io/atomic_file.cc
-  lkcalib/io/yaml_fields.cc
-  lkcalib/io/correspondences.cc
-  lkcalib/io/transform_yaml.cc
-  lkcalib/io/dataset.cc
-  lkcalib/extraction/depth_plane.cc
-  lkcalib/extraction/laser_line.cc
-  lkcalib/extraction/extract.cc
-  lkcalib/eval/kruskal_wallis.cc
-)
+# One library a stage, each linking only to the stages below it (design.md, "one
+# pipeline, one folder per stage"); tests/architecture/ checks that no source includes a
+# stage it does not link.
+#
+#   common <- geometry <- correspondences <- calib <- eval
+#          \            \- sensor <- extraction      \
+#           \- io (geometry, correspondences, sensor)  experiment (all; sim when built)
+#   sim/synthetic (geometry, correspondences); sim (sensor, io, sim/synthetic)
+
+# The git revision of the source tree, at configure time; configuring again (which a
+# commit triggers through the dependency on .git/HEAD and the branch ref) refreshes it.
+set(LKCALIB_GIT_REVISION unknown)
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" rev-parse HEAD
+                  OUTPUT_VARIABLE LKCALIB_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE git_status ERROR_QUIET)
+  if(NOT git_status EQUAL 0)
+    set(LKCALIB_GIT_REVISION unknown)
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/.git/HEAD")
+  file(READ "${PROJECT_SOURCE_DIR}/.git/HEAD" git_head)
+  if(git_head MATCHES "^ref: ([^\n]+)")
+    if(EXISTS "${PROJECT_SOURCE_DIR}/.git/${CMAKE_MATCH_1}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+                   "${PROJECT_SOURCE_DIR}/.git/${CMAKE_MATCH_1}")
+    endif()
+  endif()
+endif()
+configure_file(lkcalib/common/version.h.in
+               "${CMAKE_CURRENT_BINARY_DIR}/generated/lkcalib/common/version.h" @ONLY)
+
+function(lkcalib_stage name)
+  cmake_parse_arguments(STAGE "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} ${STAGE_SOURCES})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_link_libraries(${name} PUBLIC ${STAGE_PUBLIC} PRIVATE ${STAGE_PRIVATE})
+endfunction()
+
+add_library(lkcalib_common INTERFACE)
+target_include_directories(lkcalib_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                    ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+lkcalib_stage(lkcalib_geometry SOURCES lkcalib/geometry/rigid_transform.cc
+              PUBLIC lkcalib_common Eigen3::Eigen)
+lkcalib_stage(lkcalib_correspondences SOURCES lkcalib/correspondences/pose_observation.cc
+              PUBLIC lkcalib_geometry)
+lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc PUBLIC lkcalib_common)
+lkcalib_stage(lkcalib_io
+  SOURCES lkcalib/io/atomic_file.cc lkcalib/io/yaml_fields.cc lkcalib/io/geometry_yaml.cc
+          lkcalib/io/correspondences.cc lkcalib/io/dataset.cc lkcalib/io/png.cc
+  PUBLIC lkcalib_correspondences lkcalib_sensor yaml-cpp
+  PRIVATE PNG::PNG)
+
+# The solvers: every file pair in calib/solvers/ (README, "Adding a solver").
+file(GLOB LKCALIB_SOLVER_SOURCES CONFIGURE_DEPENDS lkcalib/calib/solvers/*.cc)
+if(NOT LKCALIB_HAVE_IPOPT)
+  list(FILTER LKCALIB_SOLVER_SOURCES EXCLUDE REGEX "_ipopt\\.cc$")
+endif()
+lkcalib_stage(lkcalib_calib
+  SOURCES lkcalib/calib/solver.cc lkcalib/calib/pose_compression.cc lkcalib/calib/ceres_common.cc
+          lkcalib/calib/observability.cc lkcalib/calib/registry.cc
+          lkcalib/calib/robust_estimation.cc lkcalib/calib/pose_rejection.cc
+          ${LKCALIB_SOLVER_SOURCES}
+  PUBLIC lkcalib_correspondences Ceres::ceres)
 if(LKCALIB_HAVE_IPOPT)
-  list(APPEND LKCALIB_SOURCES lkcalib/calib/rotation_translation_ipopt.cc)
+  target_compile_definitions(lkcalib_calib PUBLIC LKCALIB_HAVE_IPOPT)
+  target_link_libraries(lkcalib_calib PRIVATE PkgConfig::IPOPT)
 endif()
 
-add_library(lkcalib_core ${LKCALIB_SOURCES})
-set_target_properties(lkcalib_core PROPERTIES OUTPUT_NAME lkcalib)
-target_include_directories(lkcalib_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(lkcalib_core PRIVATE -Wall -Wextra)
-target_link_libraries(lkcalib_core PUBLIC Eigen3::Eigen Ceres::ceres yaml-cpp Boost::boost
-                                          opencv_core opencv_imgcodecs
-                                   PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
-                                           ${PCL_SEGMENTATION_LIBRARIES})
-target_include_directories(lkcalib_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(lkcalib_core PRIVATE ${PCL_DEFINITIONS})
-if(LKCALIB_HAVE_IPOPT)
-  target_compile_definitions(lkcalib_core PUBLIC LKCALIB_HAVE_IPOPT)
-  target_link_libraries(lkcalib_core PRIVATE PkgConfig::IPOPT)
+lkcalib_stage(lkcalib_eval
+  SOURCES lkcalib/eval/metrics.cc lkcalib/eval/summary.cc lkcalib/eval/kruskal_wallis.cc
+          lkcalib/eval/tables.cc lkcalib/eval/calibration_report.cc
+  PUBLIC lkcalib_calib Boost::boost)
+
+# Only the PCL libraries RANSAC needs: no VTK, no PCL io (start-up time, README).
+lkcalib_stage(lkcalib_extraction
+  SOURCES lkcalib/extraction/depth_plane.cc lkcalib/extraction/laser_line.cc
+          lkcalib/extraction/extract.cc
+  PUBLIC lkcalib_correspondences lkcalib_sensor
+  PRIVATE pcl_common pcl_sample_consensus)
+target_include_directories(lkcalib_extraction SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(lkcalib_extraction PRIVATE ${PCL_DEFINITIONS})
+
+lkcalib_stage(lkcalib_experiment
+  SOURCES lkcalib/experiment/dataset_extraction.cc lkcalib/experiment/config.cc
+          lkcalib/experiment/reference.cc lkcalib/experiment/runner.cc
+          lkcalib/experiment/report.cc lkcalib/experiment/provenance.cc
+          lkcalib/experiment/experiment.cc
+  PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction)
+target_include_directories(lkcalib_experiment SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+if(LKCALIB_HAVE_EMBREE)
+  # The simulator lives in sim/ (added after src/): experiments can simulate their targets.
+  target_compile_definitions(lkcalib_experiment PRIVATE LKCALIB_HAVE_EMBREE)
+  target_link_libraries(lkcalib_experiment PRIVATE lkcalib_sim embree)
 endif()
-add_library(lkcalib::lkcalib ALIAS lkcalib_core)
 
 add_executable(lkcalib
   lkcalib/cli/main.cc
@@ -52,9 +103,8 @@ add_executable(lkcalib
   lkcalib/cli/experiment_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
-target_link_libraries(lkcalib PRIVATE lkcalib_core CLI11::CLI11)
+target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_sim_synthetic CLI11::CLI11)
 if(LKCALIB_HAVE_EMBREE)
-  # The simulator lives in sim/ (added after src/); its subcommand is built with it.
   target_sources(lkcalib PRIVATE lkcalib/cli/simulate_command.cc)
   target_compile_definitions(lkcalib PRIVATE LKCALIB_HAVE_EMBREE)
   target_link_libraries(lkcalib PRIVATE lkcalib_sim)

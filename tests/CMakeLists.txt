@@ -3,7 +3,8 @@ include(GoogleTest)
 # One test binary a folder of src/, mirroring it.
 function(lkcalib_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE lkcalib_core GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lkcalib_experiment lkcalib_sim_synthetic GTest::gtest
+                                        GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     LKCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LKCALIB_BINARY="$<TARGET_FILE:lkcalib>")
@@ -25,7 +26,12 @@ lkcalib_test(extraction_test extraction/extraction_test.cc)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc)
 lkcalib_test(cli_test cli/calibrate_command_test.cc)
 lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc)
-target_link_libraries(real_data_test PRIVATE opencv_calib3d opencv_imgproc ${PCL_COMMON_LIBRARIES}
+# PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is
+# found first (a fresh machine fails to configure otherwise, design.md).
+find_package(MPI COMPONENTS C)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io segmentation)
+target_link_libraries(real_data_test PRIVATE opencv_calib3d opencv_imgproc opencv_imgcodecs
+                                             ${PCL_COMMON_LIBRARIES}
                                              ${PCL_IO_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
 target_include_directories(real_data_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
@@ -33,7 +39,9 @@ if(LKCALIB_BUILD_BENCHMARKS)
   find_package(benchmark)
   if(benchmark_FOUND)
     add_executable(calib_benchmark benchmarks/calib_benchmark.cc)
-    target_link_libraries(calib_benchmark PRIVATE lkcalib_core benchmark::benchmark)
+    target_link_libraries(calib_benchmark PRIVATE lkcalib_experiment lkcalib_sim_synthetic
+                                                  benchmark::benchmark)
+    target_include_directories(calib_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   else()
     message(WARNING "lkcalib: Google Benchmark not found (libbenchmark-dev); benchmarks are off")
   endif()

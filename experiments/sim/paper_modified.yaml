@@ -1,74 +1,13 @@
 # The paper's modified-target capture (Devaux et al. 2014, Figure 3 right, Section 3.1):
 # 16 poses of an 80 x 80 cm board, white band across the scan line, markers above, 89 mm
-# chessboard below, low-cost 2-D laser below a Kinect on a robot.
-# Sources: anchors.md (A), the paper (P). Values marked uncertain are ours.
+# chessboard below. Everything but the target is the paper's rig (paper_rig.yaml, with
+# its sources).
 format: lkcalib-sim/1
+base: paper_rig.yaml
 description: paper modified target (white band where the laser crosses), 16 poses
 seed: 2015
-threads: 2              # output is identical on any thread count
-poses: 16               # P: 16 poses per target
-write_raw_disparity: true
-roi_growth: 0.25        # the user's rough box: target box grown 25 % each side (uncertain)
-rig:
-  # p_depth = R p_laser + t. Laser x forward, y left, z up; depth x right, y down, z
-  # forward; laser 10 cm below the Kinect (P, Figure 5; the 10 cm is uncertain).
-  depth_from_laser: {R: [0, -1, 0, 0, 0, -1, 1, 0, 0], t: [0.0, 0.10, 0.0]}
-  laser_height: 0.45    # m above the floor (uncertain)
-depth_camera:
-  width: 640            # A: Kinect v1 depth at 640 x 480
-  height: 480
-  fx: 575.8157          # A: ROS/OpenNI default intrinsics
-  fy: 575.8157
-  cx: 314.5
-  cy: 235.5
-  baseline: 0.075       # A: b ~ 7.5 cm (wiki.ros.org kinect_calibration/technical)
-  subpixel_steps: 8     # A: disparity in 1/8 px steps
-  disparity_noise_px: 0.1667   # A: simkinect sigma 1/6 px
-  lateral_jitter_px: 0.5       # A: simkinect pixel shift sigma 0.5 px
-  nguyen_axial_noise: false    # A: Nguyen et al. 2012 model, off (disparity noise covers it)
-  min_range: 0.8        # A: default mode 0.8-4.0 m
-  max_range: 4.0
-  raw_offset: 1090      # raw = 1090 - 8 d (doff, ROS kinect_calibration; uncertain)
-laser:
-  angle_min: -2.0862    # A: SCIP 2.0, steps 44..725 of 1024, front step 384
-  angle_increment: 0.0061359   # A: 2 pi / 1024
-  beams: 682
-  range_min: 0.02       # A: 20-5600 mm
-  range_max: 5.6
-  noise_sigma_near: 0.005      # A: URG-04LX +-10 mm to 1 m, taken as a 2-sigma bound (uncertain)
-  noise_near_limit: 1.0
-  noise_fraction_far: 0.005    # A: +-1 % of range beyond 1 m, 2 sigma (uncertain)
-  bias_black: 0.0325           # black reads 3.25 cm long at 2 m, 0 deg (uncertain) ...
-  bias_incidence_gain: 5.0     # ... x (1 + 5 (1/cos - 1)): 5.76 cm at 2 m, 30 deg (P, Fig. 4)
-  bias_reference_range: 2.0
-  bias_range_exponent: 1.0     # crenels grow with distance (P); linear is uncertain
-  dropout_max: 0.8             # dark squares lose returns ...
-  dropout_onset_deg: 30.0      # ... from about 30 deg of incidence (P, Figure 4)
-  dropout_width_deg: 4.0
-  min_return_cosine: 0.02
-  mixed_pixels: true           # A: footprint < 20 mm at 2 m
-  beam_divergence: 0.01
-  mixed_pixel_jump: 0.10
 target:
   pattern: modified
-  width: 0.80           # P: 80 x 80 cm
-  height: 0.80
-  square: 0.089         # P: 89 x 89 mm
   band_centre: 0.40     # P, Fig. 3 right: white band where the scan plane crosses (uncertain size)
   band_height: 0.16
   marker_size: 0.089    # P: visual markers above the band
-  albedo_black: 0.05    # near-infrared albedo of print and paper (uncertain)
-  albedo_white: 0.90
-sampler:
-  min_distance: 1.2     # m; P: "different distances"; full board in view from ~1.2 m
-  max_distance: 3.0
-  max_azimuth_deg: 15
-  max_yaw_deg: 35       # P: "different orientations"; losses from 30 deg are in the data
-  max_pitch_deg: 25
-  max_height_jitter: 0.03
-scene:
-  floor: true
-  floor_albedo: 0.3
-  back_wall_distance: 4.5
-  side_wall_distance: 2.5
-  wall_albedo: 0.6

@@ -5,14 +5,15 @@
 
 #include <map>
 
-#include "lkcalib/calib/beam.h"
-#include "lkcalib/calib/linear.h"
+#include "calib/test_scenes.h"
 #include "lkcalib/calib/registry.h"
-#include "lkcalib/calib/rotation_translation.h"
-#include "lkcalib/calib/synthetic_correspondences.h"
-#include "lkcalib/calib/translation_only.h"
+#include "lkcalib/calib/solvers/beam.h"
+#include "lkcalib/calib/solvers/linear.h"
+#include "lkcalib/calib/solvers/rotation_translation.h"
+#include "lkcalib/calib/solvers/translation_only.h"
+#include "sim/synthetic/synthetic_correspondences.h"
 #ifdef LKCALIB_HAVE_IPOPT
-#include "lkcalib/calib/rotation_translation_ipopt.h"
+#include "lkcalib/calib/solvers/rotation_translation_ipopt.h"
 #endif
 
 namespace lkcalib {
@@ -38,9 +39,9 @@ template <typename Solve>
 void RunNonlinear(benchmark::State& state, Solve solve) {
   const SyntheticScene& scene =
       Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  const RigidTransform start = LinearSolver::Solve(scene.observations).depth_from_laser;
+  const RigidTransform start = Ok(LinearSolver::Solve(scene.observations, {}, {})).depth_from_laser;
   SolverOptions options;
-  options.compute_covariance = false;
+  options.rt.compute_covariance = false;
   for (auto _ : state) benchmark::DoNotOptimize(solve(scene.observations, start, options));
   state.counters["points"] = CountPoints(scene.observations);
 }
@@ -48,7 +49,8 @@ void RunNonlinear(benchmark::State& state, Solve solve) {
 void BM_Linear(benchmark::State& state) {
   const SyntheticScene& scene =
       Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  for (auto _ : state) benchmark::DoNotOptimize(LinearSolver::Solve(scene.observations));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(Ok(LinearSolver::Solve(scene.observations, {}, {})));
 }
 void BM_TranslationOnly(benchmark::State& state) {
   RunNonlinear(state, &TranslationOnlySolver::Solve);
@@ -69,7 +71,7 @@ void BM_CalibrateAllMethods(benchmark::State& state) {
       Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const std::vector<std::string> methods = AvailableMethodNames();
   for (auto _ : state)
-    benchmark::DoNotOptimize(RunMethods(scene.observations, methods, SolverOptions()));
+    benchmark::DoNotOptimize(Ok(RunMethods(scene.observations, methods, SolverOptions())));
 }
 
 #define LKCALIB_SIZES Args({16, 80})->Args({1000, 700})->Unit(benchmark::kMillisecond)

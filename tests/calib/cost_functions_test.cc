@@ -73,8 +73,8 @@ TEST(BeamResidual, RefusesARayParallelToThePlane) {
   // Plane containing the ray direction: n . r = 0.
   const Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double residual = 0.0;
-  EXPECT_FALSE(BeamResidualValue<double>(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(),
-                                         normal, 1.0, Eigen::Vector2d(1.0, 0.5), &residual));
+  EXPECT_FALSE(BeamDistance<double>(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), normal,
+                                    1.0, Eigen::Vector2d(1.0, 0.5), &residual));
 }
 
 }  // namespace

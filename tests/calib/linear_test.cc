@@ -1,4 +1,4 @@
-#include "lkcalib/calib/linear.h"
+#include "lkcalib/calib/solvers/linear.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@ namespace {
 TEST(LinearSolver, RecoversExactGeometry) {
   for (std::uint64_t seed : {1, 2, 3, 4}) {
     const SyntheticScene scene = GenerateSyntheticCorrespondences(ExactOptions(seed));
-    const SolverResult result = LinearSolver::Solve(scene.observations);
+    const SolverResult result = Ok(LinearSolver::Solve(scene.observations, {}, {}));
     EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9) << seed;
     EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9) << seed;
     EXPECT_NEAR(result.depth_from_laser.rotation.determinant(), 1.0, 1e-12);
@@ -24,7 +24,7 @@ TEST(LinearSolver, RecoversExactGeometryFromMinimalFivePoses) {
   options.num_poses = LinearSolver::kMinPoses;
   options.points_per_pose = 2;  // two points a segment are all Eq. (5) uses
   const SyntheticScene scene = GenerateSyntheticCorrespondences(options);
-  const SolverResult result = LinearSolver::Solve(scene.observations);
+  const SolverResult result = Ok(LinearSolver::Solve(scene.observations, {}, {}));
   EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9);
   EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9);
 }
@@ -53,12 +53,9 @@ TEST(LinearSolver, RefusesFewerThanFivePoses) {
   SyntheticOptions options = ExactOptions();
   options.num_poses = 4;
   const SyntheticScene scene = GenerateSyntheticCorrespondences(options);
-  try {
-    LinearSolver::Solve(scene.observations);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("at least 5"), std::string::npos) << e.what();
-  }
+  const SolverOutcome outcome = LinearSolver::Solve(scene.observations, {}, {});
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.failure.find("at least 5"), std::string::npos) << outcome.failure;
 }
 
 TEST(LinearSolver, RefusesRankDeficientSystem) {
@@ -66,12 +63,9 @@ TEST(LinearSolver, RefusesRankDeficientSystem) {
   const SyntheticScene scene = GenerateSyntheticCorrespondences(ExactOptions());
   std::vector<PoseObservation> copies(5, scene.observations[0]);
   for (int j = 0; j < 5; ++j) copies[j].id = j;
-  try {
-    LinearSolver::Solve(copies);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("rank"), std::string::npos) << e.what();
-  }
+  const SolverOutcome outcome = LinearSolver::Solve(copies, {}, {});
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.failure.find("rank"), std::string::npos) << outcome.failure;
 }
 
 TEST(LinearSolver, TransformFromHGuardsDeterminant) {

@@ -3,15 +3,15 @@
 #include <Eigen/Eigenvalues>
 
 #include "calib/test_scenes.h"
-#include "lkcalib/calib/beam.h"
-#include "lkcalib/calib/linear.h"
 #include "lkcalib/calib/registry.h"
-#include "lkcalib/calib/rotation_translation.h"
-#include "lkcalib/calib/translation_only.h"
+#include "lkcalib/calib/solvers/beam.h"
+#include "lkcalib/calib/solvers/linear.h"
+#include "lkcalib/calib/solvers/rotation_translation.h"
+#include "lkcalib/calib/solvers/translation_only.h"
 #include "lkcalib/common/random.h"
 #include "lkcalib/eval/metrics.h"
 #ifdef LKCALIB_HAVE_IPOPT
-#include "lkcalib/calib/rotation_translation_ipopt.h"
+#include "lkcalib/calib/solvers/rotation_translation_ipopt.h"
 #endif
 
 namespace lkcalib {
@@ -30,10 +30,10 @@ TEST(NonlinearSolvers, RecoverExactGeometryFromAPerturbedStart) {
   const RigidTransform start = Perturbed(scene.depth_from_laser);
   const SolverOptions options;
   std::vector<SolverResult> results = {
-      RotationTranslationSolver::Solve(scene.observations, start, options),
-      BeamSolver::Solve(scene.observations, start, options)};
+      Ok(RotationTranslationSolver::Solve(scene.observations, start, options)),
+      Ok(BeamSolver::Solve(scene.observations, start, options))};
 #ifdef LKCALIB_HAVE_IPOPT
-  results.push_back(RotationTranslationIpoptSolver::Solve(scene.observations, start, options));
+  results.push_back(Ok(RotationTranslationIpoptSolver::Solve(scene.observations, start, options)));
 #endif
   for (const SolverResult& result : results) {
     EXPECT_TRUE(result.converged) << result.method << ": " << result.message;
@@ -49,7 +49,7 @@ TEST(TranslationOnlySolver, RecoversTranslationWithTheTrueRotation) {
   RigidTransform start = scene.depth_from_laser;
   start.translation += Eigen::Vector3d(0.1, 0.1, -0.1);
   const SolverResult result =
-      TranslationOnlySolver::Solve(scene.observations, start, SolverOptions());
+      Ok(TranslationOnlySolver::Solve(scene.observations, start, SolverOptions()));
   EXPECT_TRUE(result.converged) << result.message;
   EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9);
   EXPECT_EQ(result.depth_from_laser.rotation, start.rotation);
@@ -58,7 +58,7 @@ TEST(TranslationOnlySolver, RecoversTranslationWithTheTrueRotation) {
 TEST(RegistryRunMethods, AllMethodsRecoverExactGeometry) {
   const SyntheticScene scene = GenerateSyntheticCorrespondences(ExactOptions(8));
   const std::vector<SolverResult> results =
-      RunMethods(scene.observations, AvailableMethodNames(), SolverOptions());
+      Ok(RunMethods(scene.observations, AvailableMethodNames(), SolverOptions()));
   ASSERT_EQ(results.size(), AvailableMethodNames().size());
   for (const SolverResult& result : results) {
     EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9)
@@ -74,7 +74,7 @@ TEST(NonlinearSolvers, BeatLinearWithNoise) {
   for (std::uint64_t seed = 10; seed < 20; ++seed) {
     const SyntheticScene scene = GenerateSyntheticCorrespondences(NoisyOptions(seed));
     const std::vector<SolverResult> results =
-        RunMethods(scene.observations, {"linear", "t", "rt", "beam"}, SolverOptions());
+        Ok(RunMethods(scene.observations, {"linear", "t", "rt", "beam"}, SolverOptions()));
     linear_error += TranslationError(results[0].depth_from_laser, scene.depth_from_laser);
     t_error += TranslationError(results[1].depth_from_laser, scene.depth_from_laser);
     rt_error += TranslationError(results[2].depth_from_laser, scene.depth_from_laser);
@@ -98,12 +98,12 @@ TEST(NonlinearSolvers, BeatLinearWithNoise) {
 TEST(RotationTranslationIpoptSolver, AgreesWithCeresOnNoisyData) {
   for (std::uint64_t seed : {21, 22, 23}) {
     const SyntheticScene scene = GenerateSyntheticCorrespondences(NoisyOptions(seed));
-    const SolverResult linear = LinearSolver::Solve(scene.observations);
+    const SolverResult linear = Ok(LinearSolver::Solve(scene.observations, {}, {}));
     const SolverOptions options;
     const SolverResult ceres_rt =
-        RotationTranslationSolver::Solve(scene.observations, linear.depth_from_laser, options);
-    const SolverResult ipopt_rt =
-        RotationTranslationIpoptSolver::Solve(scene.observations, linear.depth_from_laser, options);
+        Ok(RotationTranslationSolver::Solve(scene.observations, linear.depth_from_laser, options));
+    const SolverResult ipopt_rt = Ok(RotationTranslationIpoptSolver::Solve(
+        scene.observations, linear.depth_from_laser, options));
     EXPECT_TRUE(ipopt_rt.converged) << ipopt_rt.message;
     EXPECT_LT(RotationError(ceres_rt.depth_from_laser, ipopt_rt.depth_from_laser), 1e-6) << seed;
     EXPECT_LT(TranslationError(ceres_rt.depth_from_laser, ipopt_rt.depth_from_laser), 1e-6) << seed;
@@ -113,13 +113,13 @@ TEST(RotationTranslationIpoptSolver, AgreesWithCeresOnNoisyData) {
 
 TEST(RotationTranslationIpoptSolver, LimitedMemoryHessianGetsCloseAndSaysHowFar) {
   const SyntheticScene scene = GenerateSyntheticCorrespondences(NoisyOptions(22));
-  const SolverResult linear = LinearSolver::Solve(scene.observations);
+  const SolverResult linear = Ok(LinearSolver::Solve(scene.observations, {}, {}));
   SolverOptions options;
-  options.ipopt_exact_hessian = false;
+  options.rt_ipopt.exact_hessian = false;
   const SolverResult ceres_rt =
-      RotationTranslationSolver::Solve(scene.observations, linear.depth_from_laser, options);
-  const SolverResult ipopt_rt =
-      RotationTranslationIpoptSolver::Solve(scene.observations, linear.depth_from_laser, options);
+      Ok(RotationTranslationSolver::Solve(scene.observations, linear.depth_from_laser, options));
+  const SolverResult ipopt_rt = Ok(
+      RotationTranslationIpoptSolver::Solve(scene.observations, linear.depth_from_laser, options));
   EXPECT_FALSE(ipopt_rt.message.empty());
   EXPECT_LT(RotationError(ceres_rt.depth_from_laser, ipopt_rt.depth_from_laser), 1e-4);
   EXPECT_LT(TranslationError(ceres_rt.depth_from_laser, ipopt_rt.depth_from_laser), 1e-4);
@@ -134,8 +134,10 @@ TEST(RotationTranslationSolver, CovarianceShrinksWithMorePoints) {
   many.points_per_pose = 320;
   const SyntheticScene few_scene = GenerateSyntheticCorrespondences(few);
   const SyntheticScene many_scene = GenerateSyntheticCorrespondences(many);
-  const SolverResult few_result = RunMethods(few_scene.observations, {"rt"}, SolverOptions())[0];
-  const SolverResult many_result = RunMethods(many_scene.observations, {"rt"}, SolverOptions())[0];
+  const SolverResult few_result =
+      Ok(RunMethods(few_scene.observations, {"rt"}, SolverOptions()))[0];
+  const SolverResult many_result =
+      Ok(RunMethods(many_scene.observations, {"rt"}, SolverOptions()))[0];
   ASSERT_TRUE(few_result.covariance.has_value());
   ASSERT_TRUE(many_result.covariance.has_value());
   const Eigen::Matrix<double, 6, 6>& c = *few_result.covariance;
@@ -162,7 +164,7 @@ TEST(RotationTranslationSolver, CovarianceMatchesTheSpreadOverNoiseDraws) {
     for (PoseObservation& pose : noisy) {
       for (Eigen::Vector2d& p : pose.points_in_laser) p *= 1.0 + random.Gaussian(0.01) / p.norm();
     }
-    const SolverResult result = RunMethods(noisy, {"rt"}, SolverOptions())[0];
+    const SolverResult result = Ok(RunMethods(noisy, {"rt"}, SolverOptions()))[0];
     translations.push_back(result.depth_from_laser.translation);
     predicted_variance += result.covariance->diagonal().tail<3>() / draws;
   }

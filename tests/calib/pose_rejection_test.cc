@@ -22,7 +22,7 @@ TEST(RejectInconsistentPoses, FindsExactlyTheTwoBadPosesOfTwelve) {
   for (std::uint64_t seed : {1, 2, 3}) {
     const SyntheticScene scene = SceneWithBadPoses(12, 2, seed);
     const PoseRejectionResult result =
-        RejectInconsistentPoses(scene.observations, PoseRejectionOptions(), SolverOptions());
+        RejectInconsistentPoses(scene.observations, RobustEstimationOptions(), SolverOptions());
     EXPECT_EQ(result.rejected_ids, (std::vector<int>{10, 11})) << seed;
     EXPECT_TRUE(result.subsets_exhaustive);
     EXPECT_EQ(result.subsets_tried, 792);
@@ -34,14 +34,14 @@ TEST(RejectInconsistentPoses, FindsExactlyTheTwoBadPosesOfTwelve) {
 TEST(RejectInconsistentPoses, KeepsEveryPoseOfACleanScene) {
   const SyntheticScene scene = SceneWithBadPoses(12, 0, 4);
   const PoseRejectionResult result =
-      RejectInconsistentPoses(scene.observations, PoseRejectionOptions(), SolverOptions());
+      RejectInconsistentPoses(scene.observations, RobustEstimationOptions(), SolverOptions());
   EXPECT_TRUE(result.rejected_ids.empty());
   EXPECT_EQ(result.inlier_ids.size(), 12u);
 }
 
 TEST(RejectInconsistentPoses, GivenThresholdUsesMsacAndReportsIt) {
   const SyntheticScene scene = SceneWithBadPoses(16, 3, 5);
-  PoseRejectionOptions options;
+  RobustEstimationOptions options;
   options.threshold = 0.03;
   options.max_subsets = 500;  // C(16, 5) = 4368: sampled, seeded
   const PoseRejectionResult result =
@@ -54,16 +54,18 @@ TEST(RejectInconsistentPoses, GivenThresholdUsesMsacAndReportsIt) {
   const PoseRejectionResult again =
       RejectInconsistentPoses(scene.observations, options, SolverOptions());
   EXPECT_EQ(again.rejected_ids, result.rejected_ids);
-  EXPECT_EQ(again.pose_rms.front().orthogonal, result.pose_rms.front().orthogonal);
+  EXPECT_EQ(again.pose_rms.front(), result.pose_rms.front());
 }
 
 TEST(RejectInconsistentPoses, AfterRejectionTheCalibrationIsAccurate) {
   const SyntheticScene scene = SceneWithBadPoses(12, 2, 6);
   const PoseRejectionResult result =
-      RejectInconsistentPoses(scene.observations, PoseRejectionOptions(), SolverOptions());
-  std::vector<PoseObservation> inliers(scene.observations.begin(), scene.observations.begin() + 10);
-  const SolverResult rt = RunMethods(inliers, {"rt"}, SolverOptions())[0];
-  const SolverResult contaminated = RunMethods(scene.observations, {"rt"}, SolverOptions())[0];
+      RejectInconsistentPoses(scene.observations, RobustEstimationOptions(), SolverOptions());
+  ASSERT_EQ(result.inlier_ids, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
+  const std::vector<PoseObservation> inliers = SelectPoses(scene.observations, result.inlier_ids);
+  ASSERT_EQ(inliers.size(), 10u);
+  const SolverResult rt = Ok(RunMethods(inliers, {"rt"}, SolverOptions()))[0];
+  const SolverResult contaminated = Ok(RunMethods(scene.observations, {"rt"}, SolverOptions()))[0];
   EXPECT_LT(TranslationError(rt.depth_from_laser, scene.depth_from_laser),
             TranslationError(contaminated.depth_from_laser, scene.depth_from_laser));
   EXPECT_EQ(result.inlier_ids.size(), 10u);
@@ -71,13 +73,14 @@ TEST(RejectInconsistentPoses, AfterRejectionTheCalibrationIsAccurate) {
 
 TEST(RejectInconsistentPoses, RefusesTooFewPoses) {
   const SyntheticScene scene = SceneWithBadPoses(5, 0, 7);
-  EXPECT_THROW(RejectInconsistentPoses(scene.observations, PoseRejectionOptions(), SolverOptions()),
-               InputError);
+  EXPECT_THROW(
+      RejectInconsistentPoses(scene.observations, RobustEstimationOptions(), SolverOptions()),
+      InputError);
 }
 
 TEST(RejectInconsistentPoses, RefusesANonPositiveThreshold) {
   const SyntheticScene scene = SceneWithBadPoses(8, 0, 8);
-  PoseRejectionOptions options;
+  RobustEstimationOptions options;
   options.threshold = -1.0;
   EXPECT_THROW(RejectInconsistentPoses(scene.observations, options, SolverOptions()), InputError);
 }

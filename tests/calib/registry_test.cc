@@ -8,12 +8,32 @@ namespace lkcalib {
 namespace {
 
 TEST(ParseMethodList, AllIsEveryBuiltMethodInPaperOrder) {
-  const std::vector<std::string> all = ParseMethodList("all");
-  EXPECT_EQ(all, AvailableMethodNames());
-  EXPECT_EQ(all.front(), "linear");
 #ifdef LKCALIB_HAVE_IPOPT
-  EXPECT_EQ(all.size(), 5u);
+  const std::vector<std::string> expected = {"linear", "t", "rt", "rt-ipopt", "beam"};
+#else
+  const std::vector<std::string> expected = {"linear", "t", "rt", "beam"};
 #endif
+  EXPECT_EQ(ParseMethodList("all"), expected);
+}
+
+TEST(SolverTable, EveryRowHasANameAPaperColumnAndASolverOrAReason) {
+  for (const SolverSpec& spec : SolverTable()) {
+    EXPECT_NE(std::string(spec.name), "");
+    EXPECT_NE(std::string(spec.paper_name), "") << spec.name;
+    if (!spec.available()) EXPECT_NE(std::string(spec.not_built_reason), "") << spec.name;
+    EXPECT_EQ(FindSolver(spec.name), &spec);
+  }
+  EXPECT_EQ(FindSolver("nope"), nullptr);
+}
+
+TEST(ParseMethodList, ErrorsNameTheFieldTheListCameFrom) {
+  try {
+    ParseMethodList("rt,foo", "experiment.yaml: methods");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("experiment.yaml: methods: unknown method 'foo'", 0), 0u)
+        << e.what();
+  }
 }
 
 TEST(ParseMethodList, ListIsOrderedAndDeduplicated) {

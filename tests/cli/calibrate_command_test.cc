@@ -26,7 +26,9 @@ TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("Mean  Orthog."), std::string::npos) << run.out;
   const std::string yaml = Slurp(Path("cal.yaml"));
-  for (const char* method : {"linear:", "t:", "rt:", "beam:", "covariance:", "poses_used:"}) {
+  // Each method is a key of its own under `methods:` (two spaces in, a line of its own).
+  for (const char* method : {"\n  linear:\n", "\n  t:\n", "\n  rt:\n", "\n  beam:\n",
+                             "\n    covariance: [", "\nposes_used: ["}) {
     EXPECT_NE(yaml.find(method), std::string::npos) << method;
   }
   EXPECT_EQ(yaml.find("nan"), std::string::npos);
@@ -109,6 +111,53 @@ TEST_F(CalibrateCommand, UsageErrorsExit2) {
                                  " --output " + Path("x.yaml"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("'nope'"), std::string::npos);
+}
+
+TEST_F(CalibrateCommand, WithoutOutputPrintsTheReportAndWritesNothing) {
+  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --output " + Path("c.yaml")).exit_code, 0);
+  const auto before = std::distance(fs::directory_iterator(folder_), fs::directory_iterator());
+  const CommandRun run =
+      Lkcalib("calibrate --methods linear,rt --correspondences " + Path("c.yaml"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("Mean  Orthog."), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("wrote"), std::string::npos) << run.out;
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder_), fs::directory_iterator()), before);
+}
+
+TEST_F(CalibrateCommand, BinaryInputExits2WithOnePrintableLine) {
+  {
+    std::ofstream garbage(Path("garbage.yaml"), std::ios::binary);
+    // Bytes a YAML parser stops on: a quoted scalar with an unknown escape, then junk.
+    const unsigned char bytes[] = {'"', '\\', 0xD3, 0x01, 0x9C, 0xFF, '\n', 0x00, 0x1B, 0x80};
+    garbage.write(reinterpret_cast<const char*>(bytes), sizeof(bytes));
+  }
+  const CommandRun run = Lkcalib("calibrate --correspondences " + Path("garbage.yaml"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  for (const char c : run.err.substr(0, run.err.size() - 1)) {
+    EXPECT_TRUE(c >= 0x20 && c < 0x7F) << "unprintable byte " << int(static_cast<unsigned char>(c));
+  }
+  EXPECT_NE(run.err.find("garbage.yaml"), std::string::npos) << run.err;
+}
+
+TEST_F(CalibrateCommand, RobustLossIsReportedAndValidated) {
+  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --output " + Path("c.yaml")).exit_code, 0);
+  const CommandRun run = Lkcalib("calibrate --methods rt --loss cauchy:0.05 --correspondences " +
+                                 Path("c.yaml") + " --output " + Path("cal.yaml"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(Slurp(Path("cal.yaml")).find("    loss: cauchy:0.05"), std::string::npos);
+  const CommandRun bad = Lkcalib("calibrate --loss tukey:1 --correspondences " + Path("c.yaml"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--loss: expected 'none', 'huber:SCALE' or 'cauchy:SCALE'"),
+            std::string::npos)
+      << bad.err;
+}
+
+TEST_F(CalibrateCommand, VersionNamesTheGitRevision) {
+  const CommandRun run = Lkcalib("--version");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out.rfind("lkcalib 0.", 0), 0u) << run.out;
+  EXPECT_NE(run.out.find("(git "), std::string::npos) << run.out;
 }
 
 TEST_F(CalibrateCommand, HelpOnEverySubcommand) {

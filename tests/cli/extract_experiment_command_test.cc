@@ -1,6 +1,7 @@
 // End-to-end runs of `lkcalib simulate`, `extract` and `experiment`: the happy path and
 // the one-line exit-2 errors for bad input.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include <sstream>
 
 #include "cli/cli_test_fixture.h"
+#include "lkcalib/geometry/transform_error.h"
+#include "lkcalib/io/dataset.h"
 
 namespace {
 
@@ -20,26 +23,37 @@ class PipelineCommands : public lkcalib::CliTest {
  protected:
   // A small simulated dataset (6 poses of the modified target).
   void Simulate(const std::string& folder) const {
-    std::ofstream config(Path("sim.yaml"));
-    config << Slurp(std::string(LKCALIB_SOURCE_DIR) + "/experiments/sim/paper_modified.yaml")
-           << "\n";
-    config.close();
-    std::string text = Slurp(Path("sim.yaml"));
-    text.replace(text.find("poses: 16"), 9, "poses: 6 ");
-    std::ofstream(Path("sim.yaml")) << text;
+    std::ofstream(Path("sim.yaml")) << "format: lkcalib-sim/1\nbase: " << LKCALIB_SOURCE_DIR
+                                    << "/experiments/sim/paper_modified.yaml\nposes: 6\n";
     ASSERT_EQ(Lkcalib("simulate --config " + Path("sim.yaml") + " --out " + folder).exit_code, 0);
   }
 };
 
-TEST_F(PipelineCommands, SimulateExtractCalibrate) {
-  Simulate(Path("ds"));
+// The ideal-unit chessboard capture of the paper experiment, end to end through the CLI:
+// the calibration must land near the simulator's ground truth, not merely exit 0.
+TEST_F(PipelineCommands, SimulateExtractCalibrateRecoversTheGroundTruth) {
+  const std::string config =
+      std::string(LKCALIB_SOURCE_DIR) + "/experiments/sim/paper_chessboard.yaml";
+  ASSERT_EQ(Lkcalib("simulate --config " + config + " --out " + Path("ds")).exit_code, 0);
   const CommandRun extract =
       Lkcalib("extract --dataset " + Path("ds") + " --out " + Path("c.yaml"));
   ASSERT_EQ(extract.exit_code, 0) << extract.err;
   EXPECT_NE(extract.out.find("wrote"), std::string::npos);
   const CommandRun calibrate =
       Lkcalib("calibrate --correspondences " + Path("c.yaml") + " --output " + Path("cal.yaml"));
-  EXPECT_EQ(calibrate.exit_code, 0) << calibrate.err;
+  ASSERT_EQ(calibrate.exit_code, 0) << calibrate.err;
+
+  const lkcalib::Dataset dataset = lkcalib::ReadDataset(Path("ds"));
+  ASSERT_TRUE(dataset.depth_from_laser.has_value());
+  const YAML::Node rt = YAML::LoadFile(Path("cal.yaml"))["methods"]["rt"];
+  const std::vector<double> r = rt["R"].as<std::vector<double>>();
+  const std::vector<double> t = rt["t"].as<std::vector<double>>();
+  lkcalib::RigidTransform estimate;
+  estimate.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
+  estimate.translation = Eigen::Vector3d(t[0], t[1], t[2]);
+  const lkcalib::TransformError error = lkcalib::ErrorBetween(estimate, *dataset.depth_from_laser);
+  EXPECT_LT(error.rotation_deg(), 3.0);
+  EXPECT_LT(error.translation_m, 0.05);
 }
 
 TEST_F(PipelineCommands, MalformedLaserCsvExits2NamingFileAndLine) {

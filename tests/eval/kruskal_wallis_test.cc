@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "lkcalib/common/error.h"
+
 namespace lkcalib {
 namespace {
 
@@ -33,8 +35,8 @@ TEST(KruskalWallis, AllEqualIsNoEvidence) {
 }
 
 TEST(KruskalWallis, RefusesEmptyOrSingleGroup) {
-  EXPECT_THROW(KruskalWallis({{1, 2}}), std::invalid_argument);
-  EXPECT_THROW(KruskalWallis({{1, 2}, {}}), std::invalid_argument);
+  EXPECT_THROW(KruskalWallis({{1, 2}}), InputError);
+  EXPECT_THROW(KruskalWallis({{1, 2}, {}}), InputError);
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "lkcalib/calib/synthetic_correspondences.h"
 #include "lkcalib/common/error.h"
+#include "sim/synthetic/synthetic_correspondences.h"
 
 namespace lkcalib {
 namespace {

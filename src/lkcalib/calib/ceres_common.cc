@@ -17,6 +17,18 @@ ceres::Solver::Options LevenbergMarquardtOptions(const SolverOptions& options) {
   return ceres_options;
 }
 
+ceres::LossFunction* MakeLossFunction(const RobustLoss& loss) {
+  switch (loss.kind) {
+    case RobustLoss::Kind::kHuber:
+      return new ceres::HuberLoss(loss.scale);
+    case RobustLoss::Kind::kCauchy:
+      return new ceres::CauchyLoss(loss.scale);
+    case RobustLoss::Kind::kNone:
+      break;
+  }
+  return nullptr;
+}
+
 void FillFromSummary(const ceres::Solver::Summary& summary, SolverResult* result) {
   result->iterations = static_cast<int>(summary.iterations.size()) - 1;
   result->final_cost = summary.final_cost;
@@ -67,7 +79,8 @@ void ComputeCovariance(ceres::Problem* problem, double* rotation_xyzw, double* t
 SolverResult SolveRotationTranslation(const std::string& method,
                                       const std::vector<PoseObservation>& observations,
                                       const RigidTransform& initial_depth_from_laser,
-                                      const SolverOptions& options, PoseMetric metric) {
+                                      const SolverOptions& options, PoseMetric metric,
+                                      bool compute_covariance) {
   const auto start = std::chrono::steady_clock::now();
   Eigen::Quaterniond rotation(initial_depth_from_laser.rotation);
   rotation.normalize();
@@ -76,6 +89,18 @@ SolverResult SolveRotationTranslation(const std::string& method,
   ceres::Problem problem;
   double constant = 0.0;  // what compressed orthogonal residuals leave out of the cost
   for (const PoseObservation& pose : observations) {
+    if (options.loss.enabled()) {
+      for (const Eigen::Vector2d& point : pose.points_in_laser) {
+        const Eigen::Vector3d& n = pose.plane_in_depth.normal;
+        const double d = pose.plane_in_depth.distance;
+        ceres::CostFunction* cost = metric == PoseMetric::kOrthogonal
+                                        ? OrthogonalResidual::Create(n, d, point)
+                                        : BeamResidual::Create(n, d, point);
+        problem.AddResidualBlock(cost, MakeLossFunction(options.loss), rotation.coeffs().data(),
+                                 translation.data());
+      }
+      continue;
+    }
     ceres::CostFunction* cost = nullptr;
     if (metric == PoseMetric::kOrthogonal) {
       const CompressedPose compressed = CompressPose(pose);
@@ -99,7 +124,8 @@ SolverResult SolveRotationTranslation(const std::string& method,
   result.depth_from_laser.translation = translation;
   FillFromSummary(summary, &result);
   result.final_cost += 0.5 * constant;
-  if (options.compute_covariance && summary.IsSolutionUsable()) {
+  result.loss = options.loss;
+  if (compute_covariance && summary.IsSolutionUsable()) {
     // J^T J of the compressed problem is that of the one-residual-a-point problem.
     ComputeCovariance(&problem, rotation.coeffs().data(), translation.data(), num_residuals,
                       result.final_cost, &result);

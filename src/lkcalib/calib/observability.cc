@@ -5,7 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "lkcalib/calib/linear.h"
+#include "lkcalib/calib/solvers/linear.h"
 #include "lkcalib/common/error.h"
 
 namespace lkcalib {

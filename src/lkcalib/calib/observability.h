@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "lkcalib/calib/types.h"
+#include "lkcalib/calib/solver.h"
 
 namespace lkcalib {
 

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "lkcalib/calib/types.h"
+#include "lkcalib/calib/solver.h"
 
 namespace lkcalib {
 

@@ -1,32 +1,37 @@
 // Robust search for poses inconsistent with the rest (a mislabelled pose, a target
-// moved between the depth frame and the scan). Subsets of LinearSolver::kMinPoses poses
-// are drawn (all of them when there are few enough, otherwise a seeded sample); each
-// gives a model by the linear solution of Eq. (5) refined by rt on the subset, scored
-// over all poses by their RMS orthogonal error:
-//   - MSAC, sum_j min(rms_j^2, T^2), when the threshold T is given;
-//   - LMedS, the median of rms_j, when it is not; T is then
-//     max(threshold_factor * median rms, min_threshold).
-// The best few models are each refined with rt on their inliers and re-classified until
-// stable; the one with the lowest MSAC cost at a common threshold wins.
+// moved between the depth frame and the scan): the generic robust estimation of
+// robust_estimation.h over PoseModelEstimator, whose minimal sample is
+// LinearSolver::kMinPoses poses, whose model is the linear solution of Eq. (5) refined by
+// rt, and whose residual is a pose's RMS orthogonal error (metres).
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <vector>
 
-#include "lkcalib/calib/types.h"
-#include "lkcalib/eval/metrics.h"
+#include "lkcalib/calib/robust_estimation.h"
+#include "lkcalib/calib/solver.h"
+#include "lkcalib/calib/solvers/linear.h"
 
 namespace lkcalib {
 
-struct PoseRejectionOptions {
-  std::optional<double> threshold;  // per-pose RMS orthogonal error, metres
-  double threshold_factor = 3.0;    // automatic threshold: this times the median pose RMS
-  double min_threshold = 0.005;     // automatic threshold never below this, metres
-  int max_subsets = 2000;           // enumerate every subset when there are no more than this
-  int num_local_refinements = 8;    // best subset models refined on their inliers
-  std::uint64_t seed = 0;           // for the sampled subsets
-  bool Check(std::string* error) const;
+class PoseModelEstimator {
+ public:
+  using Sample = PoseObservation;
+  using Model = RigidTransform;
+  static constexpr int kMinNumSamples = LinearSolver::kMinPoses;
+
+  explicit PoseModelEstimator(const SolverOptions& options);
+  // linear + rt on the subset (loose tolerances, no covariance); empty when degenerate.
+  std::vector<Model> Estimate(const std::vector<Sample>& poses) const;
+  // rt on the inliers from `start`, at the caller's tolerances.
+  Model Refine(const std::vector<Sample>& poses, const Model& start) const;
+  // Each pose's RMS orthogonal error (Eq. 3) under the model.
+  std::vector<double> Residuals(const std::vector<Sample>& poses, const Model& model) const;
+
+ private:
+  SolverOptions subset_options_;
+  SolverOptions refine_options_;
 };
 
 struct PoseRejectionResult {
@@ -36,11 +41,12 @@ struct PoseRejectionResult {
   bool threshold_automatic = true;
   int subsets_tried = 0;
   bool subsets_exhaustive = false;
-  std::vector<PoseRms> pose_rms;  // every pose, under the final inlier model (rt)
+  std::vector<double> pose_rms;  // every pose, orthogonal, under the final inlier model (rt)
 };
 
+// Throws InputError on too few poses, bad options or when no model is found.
 PoseRejectionResult RejectInconsistentPoses(const std::vector<PoseObservation>& observations,
-                                            const PoseRejectionOptions& options,
+                                            const RobustEstimationOptions& options,
                                             const SolverOptions& solver_options);
 
 }  // namespace lkcalib

@@ -3,39 +3,48 @@
 #include <algorithm>
 #include <sstream>
 
-#include "lkcalib/calib/beam.h"
-#include "lkcalib/calib/linear.h"
-#include "lkcalib/calib/rotation_translation.h"
-#include "lkcalib/calib/translation_only.h"
+#include "lkcalib/calib/solvers/beam.h"
+#include "lkcalib/calib/solvers/linear.h"
+#include "lkcalib/calib/solvers/rotation_translation.h"
+#include "lkcalib/calib/solvers/rotation_translation_ipopt.h"
+#include "lkcalib/calib/solvers/translation_only.h"
 #include "lkcalib/common/error.h"
-#ifdef LKCALIB_HAVE_IPOPT
-#include "lkcalib/calib/rotation_translation_ipopt.h"
-#endif
 
 namespace lkcalib {
 
-const std::vector<std::string>& AllMethodNames() {
-  static const std::vector<std::string> names = {"linear", "t", "rt", "rt-ipopt", "beam"};
-  return names;
+// Adding a solver: its file pair in calib/solvers/ (a class with Solve and Spec), one
+// line here, one test in tests/calib/solvers/ (README, "Adding a solver").
+const std::vector<SolverSpec>& SolverTable() {
+  static const std::vector<SolverSpec> table = {
+      LinearSolver::Spec(),
+      TranslationOnlySolver::Spec(),
+      RotationTranslationSolver::Spec(),
+#ifdef LKCALIB_HAVE_IPOPT
+      RotationTranslationIpoptSolver::Spec(),
+#else
+      {"rt-ipopt", "R & t opt. (Ipopt, H)", true, nullptr, "Ipopt not found at configure time"},
+#endif
+      BeamSolver::Spec(),
+  };
+  return table;
 }
 
-bool IsMethodAvailable(const std::string& method) {
-#ifndef LKCALIB_HAVE_IPOPT
-  if (method == "rt-ipopt") return false;
-#endif
-  const auto& names = AllMethodNames();
-  return std::find(names.begin(), names.end(), method) != names.end();
+const SolverSpec* FindSolver(const std::string& name) {
+  for (const SolverSpec& spec : SolverTable()) {
+    if (spec.name == name) return &spec;
+  }
+  return nullptr;
 }
 
 std::vector<std::string> AvailableMethodNames() {
   std::vector<std::string> names;
-  for (const std::string& name : AllMethodNames()) {
-    if (IsMethodAvailable(name)) names.push_back(name);
+  for (const SolverSpec& spec : SolverTable()) {
+    if (spec.available()) names.emplace_back(spec.name);
   }
   return names;
 }
 
-std::vector<std::string> ParseMethodList(const std::string& list) {
+std::vector<std::string> ParseMethodList(const std::string& list, const std::string& field) {
   if (list == "all") return AvailableMethodNames();
   std::vector<std::string> requested;
   std::stringstream stream(list);
@@ -44,59 +53,76 @@ std::vector<std::string> ParseMethodList(const std::string& list) {
     item.erase(0, item.find_first_not_of(" \t"));
     item.erase(item.find_last_not_of(" \t") + 1);
     if (item.empty()) continue;
-    const auto& names = AllMethodNames();
-    if (std::find(names.begin(), names.end(), item) == names.end()) {
-      throw InputError("--methods: unknown method '" + item +
-                       "', expected 'all' or a comma-separated list of linear, t, rt, rt-ipopt, "
-                       "beam");
+    const SolverSpec* spec = FindSolver(item);
+    if (spec == nullptr) {
+      std::string names;
+      for (const SolverSpec& row : SolverTable())
+        names += (names.empty() ? "" : ", ") + std::string(row.name);
+      throw InputError(field + ": unknown method '" + item +
+                       "', expected 'all' or a comma-separated list of " + names);
     }
-    if (!IsMethodAvailable(item)) {
-      throw InputError("--methods: method '" + item +
-                       "' was not built (Ipopt not found at configure time)");
+    if (!spec->available()) {
+      throw InputError(field + ": method '" + item + "' was not built (" + spec->not_built_reason +
+                       ")");
     }
     if (std::find(requested.begin(), requested.end(), item) == requested.end()) {
       requested.push_back(item);
     }
   }
-  if (requested.empty()) throw InputError("--methods: expected at least one method");
-  // Paper order, whatever order they were asked in.
-  std::vector<std::string> ordered;
-  for (const std::string& name : AllMethodNames()) {
-    if (std::find(requested.begin(), requested.end(), name) != requested.end()) {
-      ordered.push_back(name);
+  if (requested.empty()) throw InputError(field + ": expected at least one method");
+  std::vector<std::string> ordered;  // table order, whatever order they were asked in
+  for (const SolverSpec& spec : SolverTable()) {
+    if (std::find(requested.begin(), requested.end(), spec.name) != requested.end()) {
+      ordered.emplace_back(spec.name);
     }
   }
   return ordered;
 }
 
-std::vector<SolverResult> RunMethods(const std::vector<PoseObservation>& observations,
-                                     const std::vector<std::string>& methods,
-                                     const SolverOptions& options) {
+MethodsOutcome RunMethods(const std::vector<PoseObservation>& observations,
+                          const std::vector<std::string>& methods, const SolverOptions& options) {
+  MethodsOutcome outcome;
   std::string error;
-  if (!options.Check(&error)) throw InputError("solver options: " + error);
-  const SolverResult linear = LinearSolver::Solve(observations);
-  const RigidTransform& initial = linear.depth_from_laser;
-  std::vector<SolverResult> results;
-  for (const std::string& method : methods) {
-    if (method == "linear") {
-      results.push_back(linear);
-    } else if (method == "t") {
-      results.push_back(TranslationOnlySolver::Solve(observations, initial, options));
-    } else if (method == "rt") {
-      results.push_back(RotationTranslationSolver::Solve(observations, initial, options));
-    } else if (method == "rt-ipopt") {
-#ifdef LKCALIB_HAVE_IPOPT
-      results.push_back(RotationTranslationIpoptSolver::Solve(observations, initial, options));
-#else
-      throw InputError("method rt-ipopt was not built (Ipopt not found at configure time)");
-#endif
-    } else if (method == "beam") {
-      results.push_back(BeamSolver::Solve(observations, initial, options));
-    } else {
-      throw InputError("unknown method '" + method + "'");
-    }
+  if (!options.Check(&error)) {
+    outcome.failure = "solver options: " + error;
+    return outcome;
   }
-  return results;
+  std::vector<const SolverSpec*> specs;
+  bool needs_start = false;
+  for (const std::string& method : methods) {
+    const SolverSpec* spec = FindSolver(method);
+    if (spec == nullptr || !spec->available()) {
+      outcome.failure = "method '" + method + "' is unknown or was not built";
+      return outcome;
+    }
+    needs_start = needs_start || spec->needs_initial;
+    specs.push_back(spec);
+  }
+  RigidTransform start;
+  std::optional<SolverResult> linear;
+  if (needs_start) {
+    SolverOutcome linear_outcome = LinearSolver::Solve(observations, start, options);
+    if (!linear_outcome.ok()) {
+      outcome.failure = linear_outcome.failure;
+      return outcome;
+    }
+    linear = std::move(linear_outcome.result);
+    start = linear->depth_from_laser;
+  }
+  for (const SolverSpec* spec : specs) {
+    if (linear && spec->solve == &LinearSolver::Solve) {
+      outcome.results.push_back(*linear);
+      continue;
+    }
+    SolverOutcome method = spec->solve(observations, start, options);
+    if (!method.ok()) {
+      outcome.results.clear();
+      outcome.failure = method.failure;
+      return outcome;
+    }
+    outcome.results.push_back(std::move(*method.result));
+  }
+  return outcome;
 }
 
 }  // namespace lkcalib

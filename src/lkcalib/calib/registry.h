@@ -1,5 +1,5 @@
-// The solver registry: every method of the paper by name, run in one call. The
-// nonlinear methods start from the linear solution (Section 2.3).
+// The solver table: every method of the paper by name (registry.cc, one line a solver),
+// run in one call. The nonlinear methods start from the linear solution (Section 2.3).
 //   linear   Eq. (5)-(7)             t         Eq. (8), R fixed
 //   rt       LM on R and t (Ceres)   rt-ipopt  constrained H (Ipopt)
 //   beam     LM on R and t, beam metric of Dupont et al.
@@ -8,25 +8,32 @@
 #include <string>
 #include <vector>
 
-#include "lkcalib/calib/types.h"
+#include "lkcalib/calib/solver.h"
 
 namespace lkcalib {
 
-// All method names in the paper's order, including ones not built here.
-const std::vector<std::string>& AllMethodNames();
-// Whether the method was built (rt-ipopt needs Ipopt).
-bool IsMethodAvailable(const std::string& method);
-// The methods built here, in the paper's order.
+// Every solver in the paper's order, including ones not built here (available() false).
+const std::vector<SolverSpec>& SolverTable();
+// The table row of a method; null when there is none of that name.
+const SolverSpec* FindSolver(const std::string& name);
+// The methods built here, in table order.
 std::vector<std::string> AvailableMethodNames();
 
-// Parses "all" or a comma-separated list; throws InputError naming an unknown or
-// unavailable method.
-std::vector<std::string> ParseMethodList(const std::string& list);
+// Parses "all" or a comma-separated list into table order, without duplicates. Throws
+// InputError naming `field` (the option or key the list came from) on an unknown or
+// unbuilt method.
+std::vector<std::string> ParseMethodList(const std::string& list,
+                                         const std::string& field = "methods");
 
-// Runs `linear` and then each requested method from it; returns the requested ones in
-// the paper's order. Throws InputError when the linear system is degenerate.
-std::vector<SolverResult> RunMethods(const std::vector<PoseObservation>& observations,
-                                     const std::vector<std::string>& methods,
-                                     const SolverOptions& options);
+struct MethodsOutcome {
+  std::vector<SolverResult> results;  // the requested methods in table order; empty on failure
+  std::string failure;                // the first solver that could not solve, and why
+  bool ok() const { return failure.empty(); }
+};
+
+// Runs `linear` (once, when any requested method needs a start) and each requested
+// method; a method whose solver is unavailable or fails makes the whole outcome fail.
+MethodsOutcome RunMethods(const std::vector<PoseObservation>& observations,
+                          const std::vector<std::string>& methods, const SolverOptions& options);
 
 }  // namespace lkcalib

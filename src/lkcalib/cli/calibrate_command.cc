@@ -1,5 +1,5 @@
 // `lkcalib calibrate`: correspondences -> every requested solver -> Table-1-style table
-// on stdout and `lkcalib-calibration/1` on --output.
+// on stdout and, with --output, `lkcalib-calibration/1` (eval/calibration_report.h).
 #include <iostream>
 #include <memory>
 
@@ -11,7 +11,7 @@
 #include "lkcalib/eval/calibration_report.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/correspondences.h"
-#include "lkcalib/io/transform_yaml.h"
+#include "lkcalib/io/geometry_yaml.h"
 
 namespace lkcalib {
 namespace {
@@ -25,56 +25,55 @@ struct CalibrateArgs {
   std::uint64_t seed = 0;
   std::string output;
   std::string ground_truth;
+  std::string loss = "none";
   double min_normal_spread_deg = ObservabilityOptions().min_normal_spread_deg;
   bool limited_memory_hessian = false;
 };
 
 int RunCalibrate(const CalibrateArgs& args) {
-  const std::vector<std::string> methods = ParseMethodList(args.methods);
+  const std::vector<std::string> methods = ParseMethodList(args.methods, "--methods");
+  SolverOptions solver_options;
+  std::string error;
+  const std::optional<RobustLoss> loss = RobustLoss::Parse(args.loss, &error);
+  if (!loss) throw InputError("--loss: " + error);
+  solver_options.loss = *loss;
+  solver_options.rt_ipopt.exact_hessian = !args.limited_memory_hessian;
   const CorrespondenceSet input = ReadCorrespondences(args.correspondences);
-  if (!args.ground_truth.empty()) ReadDepthFromLaser(args.ground_truth);  // fail before solving
+  std::optional<RigidTransform> ground_truth;
+  if (!args.ground_truth.empty()) ground_truth = ReadDepthFromLaser(args.ground_truth);
 
   ObservabilityOptions observability;
   observability.source = args.correspondences;
   observability.min_normal_spread_deg = args.min_normal_spread_deg;
-  SolverOptions solver_options;
-  solver_options.ipopt_exact_hessian = !args.limited_memory_hessian;
-
   std::vector<PoseObservation> used = input.poses;
   std::optional<PoseRejectionResult> rejection;
   if (args.reject_poses) {
     CheckObservability(input.poses, observability);
-    PoseRejectionOptions rejection_options;
+    RobustEstimationOptions rejection_options;
     if (args.threshold_given) rejection_options.threshold = args.threshold;
     rejection_options.seed = args.seed;
     rejection = RejectInconsistentPoses(input.poses, rejection_options, solver_options);
-    used.clear();
-    for (const PoseObservation& pose : input.poses) {
-      for (int id : rejection->inlier_ids) {
-        if (id == pose.id) used.push_back(pose);
-      }
-    }
+    used = SelectPoses(input.poses, rejection->inlier_ids);
   }
-  CheckObservability(used, observability);
-  const std::vector<SolverResult> results = RunMethods(used, methods, solver_options);
+  const ObservabilityReport spread = CheckObservability(used, observability);
+  const MethodsOutcome outcome = RunMethods(used, methods, solver_options);
+  if (!outcome.ok()) throw InputError(args.correspondences + ": " + outcome.failure);
 
-  CalibrationReport report = BuildCalibrationReport(input.poses, used, results);
+  CalibrationReport report = BuildCalibrationReport(input.poses, used, outcome.results);
   report.source = args.correspondences;
-  report.frame_plane = input.frame_plane;
   report.rejection = rejection;
-  if (!args.ground_truth.empty()) report.ground_truth = ReadDepthFromLaser(args.ground_truth);
-  for (const SolverResult& result : results) {
+  report.observability = spread;
+  report.ground_truth = ground_truth;
+  for (const SolverResult& result : outcome.results) {
     if (!result.depth_from_laser.rotation.allFinite() ||
         !result.depth_from_laser.translation.allFinite()) {
       throw std::runtime_error("solver " + result.method +
-                               " produced a non-finite transform; "
-                               "nothing written");
+                               " produced a non-finite transform; nothing written");
     }
   }
-  const std::string yaml = FormatCalibrationYaml(report);
-  WriteFileAtomically(args.output, yaml);
+  if (!args.output.empty()) WriteFileAtomically(args.output, FormatCalibrationYaml(report));
   std::cout << FormatTable(report);
-  std::cout << "wrote " << args.output << "\n";
+  if (!args.output.empty()) std::cout << "wrote " << args.output << "\n";
   return 0;
 }
 
@@ -85,8 +84,15 @@ CommandRunner AddCalibrateCommand(CLI::App* app) {
   app->add_option("--correspondences", args->correspondences,
                   "lkcalib-correspondences/1 file (planes + laser points per pose)")
       ->required();
-  app->add_option("--methods", args->methods,
-                  "'all' or a comma-separated list of linear, t, rt, rt-ipopt, beam")
+  app->add_option(
+         "--methods", args->methods,
+         "'all' or a comma-separated list of " +
+             [] {
+               std::string names;
+               for (const SolverSpec& s : SolverTable())
+                 names += (names.empty() ? "" : ", ") + std::string(s.name);
+               return names;
+             }())
       ->capture_default_str();
   app->add_flag("--reject-poses", args->reject_poses,
                 "Find and drop poses inconsistent with the rest (robust search over pose "
@@ -95,13 +101,17 @@ CommandRunner AddCalibrateCommand(CLI::App* app) {
                                     "Per-pose RMS orthogonal error (metres) above which a pose is "
                                     "rejected; automatic when not given");
   app->add_option("--seed", args->seed, "Seed for sampled pose subsets")->capture_default_str();
+  app->add_option("--loss", args->loss,
+                  "Robust loss on each laser point for t, rt and beam: none, huber:SCALE or "
+                  "cauchy:SCALE (metres)")
+      ->capture_default_str();
   app->add_option("--min-normal-spread", args->min_normal_spread_deg,
                   "Refuse poses whose plane normals spread less than this (degrees)")
       ->capture_default_str();
   app->add_flag("--ipopt-limited-memory", args->limited_memory_hessian,
                 "rt-ipopt with a limited-memory Hessian instead of the exact one");
-  app->add_option("--output", args->output, "Where to write lkcalib-calibration/1 YAML")
-      ->required();
+  app->add_option("--output", args->output,
+                  "Where to write lkcalib-calibration/1 YAML; without it nothing is written");
   app->add_option("--ground-truth", args->ground_truth,
                   "YAML with the true depth_from_laser {R, t} (simulated data): report errors");
   return [args, threshold] {

@@ -1,12 +1,13 @@
 // `lkcalib extract --dataset DIR --out correspondences.yaml`: RANSAC planes and laser
-// lines of every pose (extraction/extract.h), written as lkcalib-correspondences/1.
+// lines of every pose (experiment/dataset_extraction.h), written as
+// lkcalib-correspondences/1. The options carry the names of a config's `extraction:` map.
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
-#include "lkcalib/extraction/extract.h"
+#include "lkcalib/experiment/dataset_extraction.h"
 
 namespace lkcalib {
 
@@ -17,28 +18,29 @@ CommandRunner AddExtractCommand(CLI::App* app) {
     ExtractionOptions options;
   };
   auto args = std::make_shared<Args>();
+  ExtractionOptions& o = args->options;
   app->add_option("--dataset", args->dataset, "Dataset folder (with dataset.yaml)")->required();
   app->add_option("--out", args->out, "Correspondence file to write")->required();
-  app->add_option("--plane-threshold", args->options.plane.distance_threshold,
+  app->add_option("--plane-threshold", o.plane.distance_threshold,
                   "RANSAC plane inlier distance (m)")
       ->capture_default_str();
-  app->add_option("--ransac-iterations", args->options.plane.max_iterations,
-                  "RANSAC iterations (plane)")
+  app->add_option("--ransac-iterations", o.plane.max_iterations, "RANSAC iterations (plane)")
       ->capture_default_str();
-  app->add_option("--line-threshold", args->options.line.ransac_threshold,
+  app->add_option("--laser-line-threshold", o.line.ransac_threshold,
                   "Laser line RANSAC inlier distance (m)")
       ->capture_default_str();
-  app->add_flag("--ground-truth-beams", args->options.use_ground_truth_beams,
+  app->add_option("--project-onto-line", o.line.project_onto_line,
+                  "Project the laser points onto their fitted line (the paper's correction)")
+      ->capture_default_str();
+  app->add_flag("--use-ground-truth-beams", o.use_ground_truth_beams,
                 "Simulated data: take the target's beams from the ground truth");
-  app->add_flag(
-      "--raw-laser-points", [args](std::int64_t) { args->options.line.project_onto_line = false; },
-      "Keep the raw laser points instead of projecting them onto the fitted line");
+  app->add_option("--laser-line-seed", o.line.seed, "Seed of the laser line RANSAC")
+      ->capture_default_str();
   return [args] {
     std::string error;
-    if (!args->options.plane.Check(&error) || !args->options.line.Check(&error))
-      throw InputError(error);
+    if (!args->options.Check(&error)) throw InputError("extraction options: " + error);
     const Dataset dataset = ReadDataset(args->dataset);
-    const ExtractionResult result = ExtractCorrespondences(dataset, args->options);
+    const ExtractionResult result = ExtractDataset(dataset, args->options);
     for (const PoseExtraction& pose : result.poses) {
       std::cout << "pose " << std::setw(3) << pose.id << ": ";
       if (!pose.ok) {

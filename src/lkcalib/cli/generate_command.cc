@@ -1,17 +1,17 @@
 // `lkcalib generate`: synthetic plane-line correspondences with known ground truth, the
 // example data of datasets/examples/ (calib/synthetic_correspondences.h).
-#include <Eigen/Geometry>
 #include <iomanip>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <sstream>
 
-#include "lkcalib/calib/synthetic_correspondences.h"
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/correspondences.h"
+#include "lkcalib/io/geometry_yaml.h"
+#include "sim/synthetic/synthetic_correspondences.h"
 
 namespace lkcalib {
 namespace {
@@ -25,14 +25,9 @@ struct GenerateArgs {
 std::string GroundTruthYaml(const SyntheticScene& scene, const SyntheticOptions& options) {
   std::ostringstream out;
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
-  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> r = scene.depth_from_laser.rotation;
   out << "# ground truth of the synthetic correspondences (lkcalib generate)\n";
   out << "convention: p_depth = R * p_laser + t\n";
-  out << "depth_from_laser:\n  R: [";
-  for (int i = 0; i < 9; ++i) out << (i ? ", " : "") << r.data()[i];
-  out << "]\n  t: [" << scene.depth_from_laser.translation.x() << ", "
-      << scene.depth_from_laser.translation.y() << ", " << scene.depth_from_laser.translation.z()
-      << "]\n";
+  out << "depth_from_laser: " << FormatTransform(scene.depth_from_laser) << "\n";
   out << "noise: {range: " << options.range_noise << ", normal_deg: " << options.normal_noise_deg
       << ", distance: " << options.distance_noise << "}\n";
   out << "bad_poses: [";

@@ -6,11 +6,13 @@
 
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
+#include "lkcalib/common/version.h"
 
 namespace {
 
 int Run(int argc, char** argv) {
   CLI::App app{"lkcalib: calibrate a 2D laser range finder against a depth camera"};
+  app.set_version_flag("--version", lkcalib::VersionLine());
   app.require_subcommand(1);
   std::map<CLI::App*, lkcalib::CommandRunner> runners;
   auto add = [&](const char* name, const char* description,
@@ -37,8 +39,10 @@ int Run(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "lkcalib: " << e.what() << " (see --help)\n";
+    std::cerr << "lkcalib: " << lkcalib::EscapeNonPrintable(e.what()) << " (see --help)\n";
     return 2;
   }
   try {
@@ -49,7 +53,7 @@ int Run(int argc, char** argv) {
     std::cerr << "lkcalib: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "lkcalib: internal error: " << e.what() << "\n";
+    std::cerr << "lkcalib: internal error: " << lkcalib::EscapeNonPrintable(e.what()) << "\n";
     return 1;
   }
   return 1;

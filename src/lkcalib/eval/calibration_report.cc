@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "lkcalib/common/format.h"
+#include "lkcalib/eval/tables.h"
+#include "lkcalib/geometry/transform_error.h"
 
 namespace lkcalib {
 namespace {
@@ -74,25 +76,11 @@ std::string FormatTable(const CalibrationReport& report) {
     out << " (rejected poses " << IdList(report.poses_rejected) << ")";
   }
   out << "\n";
-  out << std::left << std::setw(6) << "Stat" << std::setw(9) << "Reproj.";
+  std::vector<Table1Column> columns;
   for (const MethodReport& method : report.methods) {
-    out << std::right << std::setw(10) << method.result.method;
+    columns.push_back({method.result.method, method.orthogonal, method.beam});
   }
-  out << "\n";
-  const char* stat_names[] = {"Mean", "Std", "Min", "Max"};
-  for (int stat = 0; stat < 4; ++stat) {
-    for (int metric = 0; metric < 2; ++metric) {
-      out << std::left << std::setw(6) << (metric == 0 ? stat_names[stat] : "") << std::setw(9)
-          << (metric == 0 ? "Orthog." : "Beam");
-      for (const MethodReport& method : report.methods) {
-        const SummaryStatistics& s = metric == 0 ? method.orthogonal : method.beam;
-        const double values[] = {s.mean, s.std_dev, s.min, s.max};
-        out << std::right << std::setw(10) << std::fixed << std::setprecision(2)
-            << 100.0 * values[stat];
-      }
-      out << "\n";
-    }
-  }
+  out << FormatTable1Text(columns);
   out << "\n";
   for (const MethodReport& method : report.methods) {
     const SolverResult& r = method.result;
@@ -101,15 +89,24 @@ std::string FormatTable(const CalibrationReport& report) {
         << 1e3 * r.wall_time_s << " ms, rms " << std::setprecision(2)
         << 100.0 * method.overall_rms.orthogonal << " cm orthogonal / "
         << 100.0 * method.overall_rms.beam << " cm beam";
+    if (r.loss.enabled()) out << ", loss " << r.loss.ToString();
     if (report.ground_truth) {
-      out << "; vs truth " << std::setprecision(3)
-          << RotationAngleBetween(r.depth_from_laser.rotation, report.ground_truth->rotation) *
-                 180.0 / 3.14159265358979323846
-          << " deg, " << std::setprecision(1)
-          << 1e3 * (r.depth_from_laser.translation - report.ground_truth->translation).norm()
-          << " mm";
+      const TransformError error = ErrorBetween(r.depth_from_laser, *report.ground_truth);
+      out << "; vs truth " << std::setprecision(3) << error.rotation_deg() << " deg, "
+          << std::setprecision(1) << error.translation_mm() << " mm";
     }
     out << "\n";
+  }
+  if (report.observability) {
+    // How well the poses' normals span 3-D: the rms angles out of the best line and plane.
+    const Eigen::Vector3d& spread = report.observability->normal_singular_values;
+    out << "pose normals: spread " << std::setprecision(1)
+        << std::asin(std::min(1.0, spread(1))) * 180.0 / 3.14159265358979323846 << " and "
+        << std::asin(std::min(1.0, spread(2))) * 180.0 / 3.14159265358979323846
+        << " deg rms out of the best line and plane (the weakest direction is "
+        << std::setprecision(2) << "[" << report.observability->normal_directions(0, 2) << ", "
+        << report.observability->normal_directions(1, 2) << ", "
+        << report.observability->normal_directions(2, 2) << "], frame of the planes)\n";
   }
   if (report.rejection) {
     const PoseRejectionResult& rejection = *report.rejection;
@@ -139,11 +136,10 @@ std::string FormatTable(const CalibrationReport& report) {
         << "] (depth frame)\n";
   }
   if (rt && rt_ipopt) {
-    const double angle = RotationAngleBetween(rt->result.depth_from_laser.rotation,
-                                              rt_ipopt->result.depth_from_laser.rotation);
-    const double shift =
-        (rt->result.depth_from_laser.translation - rt_ipopt->result.depth_from_laser.translation)
-            .norm();
+    const TransformError apart =
+        ErrorBetween(rt->result.depth_from_laser, rt_ipopt->result.depth_from_laser);
+    const double angle = apart.rotation_rad;
+    const double shift = apart.translation_m;
     if (angle > 1e-5 || shift > 1e-5) {
       out << "WARNING: rt and rt-ipopt minimise the same cost but ended " << std::setprecision(3)
           << angle * 180.0 / 3.14159265358979323846 << " deg / " << std::setprecision(1)
@@ -160,7 +156,7 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
   std::ostringstream out;
   out << "format: lkcalib-calibration/1\n";
   out << "convention: p_depth = R * p_laser + t\n";
-  out << "parent_frame: " << report.frame_plane << "   # the frame the planes were given in\n";
+  out << "parent_frame: depth   # planes given in another camera's frame are mapped into it\n";
   out << "child_frame: laser\n";
   out << "units: {length: m, angle: rad}\n";
   out << "source: \"" << report.source << "\"\n";
@@ -181,13 +177,11 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
     out << "    rms_beam: " << RoundTrip(method.overall_rms.beam) << "\n";
     out << "    abs_error_orthogonal: " << Stats(method.orthogonal) << "\n";
     out << "    abs_error_beam: " << Stats(method.beam) << "\n";
+    if (r.loss.enabled()) out << "    loss: " << r.loss.ToString() << "\n";
     if (report.ground_truth) {
-      out << "    error_vs_ground_truth: {rotation_rad: "
-          << RoundTrip(
-                 RotationAngleBetween(r.depth_from_laser.rotation, report.ground_truth->rotation))
-          << ", translation_m: "
-          << RoundTrip((r.depth_from_laser.translation - report.ground_truth->translation).norm())
-          << "}\n";
+      const TransformError error = ErrorBetween(r.depth_from_laser, *report.ground_truth);
+      out << "    error_vs_ground_truth: {rotation_rad: " << RoundTrip(error.rotation_rad)
+          << ", translation_m: " << RoundTrip(error.translation_m) << "}\n";
     }
     if (r.covariance) {
       const Eigen::Matrix<double, 6, 6, Eigen::RowMajor> covariance = *r.covariance;

@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "lkcalib/calib/observability.h"
 #include "lkcalib/calib/pose_rejection.h"
-#include "lkcalib/calib/types.h"
+#include "lkcalib/calib/solver.h"
 #include "lkcalib/eval/metrics.h"
 #include "lkcalib/eval/summary.h"
 
@@ -31,7 +32,8 @@ struct CalibrationReport {
   std::vector<int> poses_used;
   std::vector<int> poses_rejected;
   std::optional<PoseRejectionResult> rejection;
-  std::optional<RigidTransform> ground_truth;  // depth_from_laser, when known
+  std::optional<ObservabilityReport> observability;  // of the poses used
+  std::optional<RigidTransform> ground_truth;        // depth_from_laser, when known
 };
 
 // Evaluates each result on the poses used (`used`) and every pose (`all`, for per-pose RMS).

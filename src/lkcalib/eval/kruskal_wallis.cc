@@ -3,19 +3,23 @@
 #include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <numeric>
-#include <stdexcept>
+#include <string>
+
+#include "lkcalib/common/error.h"
 
 namespace lkcalib {
 
 KruskalWallisResult KruskalWallis(const std::vector<std::vector<double>>& groups) {
-  if (groups.size() < 2) throw std::invalid_argument("Kruskal-Wallis needs at least two groups");
+  if (groups.size() < 2) throw InputError("Kruskal-Wallis: expected at least two groups");
   struct Entry {
     double value;
     int group;
   };
   std::vector<Entry> all;
   for (size_t g = 0; g < groups.size(); ++g) {
-    if (groups[g].empty()) throw std::invalid_argument("Kruskal-Wallis: an empty group");
+    if (groups[g].empty())
+      throw InputError("Kruskal-Wallis: group " + std::to_string(g) +
+                       " is empty, expected at least one value");
     for (double value : groups[g]) all.push_back({value, static_cast<int>(g)});
   }
   std::stable_sort(all.begin(), all.end(),

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "lkcalib/calib/cost_functions/beam.h"
+#include "lkcalib/geometry/laser_plane_distance.h"
 
 namespace lkcalib {
 
@@ -17,11 +17,12 @@ std::vector<PointError> ComputePointErrors(const std::vector<PoseObservation>& o
       error.pose_id = pose.id;
       error.point_index = static_cast<int>(i);
       const Eigen::Vector2d& point = pose.points_in_laser[i];
-      error.orthogonal =
-          pose.plane_in_depth.SignedDistance(depth_from_laser * LiftLaserPoint(point));
-      if (!BeamResidualValue<double>(depth_from_laser.rotation, depth_from_laser.translation,
-                                     pose.plane_in_depth.normal, pose.plane_in_depth.distance,
-                                     point, &error.beam)) {
+      error.orthogonal = OrthogonalDistance<double>(
+          depth_from_laser.rotation, depth_from_laser.translation, pose.plane_in_depth.normal,
+          pose.plane_in_depth.distance, point);
+      if (!BeamDistance<double>(depth_from_laser.rotation, depth_from_laser.translation,
+                                pose.plane_in_depth.normal, pose.plane_in_depth.distance, point,
+                                &error.beam)) {
         error.beam = std::numeric_limits<double>::infinity();
       }
       errors.push_back(error);

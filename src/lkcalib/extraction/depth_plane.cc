@@ -1,9 +1,9 @@
 #include "lkcalib/extraction/depth_plane.h"
 
-#include <pcl/ModelCoefficients.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -14,7 +14,7 @@ namespace lkcalib {
 
 bool PlaneExtractionOptions::Check(std::string* error) const {
   if (!(distance_threshold > 0) || max_iterations <= 0 || min_inliers < 3) {
-    *error = "extraction: expected plane_threshold > 0, ransac_iterations > 0, min_inliers >= 3";
+    *error = "expected plane_threshold > 0, ransac_iterations > 0, min_inliers >= 3";
     return false;
   }
   return true;
@@ -44,18 +44,22 @@ std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& point
     cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                    static_cast<float>(p.z())));
   }
-  // Deterministic: SACSegmentation's samplers are seeded with a fixed value unless asked
-  // for random seeds (setRandom / the model's `random` flag), which we never do.
-  pcl::SACSegmentation<pcl::PointXYZ> segmentation;
-  segmentation.setOptimizeCoefficients(false);  // refined below, in double precision
-  segmentation.setModelType(pcl::SACMODEL_PLANE);
-  segmentation.setMethodType(pcl::SAC_RANSAC);
-  segmentation.setDistanceThreshold(options.distance_threshold);
-  segmentation.setMaxIterations(options.max_iterations);
-  segmentation.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  segmentation.segment(inliers, coefficients);
+  // PCL's RANSAC on PCL's plane model, as pcl::SACSegmentation (SACMODEL_PLANE, SAC_RANSAC,
+  // no coefficient optimisation) runs them, without linking pcl_segmentation (and what it
+  // pulls in: ~70 ms at start-up). Deterministic: the model and the sampler are seeded
+  // with a fixed value unless asked for random seeds, which we never do.
+  pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(
+      new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud, /*random=*/false));
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, options.distance_threshold);
+  ransac.setMaxIterations(options.max_iterations);
+  struct {
+    std::vector<int> indices;
+  } inliers;
+  if (ransac.computeModel(0)) {
+    pcl::Indices found;
+    ransac.getInliers(found);
+    inliers.indices.assign(found.begin(), found.end());
+  }
   if (static_cast<int>(inliers.indices.size()) < options.min_inliers) return std::nullopt;
 
   // Least squares on the inliers: the plane through their centroid normal to the

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "lkcalib/geometry/plane.h"
-#include "lkcalib/io/dataset.h"
+#include "lkcalib/sensor/depth_image.h"
 
 namespace lkcalib {
 

@@ -12,7 +12,7 @@ namespace lkcalib {
 bool LineExtractionOptions::Check(std::string* error) const {
   if (!(ransac_threshold > 0) || ransac_iterations <= 0 || min_points < 2 || max_gap_beams < 0 ||
       !(min_length >= 0) || trim_beams < 0) {
-    *error = "extraction: expected laser_line_threshold > 0 and positive line parameters";
+    *error = "expected laser_line_threshold > 0 and positive line parameters";
     return false;
   }
   return true;

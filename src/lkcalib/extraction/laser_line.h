@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "lkcalib/io/dataset.h"
+#include "lkcalib/sensor/laser_scan.h"
 
 namespace lkcalib {
 

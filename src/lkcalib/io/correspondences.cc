@@ -9,6 +9,7 @@
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/geometry_yaml.h"
 #include "lkcalib/io/yaml_fields.h"
 
 namespace lkcalib {
@@ -21,19 +22,7 @@ PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContex
   pose.id = at_index.Integer(at_index.Require(node, "", "id"), "id");
   const YamlContext context = file.At("pose " + std::to_string(pose.id));
 
-  const YAML::Node plane = context.Require(node, "", "plane");
-  const std::vector<double> normal =
-      context.FiniteVector(context.Require(plane, "plane", "normal"), "plane.normal", 3);
-  const double distance =
-      context.FiniteDouble(context.Require(plane, "plane", "distance"), "plane.distance");
-  const Eigen::Vector3d n(normal[0], normal[1], normal[2]);
-  if (std::abs(n.norm() - 1.0) > kNormalTolerance) {
-    std::ostringstream message;
-    message << "expected a unit vector (|n| within " << kNormalTolerance
-            << " of 1), got |n| = " << n.norm();
-    context.Fail("plane.normal", message.str());
-  }
-  pose.plane_in_depth = Plane{n, distance}.Canonical();
+  pose.plane_in_depth = ParsePlane(context.Require(node, "", "plane"), context, "plane");
 
   const YAML::Node points = context.Require(node, "", "laser_points");
   if (!points.IsSequence()) context.Fail("laser_points", "a list of [x, y] points", points);
@@ -72,6 +61,16 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
       file.Fail("frame_plane", "expected 'depth' or 'camera', got '" + set.frame_plane + "'");
     }
   }
+  if (set.frame_plane == "camera") {
+    if (!root["camera_from_depth"]) {
+      file.Fail("camera_from_depth",
+                "missing key: planes in the camera frame (frame_plane: camera) need the camera's "
+                "pose relative to the depth camera, camera_from_depth: {R, t}");
+    }
+    set.camera_from_depth = ParseTransform(root["camera_from_depth"], file, "camera_from_depth");
+  } else if (root["camera_from_depth"]) {
+    file.Fail("camera_from_depth", "only meaningful with frame_plane: camera");
+  }
   const YAML::Node poses = file.Require(root, "", "poses");
   if (!poses.IsSequence()) file.Fail("poses", "a list of poses", poses);
   std::set<int> ids;
@@ -80,6 +79,15 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
     if (!ids.insert(pose.id).second) {
       file.At("pose " + std::to_string(pose.id))
           .Fail("id", "expected unique pose ids, got a duplicate");
+    }
+    if (set.camera_from_depth) {
+      // n_c . (R p_depth + t) = d_c  <=>  (R^T n_c) . p_depth = d_c - n_c . t
+      const RigidTransform& camera_from_depth = *set.camera_from_depth;
+      const Plane& in_camera = pose.plane_in_depth;
+      pose.plane_in_depth =
+          Plane{camera_from_depth.rotation.transpose() * in_camera.normal,
+                in_camera.distance - in_camera.normal.dot(camera_from_depth.translation)}
+              .Canonical();
     }
     set.poses.push_back(std::move(pose));
   }
@@ -99,13 +107,11 @@ std::string FormatCorrespondences(const CorrespondenceSet& set) {
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
   out << "format: " << kCorrespondenceFormat << "\n";
   out << "units: m\n";
-  out << "frame_plane: " << set.frame_plane << "\n";
+  out << "frame_plane: depth\n";
   out << "poses:\n";
   for (const PoseObservation& pose : set.poses) {
-    const Eigen::Vector3d& n = pose.plane_in_depth.normal;
     out << "  - id: " << pose.id << "\n";
-    out << "    plane: {normal: [" << n.x() << ", " << n.y() << ", " << n.z()
-        << "], distance: " << pose.plane_in_depth.distance << "}\n";
+    out << "    plane: " << FormatPlane(pose.plane_in_depth) << "\n";
     out << "    laser_points: [";
     for (size_t i = 0; i < pose.points_in_laser.size(); ++i) {
       out << (i ? ", " : "") << "[" << pose.points_in_laser[i].x() << ", "

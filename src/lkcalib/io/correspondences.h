@@ -1,29 +1,33 @@
 // The correspondence file `lkcalib-correspondences/1` (design.md): per pose, the target
 // plane in the depth (or camera) frame and the laser points on the target, the input of
 // the paper's Eq. (4). Read strictly: every problem is an InputError naming the file,
-// the pose id and the field.
+// the pose id and the field. Planes given in another camera's frame (`frame_plane:
+// camera`, e.g. from a chessboard seen by the RGB camera) need that camera's pose,
+// `camera_from_depth: {R, t}`, and are mapped into the depth frame on reading.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "lkcalib/calib/types.h"
+#include "lkcalib/correspondences/pose_observation.h"
+#include "lkcalib/geometry/rigid_transform.h"
 
 namespace lkcalib {
 
 struct CorrespondenceSet {
-  std::string frame_plane = "depth";  // the frame the planes are in: depth or camera
-  std::vector<PoseObservation> poses;
+  std::vector<PoseObservation> poses;  // planes in the depth frame
+  // What the file said: `depth`, or `camera` with the camera_from_depth used to map them.
+  std::string frame_plane = "depth";
+  std::optional<RigidTransform> camera_from_depth;
 };
 
 inline constexpr char kCorrespondenceFormat[] = "lkcalib-correspondences/1";
-// |n| must be within this of 1 in the file; it is then normalised exactly.
-inline constexpr double kNormalTolerance = 1e-3;
 
 CorrespondenceSet ReadCorrespondences(const std::string& path);
 CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source);
 
-// YAML text with every number printed to round-trip exactly.
+// YAML text with every number printed to round-trip exactly; planes in the depth frame.
 std::string FormatCorrespondences(const CorrespondenceSet& set);
 void WriteCorrespondences(const std::string& path, const CorrespondenceSet& set);
 

@@ -5,29 +5,18 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <sstream>
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/io/atomic_file.h"
-#include "lkcalib/io/transform_yaml.h"
+#include "lkcalib/io/geometry_yaml.h"
+#include "lkcalib/io/png.h"
 #include "lkcalib/io/yaml_fields.h"
 
 namespace lkcalib {
 namespace {
-
-Plane ParsePlane(const YAML::Node& node, const YamlContext& context, const std::string& field) {
-  const std::vector<double> n =
-      context.FiniteVector(context.Require(node, field, "normal"), field + ".normal", 3);
-  const double d =
-      context.FiniteDouble(context.Require(node, field, "distance"), field + ".distance");
-  const Eigen::Vector3d normal(n[0], n[1], n[2]);
-  if (std::abs(normal.norm() - 1.0) > 1e-3)
-    context.Fail(field + ".normal", "expected a unit vector");
-  return Plane{normal, d}.Canonical();
-}
 
 std::array<int, 2> ParseBeamInterval(const YAML::Node& node, const YamlContext& context,
                                      const std::string& field, int beams) {
@@ -70,18 +59,6 @@ RegionOfInterest ParseRoi(const YAML::Node& node, const YamlContext& context,
 }
 
 }  // namespace
-
-bool RegionOfInterest::Contains(double u, double v) const {
-  if (box) return u >= (*box)[0] && u <= (*box)[2] && v >= (*box)[1] && v <= (*box)[3];
-  bool inside = false;  // even-odd rule
-  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const auto& a = polygon[i];
-    const auto& b = polygon[j];
-    if ((a[1] > v) != (b[1] > v) && u < (b[0] - a[0]) * (v - a[1]) / (b[1] - a[1]) + a[0])
-      inside = !inside;
-  }
-  return inside;
-}
 
 std::string Dataset::Path(const std::string& relative) const {
   return (std::filesystem::path(folder) / relative).string();
@@ -182,12 +159,8 @@ std::string FormatManifest(const Dataset& dataset) {
       << ", range_min: " << RoundTrip(l.range_min) << ", range_max: " << RoundTrip(l.range_max)
       << "}   # rad, m\n";
   if (dataset.depth_from_laser) {
-    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> r = dataset.depth_from_laser->rotation;
-    const Eigen::Vector3d& t = dataset.depth_from_laser->translation;
-    out << "ground_truth:\n  depth_from_laser: {R: [";
-    for (int i = 0; i < 9; ++i) out << (i ? ", " : "") << RoundTrip(r.data()[i]);
-    out << "], t: [" << RoundTrip(t.x()) << ", " << RoundTrip(t.y()) << ", " << RoundTrip(t.z())
-        << "]}\n";
+    out << "ground_truth:\n  depth_from_laser: " << FormatTransform(*dataset.depth_from_laser)
+        << "\n";
   }
   out << "poses:\n";
   for (const DatasetPose& pose : dataset.poses) {
@@ -210,10 +183,7 @@ std::string FormatManifest(const Dataset& dataset) {
           << "]\n";
     if (pose.ground_truth) {
       const PoseGroundTruth& gt = *pose.ground_truth;
-      const Eigen::Vector3d& n = gt.plane_in_depth.normal;
-      out << "    ground_truth:\n      plane: {normal: [" << RoundTrip(n.x()) << ", "
-          << RoundTrip(n.y()) << ", " << RoundTrip(n.z())
-          << "], distance: " << RoundTrip(gt.plane_in_depth.distance) << "}\n";
+      out << "    ground_truth:\n      plane: " << FormatPlane(gt.plane_in_depth) << "\n";
       if (!gt.mask.empty()) out << "      mask: " << gt.mask << "\n";
       out << "      laser_beams: [" << gt.laser_beams[0] << ", " << gt.laser_beams[1] << "]\n";
     }
@@ -298,50 +268,37 @@ std::string FormatLaserCsv(const LaserScanRecord& scan) {
 }
 
 DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics) {
-  const cv::Mat image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
-  if (image.empty()) throw InputError(path + ": cannot read a PNG");
-  if (image.type() != CV_16UC1)
-    throw InputError(path + ": expected a 16-bit single-channel depth PNG");
-  if (image.cols != intrinsics.width || image.rows != intrinsics.height) {
+  GrayImage image = ReadGrayPng(path);
+  if (image.bit_depth != 16)
+    throw InputError(path + ": expected a 16-bit single-channel depth PNG, got 8 bits");
+  if (image.width != intrinsics.width || image.height != intrinsics.height) {
     throw InputError(path + ": size: expected " + std::to_string(intrinsics.width) + "x" +
                      std::to_string(intrinsics.height) + " (depth_camera), got " +
-                     std::to_string(image.cols) + "x" + std::to_string(image.rows));
+                     std::to_string(image.width) + "x" + std::to_string(image.height));
   }
   DepthImage depth;
-  depth.width = image.cols;
-  depth.height = image.rows;
-  depth.values.assign(image.begin<std::uint16_t>(), image.end<std::uint16_t>());
+  depth.width = image.width;
+  depth.height = image.height;
+  depth.values = std::move(image.values);
   return depth;
 }
 
-namespace {
-template <typename T>
-void WritePng(const std::string& path, int width, int height, const std::vector<T>& values,
-              int type) {
-  const cv::Mat image(height, width, type, const_cast<T*>(values.data()));
-  std::vector<unsigned char> buffer;
-  if (!cv::imencode(".png", image, buffer))
-    throw std::runtime_error(path + ": PNG encoding failed");
-  WriteFileAtomically(path, std::string(buffer.begin(), buffer.end()));
-}
-}  // namespace
-
 void WritePng16(const std::string& path, int width, int height,
                 const std::vector<std::uint16_t>& values) {
-  WritePng(path, width, height, values, CV_16UC1);
+  WriteFileAtomically(path, EncodeGrayPng({width, height, 16, values}));
 }
 
 void WritePng8(const std::string& path, int width, int height,
                const std::vector<std::uint8_t>& values) {
-  WritePng(path, width, height, values, CV_8UC1);
+  WriteFileAtomically(path, EncodeGrayPng({width, height, 8, {values.begin(), values.end()}}));
 }
 
 std::vector<std::uint8_t> ReadPng8(const std::string& path, int width, int height) {
-  const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (image.empty()) throw InputError(path + ": cannot read a PNG");
-  if (image.cols != width || image.rows != height)
+  const GrayImage image = ReadGrayPng(path);
+  if (image.bit_depth != 8) throw InputError(path + ": expected an 8-bit mask PNG");
+  if (image.width != width || image.height != height)
     throw InputError(path + ": size: expected the depth image's size");
-  return std::vector<std::uint8_t>(image.begin<std::uint8_t>(), image.end<std::uint8_t>());
+  return std::vector<std::uint8_t>(image.values.begin(), image.values.end());
 }
 
 }  // namespace lkcalib

@@ -12,32 +12,12 @@
 
 #include "lkcalib/geometry/plane.h"
 #include "lkcalib/geometry/rigid_transform.h"
+#include "lkcalib/sensor/depth_image.h"
+#include "lkcalib/sensor/laser_scan.h"
 
 namespace lkcalib {
 
 inline constexpr char kDatasetFormat[] = "lkcalib-dataset/1";
-
-struct DepthIntrinsics {
-  int width = 640, height = 480;
-  double fx = 575.8157, fy = 575.8157, cx = 314.5, cy = 235.5;
-  double baseline = 0.075;
-  double depth_scale = 0.001;  // PNG value x scale = metres
-};
-
-struct LaserGeometry {
-  double angle_min = -2.0862;
-  double angle_increment = 0.0061359;
-  int beams = 682;
-  double range_min = 0.02, range_max = 5.6;
-};
-
-// The user's rough selection of the target in a depth image: a box [u_min, v_min,
-// u_max, v_max] (pixels, inclusive) or a polygon of (u, v) vertices.
-struct RegionOfInterest {
-  std::optional<std::array<int, 4>> box;
-  std::vector<std::array<double, 2>> polygon;
-  bool Contains(double u, double v) const;
-};
 
 struct PoseGroundTruth {
   Plane plane_in_depth;
@@ -71,19 +51,10 @@ void WriteManifest(const Dataset& dataset);
 
 // One laser scan file: header line, then index,angle,range,intensity per beam (range
 // empty when invalid).
-struct LaserScanRecord {
-  std::vector<double> angles;
-  std::vector<std::optional<double>> ranges;
-  std::vector<std::optional<double>> intensities;
-};
 LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geometry);
 std::string FormatLaserCsv(const LaserScanRecord& scan);
 
-// 16-bit depth PNG (0 = invalid) as metres, row-major; throws InputError on a bad file.
-struct DepthImage {
-  int width = 0, height = 0;
-  std::vector<std::uint16_t> values;
-};
+// 16-bit depth PNG (0 = invalid); throws InputError on a bad file.
 DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics);
 void WritePng16(const std::string& path, int width, int height,
                 const std::vector<std::uint16_t>& values);

@@ -1,6 +1,7 @@
 #include "lkcalib/io/yaml_fields.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -81,6 +82,44 @@ std::vector<double> YamlContext::FiniteVector(const YAML::Node& node, const std:
     values.push_back(FiniteDouble(node[i], field + "[" + std::to_string(i) + "]"));
   }
   return values;
+}
+
+YAML::Node MergeYaml(const YAML::Node& base, const YAML::Node& overlay) {
+  if (!overlay.IsDefined() || overlay.IsNull()) return YAML::Clone(base);
+  if (!base.IsDefined() || !base.IsMap() || !overlay.IsMap()) return YAML::Clone(overlay);
+  YAML::Node merged = YAML::Clone(base);
+  for (const auto& entry : overlay) {
+    const std::string key = entry.first.as<std::string>();
+    merged[key] = MergeYaml(base[key], entry.second);
+  }
+  return merged;
+}
+
+namespace {
+
+YAML::Node LoadWithBase(const std::string& path, std::vector<std::string>* chain) {
+  for (const std::string& seen : *chain) {
+    if (seen == path) throw InputError(path + ": base: the chain of bases loops back to it");
+  }
+  chain->push_back(path);
+  YAML::Node node = LoadYamlFile(path);
+  if (!node.IsMap() || !node["base"]) return node;
+  const YamlContext context(path, "");
+  const std::string base = context.String(node["base"], "base");
+  const std::filesystem::path base_path =
+      std::filesystem::path(base).is_absolute()
+          ? std::filesystem::path(base)
+          : (std::filesystem::path(path).parent_path() / base).lexically_normal();
+  YAML::Node overlay = YAML::Clone(node);
+  overlay.remove("base");
+  return MergeYaml(LoadWithBase(base_path.string(), chain), overlay);
+}
+
+}  // namespace
+
+YAML::Node LoadYamlWithBase(const std::string& path) {
+  std::vector<std::string> chain;
+  return LoadWithBase(path, &chain);
 }
 
 YAML::Node LoadYamlString(const std::string& text, const std::string& source) {

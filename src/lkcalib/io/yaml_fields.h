@@ -40,6 +40,15 @@ class YamlContext {
 YAML::Node LoadYamlFile(const std::string& path);
 YAML::Node LoadYamlString(const std::string& text, const std::string& source);
 
+// `overlay` merged into `base` (Basalt-style overlays): maps merge key by key,
+// recursively; anything else in the overlay replaces what the base had. Both unchanged.
+YAML::Node MergeYaml(const YAML::Node& base, const YAML::Node& overlay);
+
+// A YAML file that may name a `base: FILE` (relative to it) to start from: the base is
+// loaded the same way (bases chain; a cycle is an error) and this file merged over it,
+// without the `base` key.
+YAML::Node LoadYamlWithBase(const std::string& path);
+
 // Shortened printout of a node for error messages.
 std::string Describe(const YAML::Node& node);
 

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "lkcalib/calib/pose_compression.h"
+#include "lkcalib/geometry/laser_plane_distance.h"
 
 namespace lkcalib {
 
@@ -21,10 +22,9 @@ struct OrthogonalResidual {
   template <typename T>
   bool operator()(const T* const rotation_xyzw, const T* const translation, T* residual) const {
     const Eigen::Map<const Eigen::Quaternion<T>> rotation(rotation_xyzw);
-    const Eigen::Matrix<T, 3, 1> point(T(point_in_laser.x()), T(point_in_laser.y()), T(0.0));
-    const Eigen::Matrix<T, 3, 1> point_in_depth =
-        rotation * point + Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation);
-    residual[0] = normal.cast<T>().dot(point_in_depth) - T(distance);
+    residual[0] = OrthogonalDistance<T>(rotation.toRotationMatrix(),
+                                        Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation),
+                                        normal, distance, point_in_laser);
     return true;
   }
 
@@ -38,6 +38,36 @@ struct OrthogonalResidual {
   const Eigen::Vector3d normal;
   const double distance;
   const Eigen::Vector2d point_in_laser;
+};
+
+// Eq. (8) for one laser point: the rotation fixed (used with a robust loss, which needs
+// one residual a point).
+struct OrthogonalTranslationResidual {
+  OrthogonalTranslationResidual(const Eigen::Vector3d& normal, double distance,
+                                const Eigen::Vector2d& point_in_laser,
+                                const Eigen::Matrix3d& rotation)
+      : normal(normal), distance(distance), point_in_laser(point_in_laser), rotation(rotation) {}
+
+  template <typename T>
+  bool operator()(const T* const translation, T* residual) const {
+    residual[0] = OrthogonalDistance<T>(rotation.cast<T>(),
+                                        Eigen::Map<const Eigen::Matrix<T, 3, 1>>(translation),
+                                        normal, distance, point_in_laser);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector3d& normal, double distance,
+                                     const Eigen::Vector2d& point_in_laser,
+                                     const Eigen::Matrix3d& rotation) {
+    return new ceres::AutoDiffCostFunction<OrthogonalTranslationResidual, /*residuals=*/1,
+                                           /*translation=*/3>(
+        new OrthogonalTranslationResidual(normal, distance, point_in_laser, rotation));
+  }
+
+  const Eigen::Vector3d normal;
+  const double distance;
+  const Eigen::Vector2d point_in_laser;
+  const Eigen::Matrix3d rotation;
 };
 
 // All the orthogonal residuals of one pose at once, compressed to three

@@ -1,4 +1,4 @@
-#include "lkcalib/calib/linear.h"
+#include "lkcalib/calib/solvers/linear.h"
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "lkcalib/calib/pose_compression.h"
-#include "lkcalib/common/error.h"
 
 namespace lkcalib {
 namespace {
@@ -43,14 +42,18 @@ RigidTransform LinearSolver::TransformFromH(const Eigen::Matrix3d& h_matrix) {
   return depth_from_laser;
 }
 
-SolverResult LinearSolver::Solve(const std::vector<PoseObservation>& observations) {
+SolverSpec LinearSolver::Spec() { return {"linear", "Linear", /*needs_initial=*/false, &Solve}; }
+
+SolverOutcome LinearSolver::Solve(const std::vector<PoseObservation>& observations,
+                                  const RigidTransform& /*initial_depth_from_laser*/,
+                                  const SolverOptions& /*options*/) {
   const auto start = std::chrono::steady_clock::now();
   if (static_cast<int>(observations.size()) < kMinPoses) {
     std::ostringstream message;
     message << "linear solver: " << observations.size() << " poses given, at least " << kMinPoses
             << " needed (each laser segment gives 2 independent equations on the 9 entries of "
                "H, Eq. 5)";
-    throw InputError(message.str());
+    return SolverOutcome::Failure(message.str());
   }
   const LinearSystem system = BuildLinearSystem(observations);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(system.matrix,
@@ -65,7 +68,7 @@ SolverResult LinearSolver::Solve(const std::vector<PoseObservation>& observation
             << " < 9 (smallest relative singular value " << smallest_relative
             << "): the poses' planes and laser segments do not determine H; add poses at other "
                "orientations";
-    throw InputError(message.str());
+    return SolverOutcome::Failure(message.str());
   }
   const Eigen::Matrix<double, 9, 1> h = svd.solve(system.rhs);
   const Eigen::Matrix3d h_matrix =
@@ -78,7 +81,7 @@ SolverResult LinearSolver::Solve(const std::vector<PoseObservation>& observation
   double sum_squares = 0.0;  // Eq. (5)'s own residuals, one a laser point
   for (const PoseObservation& pose : observations) {
     for (const Eigen::Vector2d& point : pose.points_in_laser) {
-      const Eigen::Vector3d homogeneous(point.x(), point.y(), 1.0);
+      const Eigen::Vector3d homogeneous(point.x(), point.y(), 1.0);  // p~ of Eq. (4)
       const double residual =
           pose.plane_in_depth.normal.dot(h_matrix * homogeneous) - pose.plane_in_depth.distance;
       sum_squares += residual * residual;
@@ -89,7 +92,7 @@ SolverResult LinearSolver::Solve(const std::vector<PoseObservation>& observation
   result.message = "closed form (SVD least squares of Eq. 5, SO(3) projection)";
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  return SolverOutcome::Success(std::move(result));
 }
 
 }  // namespace lkcalib

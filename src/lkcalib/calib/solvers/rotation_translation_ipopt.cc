@@ -1,4 +1,4 @@
-#include "lkcalib/calib/rotation_translation_ipopt.h"
+#include "lkcalib/calib/solvers/rotation_translation_ipopt.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -7,8 +7,8 @@
 #include <chrono>
 #include <string>
 
-#include "lkcalib/calib/linear.h"
 #include "lkcalib/calib/pose_compression.h"
+#include "lkcalib/calib/solvers/linear.h"
 
 namespace lkcalib {
 namespace {
@@ -207,9 +207,13 @@ std::string StatusName(Ipopt::ApplicationReturnStatus status) {
 
 }  // namespace
 
-SolverResult RotationTranslationIpoptSolver::Solve(const std::vector<PoseObservation>& observations,
-                                                   const RigidTransform& initial_depth_from_laser,
-                                                   const SolverOptions& options) {
+SolverSpec RotationTranslationIpoptSolver::Spec() {
+  return {"rt-ipopt", "R & t opt. (Ipopt, H)", /*needs_initial=*/true, &Solve};
+}
+
+SolverOutcome RotationTranslationIpoptSolver::Solve(
+    const std::vector<PoseObservation>& observations,
+    const RigidTransform& initial_depth_from_laser, const SolverOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Ipopt::SmartPtr<ConstrainedHProblem> problem =
       new ConstrainedHProblem(observations, initial_depth_from_laser);
@@ -223,11 +227,11 @@ SolverResult RotationTranslationIpoptSolver::Solve(const std::vector<PoseObserva
   app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // the objective is scaled above
   // Quasi-Newton needs more iterations than Newton on the same problem.
-  app->Options()->SetIntegerValue("max_iter", options.ipopt_exact_hessian
+  app->Options()->SetIntegerValue("max_iter", options.rt_ipopt.exact_hessian
                                                   ? options.max_iterations
                                                   : 5 * options.max_iterations);
   app->Options()->SetStringValue("hessian_approximation",
-                                 options.ipopt_exact_hessian ? "exact" : "limited-memory");
+                                 options.rt_ipopt.exact_hessian ? "exact" : "limited-memory");
   SolverResult result;
   result.method = "rt-ipopt";
   Ipopt::ApplicationReturnStatus status = app->Initialize();
@@ -247,7 +251,7 @@ SolverResult RotationTranslationIpoptSolver::Solve(const std::vector<PoseObserva
   }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  return SolverOutcome::Success(std::move(result));
 }
 
 }  // namespace lkcalib

@@ -1,4 +1,4 @@
-#include "lkcalib/calib/synthetic_correspondences.h"
+#include "sim/synthetic/synthetic_correspondences.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

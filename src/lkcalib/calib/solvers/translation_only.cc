@@ -1,4 +1,4 @@
-#include "lkcalib/calib/translation_only.h"
+#include "lkcalib/calib/solvers/translation_only.h"
 
 #include <chrono>
 
@@ -8,14 +8,25 @@
 
 namespace lkcalib {
 
-SolverResult TranslationOnlySolver::Solve(const std::vector<PoseObservation>& observations,
-                                          const RigidTransform& initial_depth_from_laser,
-                                          const SolverOptions& options) {
+SolverSpec TranslationOnlySolver::Spec() { return {"t", "t opt.", /*needs_initial=*/true, &Solve}; }
+
+SolverOutcome TranslationOnlySolver::Solve(const std::vector<PoseObservation>& observations,
+                                           const RigidTransform& initial_depth_from_laser,
+                                           const SolverOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Eigen::Vector3d translation = initial_depth_from_laser.translation;
   ceres::Problem problem;
   double constant = 0.0;  // what the compressed residuals leave out of the cost
   for (const PoseObservation& pose : observations) {
+    if (options.loss.enabled()) {
+      for (const Eigen::Vector2d& point : pose.points_in_laser) {
+        problem.AddResidualBlock(OrthogonalTranslationResidual::Create(
+                                     pose.plane_in_depth.normal, pose.plane_in_depth.distance,
+                                     point, initial_depth_from_laser.rotation),
+                                 MakeLossFunction(options.loss), translation.data());
+      }
+      continue;
+    }
     const CompressedPose compressed = CompressPose(pose);
     constant += compressed.constant;
     problem.AddResidualBlock(
@@ -31,9 +42,10 @@ SolverResult TranslationOnlySolver::Solve(const std::vector<PoseObservation>& ob
   result.depth_from_laser.translation = translation;
   FillFromSummary(summary, &result);
   result.final_cost += 0.5 * constant;
+  result.loss = options.loss;
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  return SolverOutcome::Success(std::move(result));
 }
 
 }  // namespace lkcalib

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "lkcalib/calib/types.h"
+#include "lkcalib/calib/solver.h"
 
 namespace lkcalib {
 
@@ -19,12 +19,15 @@ struct LinearSystem {
 
 LinearSystem BuildLinearSystem(const std::vector<PoseObservation>& observations);
 
-// Needs at least kMinPoses poses whose system has full rank 9; otherwise throws
-// InputError naming what is missing.
+// Needs at least kMinPoses poses whose system has full rank 9; otherwise fails, naming
+// what is missing. Closed form: the initial transform and the options are not used.
 class LinearSolver {
  public:
   static constexpr int kMinPoses = 5;
-  static SolverResult Solve(const std::vector<PoseObservation>& observations);
+  static SolverOutcome Solve(const std::vector<PoseObservation>& observations,
+                             const RigidTransform& initial_depth_from_laser,
+                             const SolverOptions& options);
+  static SolverSpec Spec();
   // H (row-major 3x3) -> depth_from_laser by Eqs. (6)-(7). With our Eq. (2) convention
   // H = [r1 r2 t], so t = h3: the paper's t = R h3 comes from writing H = R[e1 e2 t],
   // which contradicts its own Eq. (2); we keep Eq. (2).

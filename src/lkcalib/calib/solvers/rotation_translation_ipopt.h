@@ -8,15 +8,16 @@
 
 #include <vector>
 
-#include "lkcalib/calib/types.h"
+#include "lkcalib/calib/solver.h"
 
 namespace lkcalib {
 
 class RotationTranslationIpoptSolver {
  public:
-  static SolverResult Solve(const std::vector<PoseObservation>& observations,
-                            const RigidTransform& initial_depth_from_laser,
-                            const SolverOptions& options);
+  static SolverSpec Spec();
+  static SolverOutcome Solve(const std::vector<PoseObservation>& observations,
+                             const RigidTransform& initial_depth_from_laser,
+                             const SolverOptions& options);
 };
 
 }  // namespace lkcalib

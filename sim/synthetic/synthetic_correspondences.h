@@ -8,7 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "lkcalib/calib/types.h"
+#include "lkcalib/correspondences/pose_observation.h"
+#include "lkcalib/geometry/rigid_transform.h"
 
 namespace lkcalib {
 

@@ -1,0 +1,88 @@
+// The one shape every solver of the paper has (Section 2.3), so that the registry, the
+// CLI, the experiments and pose rejection drive any of them alike: observations and an
+// initial transform in, a SolverResult out, or the reason there is none (failure is a
+// value, COLMAP-style, never an exception). The options are common (Levenberg-Marquardt
+// tolerances, the robust loss) or belong to one solver (`rt`, `rt_ipopt`).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lkcalib/correspondences/pose_observation.h"
+#include "lkcalib/geometry/rigid_transform.h"
+
+namespace lkcalib {
+
+// A robust loss rho(s) on each laser point's squared residual s (Ceres' HuberLoss and
+// CauchyLoss, `scale` in metres); kNone is plain least squares, as in the paper.
+struct RobustLoss {
+  enum class Kind { kNone, kHuber, kCauchy };
+  Kind kind = Kind::kNone;
+  double scale = 0.0;
+  bool enabled() const { return kind != Kind::kNone; }
+  // "huber:0.02", "cauchy:0.05" or "none"; what Parse reads.
+  std::string ToString() const;
+  // Empty with `error` set when the text is not of that form.
+  static std::optional<RobustLoss> Parse(const std::string& text, std::string* error);
+};
+
+struct SolverOptions {
+  // Levenberg-Marquardt (t, rt, beam). Tight enough that rt and rt-ipopt, which
+  // minimise the same cost, agree to 1e-6.
+  int max_iterations = 200;
+  double function_tolerance = 1e-16;
+  double gradient_tolerance = 1e-16;
+  double parameter_tolerance = 1e-14;
+  RobustLoss loss;  // t, rt and beam; linear and rt-ipopt are least squares by definition
+
+  struct RotationTranslation {
+    bool compute_covariance = true;  // 6x6 covariance of (rotation, t)
+  } rt;
+  struct Ipopt {
+    bool exact_hessian = true;  // exact or limited-memory (L-BFGS) Hessian
+  } rt_ipopt;
+
+  bool Check(std::string* error) const;
+};
+
+struct SolverResult {
+  std::string method;
+  RigidTransform depth_from_laser;
+  int iterations = 0;
+  double final_cost = 0.0;  // 1/2 sum of (robustified) squared residuals, own metric, m^2
+  bool converged = false;
+  double wall_time_s = 0.0;
+  std::string message;  // the solver's own termination report
+  RobustLoss loss;      // what the solver minimised
+  // Covariance of (rotation vector in the depth frame [rad], translation [m]), rows and
+  // columns in that order; left empty by solvers that do not compute it.
+  std::optional<Eigen::Matrix<double, 6, 6>> covariance;
+};
+
+// A solver's answer: a result, or why there is none (too few poses, a rank-deficient
+// system). `failure` names the solver and what is missing.
+struct SolverOutcome {
+  std::optional<SolverResult> result;
+  std::string failure;
+  bool ok() const { return result.has_value(); }
+  static SolverOutcome Success(SolverResult result) { return {std::move(result), {}}; }
+  static SolverOutcome Failure(std::string reason) { return {std::nullopt, std::move(reason)}; }
+};
+
+using SolveFunction = SolverOutcome (*)(const std::vector<PoseObservation>& observations,
+                                        const RigidTransform& initial_depth_from_laser,
+                                        const SolverOptions& options);
+
+// One row of the solver table (registry.cc).
+struct SolverSpec {
+  const char* name;        // in --methods, configs and every output file
+  const char* paper_name;  // its column in the paper's Table 1
+  bool needs_initial;      // started from `linear`'s solution; otherwise the start is ignored
+  SolveFunction solve;     // null when the solver was not built
+  const char* not_built_reason = "";
+  bool available() const { return solve != nullptr; }
+};
+
+}  // namespace lkcalib

@@ -1,0 +1,31 @@
+// One observation per target pose, the data every later stage shares: the plane seen by
+// the depth camera and the laser points on the target (the n points p~_L of Eq. 4).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "lkcalib/geometry/plane.h"
+
+namespace lkcalib {
+
+struct PoseObservation {
+  int id = 0;
+  Plane plane_in_depth;
+  std::vector<Eigen::Vector2d> points_in_laser;  // on the scan plane z = 0, metres
+};
+
+// Total number of laser points over the observations.
+inline int CountPoints(const std::vector<PoseObservation>& observations) {
+  int count = 0;
+  for (const PoseObservation& observation : observations) {
+    count += static_cast<int>(observation.points_in_laser.size());
+  }
+  return count;
+}
+
+// The observations whose ids are listed, in the order of `observations`.
+std::vector<PoseObservation> SelectPoses(const std::vector<PoseObservation>& observations,
+                                         const std::vector<int>& ids);
+
+}  // namespace lkcalib

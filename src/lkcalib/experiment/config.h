@@ -1,0 +1,39 @@
+// The experiment config `lkcalib-experiment/1` (experiments/paper.yaml; Basalt-style):
+// targets (a sim config with an overlay merged over it, or a dataset folder), methods,
+// extraction options, which tables to build. Read strictly, with defaults filled in, and
+// written back whole as the provenance of a run (`run.yaml`).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "lkcalib/experiment/dataset_extraction.h"
+
+namespace lkcalib {
+
+struct TargetSpec {
+  std::string name;
+  std::string simulate;  // sim config path (resolved against the config's folder), or
+  std::string dataset;   // dataset folder (resolved)
+  YAML::Node overlay;    // merged over the sim config, may be null
+};
+
+struct ExperimentConfig {
+  std::string path;
+  std::vector<TargetSpec> targets;
+  ExtractionOptions extraction;
+  std::vector<std::string> methods;
+  bool leave_one_pose_out = true;
+  std::vector<std::string> table3_targets;  // the two targets compared by Table 3
+  int figure_pose = 0;                      // the pose of Figures 1, 2 and 4
+  std::string reference;  // the paper's numbers (experiments/paper/reference.yaml), optional
+};
+
+ExperimentConfig ReadExperimentConfig(const std::string& path);
+
+// The sim config a target resolves to: its file (with its own `base`) and the overlay.
+YAML::Node ResolvedSimConfig(const TargetSpec& spec);
+
+}  // namespace lkcalib

@@ -1,0 +1,74 @@
+#include "lkcalib/experiment/dataset_extraction.h"
+
+#include <set>
+
+#include "lkcalib/common/format.h"
+
+namespace lkcalib {
+
+ExtractionResult ExtractDataset(const Dataset& dataset, const ExtractionOptions& options,
+                                int keep_cloud_of) {
+  ExtractionResult result;
+  for (const DatasetPose& pose : dataset.poses) {
+    const DepthImage depth = ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera);
+    const LaserScanRecord scan = ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);
+    std::optional<std::array<int, 2>> beams = pose.laser_beams;
+    if (!beams && options.use_ground_truth_beams && pose.ground_truth)
+      beams = pose.ground_truth->laser_beams;
+    PoseExtraction extraction =
+        ExtractPose(pose.id, depth, dataset.depth_camera, pose.roi, scan, beams, options);
+    if (pose.id != keep_cloud_of) std::vector<Eigen::Vector3d>().swap(extraction.cloud);
+    if (extraction.ok) result.correspondences.poses.push_back(extraction.observation);
+    result.poses.push_back(std::move(extraction));
+  }
+  return result;
+}
+
+ExtractionOptions ParseExtractionOptions(const YAML::Node& node, const YamlContext& context,
+                                         const std::string& field) {
+  ExtractionOptions options;
+  if (!node.IsDefined() || node.IsNull()) return options;
+  if (!node.IsMap()) context.Fail(field, "a map of extraction options", node);
+  static const std::set<std::string> kKeys = {"plane_threshold",        "ransac_iterations",
+                                              "laser_line_threshold",   "project_onto_line",
+                                              "use_ground_truth_beams", "laser_line_seed"};
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (!kKeys.count(key)) context.Fail(field + "." + key, "unknown key");
+  }
+  auto at = [&field](const char* key) { return field + "." + key; };
+  if (node["plane_threshold"])
+    options.plane.distance_threshold =
+        context.FiniteDouble(node["plane_threshold"], at("plane_threshold"));
+  if (node["ransac_iterations"])
+    options.plane.max_iterations =
+        context.Integer(node["ransac_iterations"], at("ransac_iterations"));
+  if (node["laser_line_threshold"])
+    options.line.ransac_threshold =
+        context.FiniteDouble(node["laser_line_threshold"], at("laser_line_threshold"));
+  if (node["project_onto_line"])
+    options.line.project_onto_line =
+        context.Bool(node["project_onto_line"], at("project_onto_line"));
+  if (node["use_ground_truth_beams"])
+    options.use_ground_truth_beams =
+        context.Bool(node["use_ground_truth_beams"], at("use_ground_truth_beams"));
+  if (node["laser_line_seed"]) {
+    const int seed = context.Integer(node["laser_line_seed"], at("laser_line_seed"));
+    if (seed < 0) context.Fail(at("laser_line_seed"), "expected a non-negative integer");
+    options.line.seed = static_cast<std::uint64_t>(seed);
+  }
+  std::string error;
+  if (!options.Check(&error)) context.Fail(field, error);
+  return options;
+}
+
+std::string FormatExtractionOptions(const ExtractionOptions& options) {
+  return "{plane_threshold: " + RoundTrip(options.plane.distance_threshold) +
+         ", ransac_iterations: " + std::to_string(options.plane.max_iterations) +
+         ", laser_line_threshold: " + RoundTrip(options.line.ransac_threshold) +
+         ", project_onto_line: " + (options.line.project_onto_line ? "true" : "false") +
+         ", use_ground_truth_beams: " + (options.use_ground_truth_beams ? "true" : "false") +
+         ", laser_line_seed: " + std::to_string(options.line.seed) + "}";
+}
+
+}  // namespace lkcalib

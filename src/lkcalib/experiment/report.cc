@@ -1,0 +1,364 @@
+#include "lkcalib/experiment/report.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+#include "lkcalib/calib/registry.h"
+#include "lkcalib/common/format.h"
+#include "lkcalib/eval/kruskal_wallis.h"
+#include "lkcalib/eval/summary.h"
+#include "lkcalib/eval/tables.h"
+#include "lkcalib/geometry/transform_error.h"
+
+namespace lkcalib {
+namespace {
+
+// A calibration error "hidden" by its residual: a translation error more than this many
+// times the mean orthogonal reprojection error, or a rotation error above this.
+constexpr double kHiddenErrorFactor = 3.0;
+constexpr double kHiddenRotationDeg = 2.0;
+
+bool HidesError(const TransformError& error, double mean_residual) {
+  return error.translation_m > kHiddenErrorFactor * mean_residual ||
+         error.rotation_deg() > kHiddenRotationDeg;
+}
+
+std::string PValue(double p) {
+  std::ostringstream out;
+  if (p < 1e-6) {
+    out << std::scientific << std::setprecision(1) << p;
+  } else {
+    out << std::fixed << std::setprecision(4) << p;
+  }
+  return out.str();
+}
+
+std::vector<Table1Column> Table1Columns(const TargetRun& run, const ExperimentConfig& config,
+                                        bool lopo) {
+  std::vector<Table1Column> columns;
+  for (const std::string& method : config.methods) {
+    const ErrorSample& sample = (lopo ? run.lopo : run.in_sample).at(method);
+    columns.push_back(
+        {method, SummarizeAbsolute(sample.orthogonal), SummarizeAbsolute(sample.beam)});
+  }
+  return columns;
+}
+
+std::vector<std::string> PaperHeadings(const ExperimentConfig& config) {
+  std::vector<std::string> headings;
+  for (const std::string& method : config.methods)
+    headings.emplace_back(FindSolver(method)->paper_name);
+  return headings;
+}
+
+const TargetRun* FindRun(const std::vector<TargetRun>& runs, const std::string& name) {
+  for (const TargetRun& run : runs) {
+    if (run.name == name) return &run;
+  }
+  return nullptr;
+}
+
+double PairP(const TargetRun& run, const std::string& a, const std::string& b,
+             const std::string& metric) {
+  return KruskalWallis({run.in_sample.at(a).Values(metric), run.in_sample.at(b).Values(metric)}).p;
+}
+
+}  // namespace
+
+ExperimentTables BuildTables(const std::vector<TargetRun>& runs, const ExperimentConfig& config,
+                             bool lopo) {
+  std::ostringstream errors, t1, md, tex, t2, t3;
+  errors << "target,method,metric,pose,point,error_m\n";
+  t1 << "target,stat,metric,method,value_cm\n";
+  t2 << "target,metric,method_a,method_b,H,p\n";
+  t3 << "method,metric,H,p\n";
+  const std::vector<std::string> headings = PaperHeadings(config);
+  for (const TargetRun& run : runs) {
+    const auto& samples = lopo ? run.lopo : run.in_sample;
+    for (const std::string& method : config.methods) {
+      const ErrorSample& s = samples.at(method);
+      for (const char* metric : kTable1Metrics) {
+        const std::vector<double>& values = s.Values(metric);
+        for (size_t i = 0; i < values.size(); ++i) {
+          errors << run.name << "," << method << "," << metric << "," << s.pose[i] << ","
+                 << s.point[i] << "," << RoundTrip(values[i]) << "\n";
+        }
+      }
+    }
+    const std::vector<Table1Column> columns = Table1Columns(run, config, lopo);
+    const Table1Cell cell = [&columns](int stat, int metric, size_t c) {
+      return Fixed(100 * columns[c].Value(stat, metric), 2);
+    };
+    t1 << FormatTable1Csv(run.name, columns);
+    md << "### " << run.name << (lopo ? " (leave-one-pose-out)" : " (in sample, as the paper)")
+       << "\n\n"
+       << FormatTable1Markdown(headings, cell, "---:") << "\n";
+    tex << "% " << run.name << "\n" << FormatTable1Latex(headings, cell) << "\n";
+    for (const char* metric : kTable1Metrics) {
+      for (size_t a = 0; a < config.methods.size(); ++a) {
+        for (size_t b = a + 1; b < config.methods.size(); ++b) {
+          const KruskalWallisResult kw =
+              KruskalWallis({samples.at(config.methods[a]).Values(metric),
+                             samples.at(config.methods[b]).Values(metric)});
+          t2 << run.name << "," << metric << "," << config.methods[a] << "," << config.methods[b]
+             << "," << RoundTrip(kw.h) << "," << RoundTrip(kw.p) << "\n";
+        }
+      }
+    }
+  }
+  if (config.table3_targets.size() == 2) {
+    const TargetRun* first = FindRun(runs, config.table3_targets[0]);
+    const TargetRun* second = FindRun(runs, config.table3_targets[1]);
+    for (const std::string& method : config.methods) {
+      for (const char* metric : kTable1Metrics) {
+        const auto& a = lopo ? first->lopo : first->in_sample;
+        const auto& b = lopo ? second->lopo : second->in_sample;
+        const KruskalWallisResult kw =
+            KruskalWallis({a.at(method).Values(metric), b.at(method).Values(metric)});
+        t3 << method << "," << metric << "," << RoundTrip(kw.h) << "," << RoundTrip(kw.p) << "\n";
+      }
+    }
+  }
+  return {errors.str(), t1.str(), md.str(), tex.str(), t2.str(), t3.str()};
+}
+
+std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConfig& config,
+                        const PaperReference& reference, const std::string& command) {
+  std::ostringstream out;
+  out << "# Reproduction of Devaux, Hadj-Abdelkader & Colle (RFIA 2014), Tables 1-3 and Figure "
+         "6\n\n";
+  out << "Everything in this folder was written by\n\n```\n" << command << "\n```\n\n";
+  out << "(`scripts/reproduce` runs it, then `scripts/plot_figures.py` for the PNG figures). The "
+         "data are "
+         "simulated captures (`experiments/sim/`), so the ground truth is known: the paper's were "
+         "real. "
+         "The statistics below are **in sample**, as the paper's: every pose is used to calibrate "
+         "and to "
+         "measure. `*_lopo.*` files hold the same tables **leave-one-pose-out** (calibrate without "
+         "a pose, "
+         "measure on it), the honest estimate of the error on new data.\n\n";
+  out << "## Table 1: reprojection error (cm), ours beside the paper's\n\n";
+  out << "Each cell: ours / paper (ratio ours ÷ paper). `rt-ipopt` is compared with the paper's R "
+         "& t opt.\n\n";
+  for (const TargetRun& run : runs) {
+    const std::vector<Table1Column> columns = Table1Columns(run, config, /*lopo=*/false);
+    const Table1Cell cell = [&](int stat, int metric, size_t c) {
+      const double ours = 100 * columns[c].Value(stat, metric);
+      std::string text = Fixed(ours, 2);
+      const std::optional<double> paper =
+          reference.Table1(run.name, kTable1Stats[stat], kTable1Metrics[metric], columns[c].method);
+      if (paper) {
+        text += " / " + Fixed(*paper, 2);
+        if (*paper > 0) text += " (" + Fixed(ours / *paper, 2) + ")";
+      }
+      return text;
+    };
+    out << "### " << run.name << "\n\n" << FormatTable1Markdown(PaperHeadings(config), cell, "---");
+    out << "\n";
+    if (run.ground_truth) {
+      out << "Error of each calibration against the simulator's ground truth (" << run.name
+          << "): ";
+      for (size_t i = 0; i < run.results.size(); ++i) {
+        const TransformError error =
+            ErrorBetween(run.results[i].depth_from_laser, *run.ground_truth);
+        out << (i ? "; " : "") << run.results[i].method << " " << Fixed(error.rotation_deg(), 2)
+            << "° / " << Fixed(error.translation_mm(), 1) << " mm";
+      }
+      out << ".\n\n";
+    }
+  }
+  // What the reprojection error cannot show: the error of the calibration itself, and
+  // whether it is larger than the residual suggests (computed, target by target).
+  bool any_truth = false;
+  for (const TargetRun& run : runs) any_truth = any_truth || run.ground_truth.has_value();
+  if (any_truth) {
+    out << "## What the ground truth adds\n\n";
+    std::vector<std::string> hidden;  // targets whose rt error the residual hides
+    for (const TargetRun& run : runs) {
+      if (!run.ground_truth) continue;
+      for (const SolverResult& result : run.results) {
+        if (result.method != "rt") continue;
+        const TransformError error = ErrorBetween(result.depth_from_laser, *run.ground_truth);
+        const double residual = MeanError(run, "rt", "orthogonal", false);
+        const bool hides = HidesError(error, residual);
+        if (hides) hidden.push_back(run.name);
+        out << "- " << run.name << ": `rt` reprojects with a mean orthogonal error of "
+            << Fixed(100 * residual, 2) << " cm, " << (hides ? "yet" : "and") << " it is "
+            << Fixed(error.rotation_deg(), 2) << "° and " << Fixed(error.translation_mm(), 1)
+            << " mm from the true depth_from_laser"
+            << (hides
+                    ? " (more than " + Fixed(kHiddenErrorFactor, 0) +
+                          " times its mean residual, or over " + Fixed(kHiddenRotationDeg, 0) + "°)"
+                    : ", in line with its residual")
+            << ".\n";
+      }
+    }
+    if (!hidden.empty()) {
+      out << "\nA small in-sample reprojection error does not mean an accurate extrinsic";
+      std::string names;
+      for (const std::string& name : hidden) names += (names.empty() ? "" : ", ") + name;
+      out << " (" << names
+          << "): the weakly observed directions (the laser's tilt and height) "
+             "absorb what the rigid model cannot represent";
+      std::string unit_error;
+      for (const TargetRun& run : runs) {
+        if (!run.unit_error.empty()) unit_error = run.unit_error;
+      }
+      if (!unit_error.empty()) {
+        out << ", here the simulated Kinect's own calibration error (" << unit_error << ")";
+      } else {
+        out << ", here the depth quantisation, noise and crenels";
+      }
+      out << ", and the residual stays small.\n";
+    }
+    out << "\n";
+  }
+  // Findings, in words, from the numbers above.
+  out << "## The paper's findings, checked\n\n";
+  std::vector<std::string> nonlinear;
+  for (const std::string& m : config.methods) {
+    if (m != "linear") nonlinear.push_back(m);
+  }
+  const bool has_linear =
+      std::find(config.methods.begin(), config.methods.end(), "linear") != config.methods.end();
+  for (const TargetRun& run : runs) {
+    if (has_linear) {
+      double worst_p = 0.0;
+      bool linear_worse = true;
+      for (const std::string& m : nonlinear) {
+        for (const char* metric : {"orthogonal", "beam"}) {
+          worst_p = std::max(worst_p, PairP(run, "linear", m, metric));
+          linear_worse = linear_worse &&
+                         MeanError(run, "linear", metric, false) > MeanError(run, m, metric, false);
+        }
+      }
+      out << "- " << run.name
+          << ": linear worse than every nonlinear method, Kruskal-Wallis p < 1e-6 in both "
+          << "metrics: **" << (linear_worse && worst_p < 1e-6 ? "holds" : "does not hold")
+          << "** (largest p " << PValue(worst_p) << ").\n";
+    }
+    // Every pair of nonlinear methods, in both metrics; name the pairs that differ.
+    double smallest_p = 1.0;
+    std::string significant;
+    for (size_t a = 0; a < nonlinear.size(); ++a) {
+      for (size_t b = a + 1; b < nonlinear.size(); ++b) {
+        double pair_p = 1.0;
+        for (const char* metric : {"orthogonal", "beam"}) {
+          pair_p = std::min(pair_p, PairP(run, nonlinear[a], nonlinear[b], metric));
+        }
+        smallest_p = std::min(smallest_p, pair_p);
+        if (pair_p <= 0.05) {
+          significant += (significant.empty() ? "" : ", ") + nonlinear[a] + " vs " + nonlinear[b] +
+                         " p " + PValue(pair_p);
+        }
+      }
+    }
+    out << "- " << run.name
+        << ": no significant difference among the nonlinear methods (p > 0.05): **"
+        << (smallest_p > 0.05 ? "holds" : "does not hold") << "** ("
+        << (significant.empty() ? "smallest p " + PValue(smallest_p) : "differing: " + significant)
+        << ").\n";
+    bool within = true;
+    std::string worst;
+    for (const std::string& m : nonlinear) {
+      const std::optional<double> paper = reference.Table1(run.name, "mean", "orthogonal", m);
+      if (!paper) continue;
+      for (const char* metric : {"orthogonal", "beam"}) {
+        const double ratio =
+            100 * MeanError(run, m, metric, false) / *reference.Table1(run.name, "mean", metric, m);
+        if (ratio < 0.5 || ratio > 2.0) {
+          within = false;
+          worst += " " + m + "/" + metric + " " + Fixed(ratio, 2);
+        }
+      }
+    }
+    if (reference.Table1(run.name, "mean", "orthogonal", "t")) {
+      out << "- " << run.name << ": nonlinear means within a factor 2 of the paper's: **"
+          << (within ? "holds" : "does not hold") << "**"
+          << (within ? "" : " (" + worst.substr(1) + ")") << ".\n";
+    }
+  }
+  if (config.table3_targets.size() == 2) {
+    const TargetRun* a = nullptr;
+    const TargetRun* b = nullptr;
+    for (const TargetRun& run : runs) {
+      if (run.name == config.table3_targets[0]) a = &run;
+      if (run.name == config.table3_targets[1]) b = &run;
+    }
+    bool better = true;
+    std::string detail;
+    for (const std::string& m : config.methods) {
+      const double ea = MeanError(*a, m, "orthogonal", false),
+                   eb = MeanError(*b, m, "orthogonal", false);
+      const double p = KruskalWallis({a->in_sample.at(m).Values("orthogonal"),
+                                      b->in_sample.at(m).Values("orthogonal")})
+                           .p;
+      better = better && eb < ea;
+      detail += (detail.empty() ? "" : "; ") + m + " " + Fixed(100 * ea, 2) + " vs " +
+                Fixed(100 * eb, 2) + " cm, p " + PValue(p);
+    }
+    out << "- " << b->name << " better than " << a->name
+        << " for every method in the orthogonal metric (Table 3): **"
+        << (better ? "holds" : "does not hold") << "** (" << detail << ").\n";
+  }
+  out << "\n## Leave-one-pose-out mean errors (cm, orthogonal / beam)\n\n| target |";
+  for (const std::string& m : config.methods) out << " " << m << " |";
+  out << "\n|---|";
+  for (size_t i = 0; i < config.methods.size(); ++i) out << "---|";
+  out << "\n";
+  for (const TargetRun& run : runs) {
+    if (run.lopo.empty()) continue;
+    out << "| " << run.name << " |";
+    for (const std::string& m : config.methods) {
+      out << " " << Fixed(100 * MeanError(run, m, "orthogonal", true), 2) << " / "
+          << Fixed(100 * MeanError(run, m, "beam", true), 2) << " |";
+    }
+    out << "\n";
+  }
+  out << "\nIn-sample errors are what the paper reports. Leave-one-pose-out over in-sample mean "
+         "(orthogonal):";
+  for (const TargetRun& run : runs) {
+    if (run.lopo.empty()) continue;
+    out << " " << run.name << ":";
+    for (const std::string& m : config.methods) {
+      out << " " << m << " "
+          << Fixed(MeanError(run, m, "orthogonal", true) / MeanError(run, m, "orthogonal", false),
+                   2);
+    }
+    out << ";";
+  }
+  out << " a ratio above 1 is error the in-sample figure hides.\n";
+  // rt and rt-ipopt minimise the same cost: where a fold's minima differ, say so.
+  if (std::count(config.methods.begin(), config.methods.end(), "rt") &&
+      std::count(config.methods.begin(), config.methods.end(), "rt-ipopt")) {
+    for (const TargetRun& run : runs) {
+      if (run.lopo.empty()) continue;
+      const double a = MeanError(run, "rt", "orthogonal", true),
+                   b = MeanError(run, "rt-ipopt", "orthogonal", true);
+      if (std::abs(a - b) > 1e-4) {
+        out << "\n"
+            << run.name << ": leave-one-pose-out, `rt` and `rt-ipopt` differ (" << Fixed(100 * a, 2)
+            << " vs " << Fixed(100 * b, 2)
+            << " cm): in some folds the two solvers, which minimise the same cost, end in "
+            << "different local minima, the sign of a flat, ill-conditioned cost (see the ground "
+               "truth above).\n";
+      }
+    }
+  }
+  out << "\n";
+  out << "## Files\n\n- `errors.csv`: `target,method,metric,pose,point,error_m`, one row per laser "
+         "point, "
+         "method and metric (absolute error, the sample of every statistic); `errors_lopo.csv` "
+         "likewise.\n"
+         "- `table1.csv` / `.md` / `.tex`: Table 1; `table2.csv`: Kruskal-Wallis between methods; "
+         "`table3.csv`: between targets (`*_lopo.*` for leave-one-pose-out).\n"
+         "- `figure6.png` (box plots), `figure1_2.png` (RANSAC plane over the ROI cloud), "
+         "`figure4.png` "
+         "(raw laser points over the fitted line): `scripts/plot_figures.py`.\n"
+         "- `run.yaml`: the resolved config, seeds and git revision (the only file that changes "
+         "run to run).\n";
+  return out.str();
+}
+
+}  // namespace lkcalib

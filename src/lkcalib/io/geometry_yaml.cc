@@ -1,0 +1,66 @@
+#include "lkcalib/io/geometry_yaml.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "lkcalib/common/format.h"
+
+namespace lkcalib {
+
+RigidTransform ParseTransform(const YAML::Node& node, const YamlContext& context,
+                              const std::string& field) {
+  const std::vector<double> r =
+      context.FiniteVector(context.Require(node, field, "R"), field + ".R", 9);
+  const std::vector<double> t =
+      context.FiniteVector(context.Require(node, field, "t"), field + ".t", 3);
+  RigidTransform transform;
+  transform.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
+  transform.translation = Eigen::Vector3d(t[0], t[1], t[2]);
+  const double orthogonality =
+      (transform.rotation.transpose() * transform.rotation - Eigen::Matrix3d::Identity()).norm();
+  if (orthogonality > 1e-6 || transform.rotation.determinant() < 0.0) {
+    std::ostringstream message;
+    message << "expected a rotation matrix (R^T R = I to 1e-6, det +1), got |R^T R - I| = "
+            << orthogonality << ", det " << transform.rotation.determinant();
+    context.Fail(field + ".R", message.str());
+  }
+  return transform;
+}
+
+std::string FormatTransform(const RigidTransform& transform) {
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> r = transform.rotation;
+  const Eigen::Vector3d& t = transform.translation;
+  std::string text = "{R: [";
+  for (int i = 0; i < 9; ++i) text += (i ? ", " : "") + RoundTrip(r.data()[i]);
+  return text + "], t: [" + RoundTrip(t.x()) + ", " + RoundTrip(t.y()) + ", " + RoundTrip(t.z()) +
+         "]}";
+}
+
+Plane ParsePlane(const YAML::Node& node, const YamlContext& context, const std::string& field) {
+  const std::vector<double> n =
+      context.FiniteVector(context.Require(node, field, "normal"), field + ".normal", 3);
+  const double d =
+      context.FiniteDouble(context.Require(node, field, "distance"), field + ".distance");
+  const Eigen::Vector3d normal(n[0], n[1], n[2]);
+  if (std::abs(normal.norm() - 1.0) > kNormalTolerance) {
+    std::ostringstream message;
+    message << "expected a unit vector (|n| within " << kNormalTolerance
+            << " of 1), got |n| = " << normal.norm();
+    context.Fail(field + ".normal", message.str());
+  }
+  return Plane{normal, d}.Canonical();
+}
+
+std::string FormatPlane(const Plane& plane) {
+  const Eigen::Vector3d& n = plane.normal;
+  return "{normal: [" + RoundTrip(n.x()) + ", " + RoundTrip(n.y()) + ", " + RoundTrip(n.z()) +
+         "], distance: " + RoundTrip(plane.distance) + "}";
+}
+
+RigidTransform ReadDepthFromLaser(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  const YamlContext context(path, "");
+  return ParseTransform(context.Require(root, "", "depth_from_laser"), context, "depth_from_laser");
+}
+
+}  // namespace lkcalib

@@ -1,0 +1,32 @@
+// The YAML forms of the geometry every lkcalib file shares, read and written in one
+// place: a rigid transform {R: [9 values, row-major], t: [tx, ty, tz]} (design.md; the
+// `depth_from_laser` of ground-truth files and dataset manifests) and a plane
+// {normal: [nx, ny, nz], distance: d} (n . p = d).
+#pragma once
+
+#include <string>
+
+#include "lkcalib/geometry/plane.h"
+#include "lkcalib/geometry/rigid_transform.h"
+#include "lkcalib/io/yaml_fields.h"
+
+namespace lkcalib {
+
+// |n| must be within this of 1 in a file; it is then normalised exactly.
+inline constexpr double kNormalTolerance = 1e-3;
+
+// `node` holds R and t; R must be a rotation to 1e-6. `field` names it in errors.
+RigidTransform ParseTransform(const YAML::Node& node, const YamlContext& context,
+                              const std::string& field);
+// Flow style, every number round-trips: {R: [...], t: [...]}.
+std::string FormatTransform(const RigidTransform& transform);
+
+// `node` holds normal and distance; returned canonical (|n| = 1, d >= 0).
+Plane ParsePlane(const YAML::Node& node, const YamlContext& context, const std::string& field);
+// Flow style, every number round-trips: {normal: [...], distance: d}.
+std::string FormatPlane(const Plane& plane);
+
+// A file whose top level has `depth_from_laser: {R, t}`.
+RigidTransform ReadDepthFromLaser(const std::string& path);
+
+}  // namespace lkcalib

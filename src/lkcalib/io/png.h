@@ -1,0 +1,23 @@
+// Grayscale PNG files, 8 and 16 bits a pixel, through libpng: the depth images (16-bit,
+// 0 = invalid), raw disparities and target masks of the dataset format. 16-bit samples
+// are big-endian in the file (PNG specification, section 7.2) and host order in memory.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lkcalib {
+
+struct GrayImage {
+  int width = 0, height = 0;
+  int bit_depth = 0;                  // 8 or 16
+  std::vector<std::uint16_t> values;  // row-major
+};
+
+// Throws InputError naming the file when it is not a readable grayscale PNG.
+GrayImage ReadGrayPng(const std::string& path);
+// The bytes of a PNG of the image (bit_depth 8 keeps the low byte of each value).
+std::string EncodeGrayPng(const GrayImage& image);
+
+}  // namespace lkcalib

@@ -1,0 +1,34 @@
+// A decoded depth frame and the pinhole model that turns it into points (the paper's
+// Eq. 1 with R_K = I, t_K = 0): what io decodes from a dataset and the simulator renders,
+// and what extraction reads.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace lkcalib {
+
+struct DepthIntrinsics {
+  int width = 640, height = 480;
+  double fx = 575.8157, fy = 575.8157, cx = 314.5, cy = 235.5;
+  double baseline = 0.075;
+  double depth_scale = 0.001;  // stored value x scale = metres
+};
+
+// Row-major stored depth values, 0 = invalid; value x depth_scale = metres.
+struct DepthImage {
+  int width = 0, height = 0;
+  std::vector<std::uint16_t> values;
+};
+
+// The user's rough selection of the target in a depth image: a box [u_min, v_min,
+// u_max, v_max] (pixels, inclusive) or a polygon of (u, v) vertices.
+struct RegionOfInterest {
+  std::optional<std::array<int, 4>> box;
+  std::vector<std::array<double, 2>> polygon;
+  bool Contains(double u, double v) const;
+};
+
+}  // namespace lkcalib

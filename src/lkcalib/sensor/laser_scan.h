@@ -1,0 +1,24 @@
+// A decoded 2-D laser scan and the geometry of its beams (angles, range limits): what io
+// decodes from a dataset and the simulator renders, and what extraction reads.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+namespace lkcalib {
+
+struct LaserGeometry {
+  double angle_min = -2.0862;
+  double angle_increment = 0.0061359;
+  int beams = 682;
+  double range_min = 0.02, range_max = 5.6;
+};
+
+// One scan: per beam its angle (rad), range (m) and intensity, empty when invalid.
+struct LaserScanRecord {
+  std::vector<double> angles;
+  std::vector<std::optional<double>> ranges;
+  std::vector<std::optional<double>> intensities;
+};
+
+}  // namespace lkcalib
