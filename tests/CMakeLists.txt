@@ -14,7 +14,10 @@ function(lkcalib_test name)
 endfunction()
 
 lkcalib_test(geometry_test geometry/rigid_transform_test.cc)
+# One test file a solver in calib/solvers/ (README, "Adding a solver").
+file(GLOB LKCALIB_SOLVER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/calib/solvers/*_test.cc)
 lkcalib_test(calib_test
+  ${LKCALIB_SOLVER_TESTS}
   calib/linear_test.cc
   calib/nonlinear_test.cc
   calib/cost_functions_test.cc
@@ -64,3 +67,8 @@ if(LKCALIB_HAVE_EMBREE)
                    $<TARGET_FILE:lkcalib> ${PROJECT_SOURCE_DIR})
   set_tests_properties(ExperimentPaper.TablesCheckAndMatchCommittedResults PROPERTIES TIMEOUT 300)
 endif()
+
+# The layering of the stages (src/CMakeLists.txt): no upward include, no include cycle.
+add_test(NAME Architecture.StagesIncludeOnlyTheStagesBelowThem
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
+                 ${PROJECT_SOURCE_DIR})

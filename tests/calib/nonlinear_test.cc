@@ -181,3 +181,49 @@ TEST(RotationTranslationSolver, CovarianceMatchesTheSpreadOverNoiseDraws) {
 
 }  // namespace
 }  // namespace lkcalib
+
+namespace lkcalib {
+namespace {
+
+// A robust loss keeps gross outliers (a beam that hit something behind the target, a
+// mixed pixel) from pulling the solution; plain least squares, the paper's, does not.
+TEST(RobustLoss, CauchyResistsGrossOutliersWherePlainLeastSquaresDoesNot) {
+  int better = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SyntheticOptions options = NoisyOptions(seed);
+    options.normal_noise_deg = 0.2;
+    options.distance_noise = 0.002;
+    options.range_noise = 0.005;
+    SyntheticScene scene = GenerateSyntheticCorrespondences(options);
+    for (PoseObservation& pose : scene.observations) {
+      for (size_t i = 0; i < pose.points_in_laser.size(); i += 8) {
+        pose.points_in_laser[i] *= 1.0 + 0.3 / pose.points_in_laser[i].norm();  // 30 cm long
+      }
+    }
+    SolverOptions plain;
+    SolverOptions robust;
+    std::string error;
+    robust.loss = *RobustLoss::Parse("cauchy:0.02", &error);
+    for (const char* method : {"t", "rt", "beam"}) {
+      const SolverResult a = Ok(RunMethods(scene.observations, {method}, plain))[0];
+      const SolverResult b = Ok(RunMethods(scene.observations, {method}, robust))[0];
+      EXPECT_EQ(b.loss.ToString(), "cauchy:0.02");
+      better += TranslationError(b.depth_from_laser, scene.depth_from_laser) <
+                TranslationError(a.depth_from_laser, scene.depth_from_laser);
+    }
+  }
+  EXPECT_GE(better, 13) << "of 15";
+}
+
+TEST(RobustLoss, ParsesItsThreeFormsAndRefusesTheRest) {
+  std::string error;
+  EXPECT_EQ(RobustLoss::Parse("none", &error)->kind, RobustLoss::Kind::kNone);
+  EXPECT_EQ(RobustLoss::Parse("huber:0.01", &error)->ToString(), "huber:0.01");
+  EXPECT_DOUBLE_EQ(RobustLoss::Parse("cauchy:0.05", &error)->scale, 0.05);
+  for (const char* bad : {"cauchy", "cauchy:", "cauchy:-1", "cauchy:x", "tukey:1", "huber:nan"}) {
+    EXPECT_FALSE(RobustLoss::Parse(bad, &error).has_value()) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace lkcalib

@@ -45,6 +45,35 @@ TEST(ParseCorrespondences, ReadsAValidFileAndCanonicalisesPlanes) {
   EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.normal.x(), -0.6);
 }
 
+TEST(ParseCorrespondences, CameraFramePlanesNeedAndUseCameraFromDepth) {
+  const std::string camera = Replace(kValid, "frame_plane: depth", "frame_plane: camera");
+  EXPECT_NE(ErrorOf(camera).find("c.yaml: camera_from_depth: missing key"), std::string::npos)
+      << ErrorOf(camera);
+  // The camera 0.1 m to the right of the depth camera (p_camera = p_depth - [0.1, 0, 0]),
+  // turned 90 deg about z: a plane z = 2 in the camera is z = 2 in depth too, a plane
+  // x_camera = 1 is y_depth = ... worked through by the map (R^T n, d - n . t).
+  const std::string mapped = Replace(
+      camera,
+      "poses:", "camera_from_depth: {R: [0, 1, 0, -1, 0, 0, 0, 0, 1], t: [-0.1, 0, 0]}\nposes:");
+  const CorrespondenceSet set = ParseCorrespondences(mapped, "c.yaml");
+  EXPECT_EQ(set.frame_plane, "camera");
+  // Pose 0: n_c = (0, 0, 1), d_c = 2 -> n_d = R^T n_c = (0, 0, 1), d_d = 2 - n_c . t = 2.
+  EXPECT_TRUE(set.poses[0].plane_in_depth.normal.isApprox(Eigen::Vector3d(0, 0, 1)));
+  EXPECT_DOUBLE_EQ(set.poses[0].plane_in_depth.distance, 2.0);
+  // Pose 7: n_c = (0.6, 0, -0.8), d_c = -1.5, canonical (-0.6, 0, 0.8), 1.5 in the camera;
+  // n_d = R^T n_c = (0, -0.6, 0.8), d_d = 1.5 - (-0.6)(-0.1) = 1.44.
+  EXPECT_TRUE(set.poses[1].plane_in_depth.normal.isApprox(Eigen::Vector3d(0, -0.6, 0.8), 1e-12))
+      << set.poses[1].plane_in_depth.normal.transpose();
+  EXPECT_NEAR(set.poses[1].plane_in_depth.distance, 1.44, 1e-12);
+  // Written back, the planes are in the depth frame.
+  EXPECT_NE(FormatCorrespondences(set).find("frame_plane: depth"), std::string::npos);
+  const std::string stray = Replace(
+      kValid,
+      "poses:", "camera_from_depth: {R: [1, 0, 0, 0, 1, 0, 0, 0, 1], t: [0, 0, 0]}\nposes:");
+  EXPECT_NE(ErrorOf(stray).find("camera_from_depth: only meaningful with frame_plane: camera"),
+            std::string::npos);
+}
+
 TEST(ParseCorrespondences, RoundTripsExactly) {
   SyntheticOptions options;
   options.range_noise = 0.01;
