@@ -1,6 +1,6 @@
 format: lkcalib-calibration/1
 convention: p_depth = R * p_laser + t
-parent_frame: depth   # the frame the planes were given in
+parent_frame: depth   # planes given in another camera's frame are mapped into it
 child_frame: laser
 units: {length: m, angle: rad}
 source: "datasets/examples/paper_rig_16poses.yaml"

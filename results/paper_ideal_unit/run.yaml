@@ -1,146 +1,165 @@
 command: "lkcalib experiment experiments/paper_ideal_unit.yaml --out results/paper_ideal_unit"
-date: 2026-12-13T13:52:40Z
-git_revision: 7af9cc067397a579171ba48e6a7f9e11e96848eb
-methods: [linear, t, rt, rt-ipopt, beam]
-extraction: {plane_threshold: 0.02, ransac_iterations: 1000, laser_line_threshold: 0.07, project_onto_line: true}
-leave_one_pose_out: true
-targets:
-  - name: chessboard
-    simulate: experiments/sim/paper_chessboard.yaml
-    resolved_config: |
-      format: lkcalib-sim/1
-      description: paper chessboard target, 16 poses
+date: 2026-12-14T20:17:27Z
+lkcalib_version: 0.1.0
+git_revision: 31ef8fc0f4ca92985cea299957218807a8c249fc   # of the source tree when the build was configured
+libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
+config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled in
+  format: lkcalib-experiment/1
+  methods: [linear, t, rt, rt-ipopt, beam]
+  extraction: {plane_threshold: 0.02, ransac_iterations: 1000, laser_line_threshold: 0.070000000000000007, project_onto_line: true, use_ground_truth_beams: false, laser_line_seed: 1}
+  leave_one_pose_out: true
+  table3: [chessboard, modified]
+  figure_pose: 3
+  reference: "experiments/paper/reference.yaml"
+  targets:
+    - name: chessboard
+      simulate: experiments/sim/paper_chessboard.yaml
       seed: 2014
-      threads: 2
-      poses: 16
-      write_raw_disparity: true
-      roi_growth: 0.25
-      rig:
-        depth_from_laser: {R: [0, -1, 0, 0, 0, -1, 1, 0, 0], t: [0.0, 0.10, 0.0]}
-        laser_height: 0.45
-      depth_camera:
-        width: 640
-        height: 480
-        fx: 575.8157
-        fy: 575.8157
-        cx: 314.5
-        cy: 235.5
-        baseline: 0.075
-        subpixel_steps: 8
-        disparity_noise_px: 0.1667
-        lateral_jitter_px: 0.5
-        nguyen_axial_noise: false
-        min_range: 0.8
-        max_range: 4.0
-        raw_offset: 1090
-      laser:
-        angle_min: -2.0862
-        angle_increment: 0.0061359
-        beams: 682
-        range_min: 0.02
-        range_max: 5.6
-        noise_sigma_near: 0.005
-        noise_near_limit: 1.0
-        noise_fraction_far: 0.005
-        bias_black: 0.0325
-        bias_incidence_gain: 5.0
-        bias_reference_range: 2.0
-        bias_range_exponent: 1.0
-        dropout_max: 0.8
-        dropout_onset_deg: 30.0
-        dropout_width_deg: 4.0
-        min_return_cosine: 0.02
-        mixed_pixels: true
-        beam_divergence: 0.01
-        mixed_pixel_jump: 0.10
-      target:
-        pattern: chessboard
-        width: 0.80
-        height: 0.80
-        square: 0.089
-        albedo_black: 0.05
-        albedo_white: 0.90
-      sampler:
-        min_distance: 1.2
-        max_distance: 3.0
-        max_azimuth_deg: 15
-        max_yaw_deg: 35
-        max_pitch_deg: 25
-        max_height_jitter: 0.03
-      scene:
-        floor: true
-        floor_albedo: 0.3
-        back_wall_distance: 4.5
-        side_wall_distance: 2.5
-        wall_albedo: 0.6
-  - name: modified
-    simulate: experiments/sim/paper_modified.yaml
-    resolved_config: |
-      format: lkcalib-sim/1
-      description: paper modified target (white band where the laser crosses), 16 poses
+      resolved_config:   # every key as the simulator parsed it
+        format: lkcalib-sim/1
+        seed: 2014
+        threads: 2
+        poses: 16
+        write_raw_disparity: true
+        roi_growth: 0.25
+        rig:
+          depth_from_laser: {R: [0, -1, 0, 0, 0, -1, 1, 0, 0], t: [0, 0.10000000000000001, 0]}
+          laser_height: 0.45000000000000001
+        depth_camera:
+          width: 640
+          height: 480
+          fx: 575.81569999999999
+          fy: 575.81569999999999
+          cx: 314.5
+          cy: 235.5
+          baseline: 0.074999999999999997
+          subpixel_steps: 8
+          disparity_noise_px: 0.16669999999999999
+          lateral_jitter_px: 0.5
+          nguyen_axial_noise: false
+          min_range: 0.80000000000000004
+          max_range: 4
+          raw_offset: 1090
+          unit_fx: 0
+          unit_fy: 0
+          unit_disparity_offset_px: 0
+        laser:
+          angle_min: -2.0861999999999998
+          angle_increment: 0.0061358999999999997
+          beams: 682
+          range_min: 0.02
+          range_max: 5.5999999999999996
+          noise_sigma_near: 0.0050000000000000001
+          noise_near_limit: 1
+          noise_fraction_far: 0.0050000000000000001
+          bias_black: 0.032500000000000001
+          bias_incidence_gain: 5
+          bias_reference_range: 2
+          bias_range_exponent: 1
+          dropout_max: 0.80000000000000004
+          dropout_onset_deg: 30
+          dropout_width_deg: 4
+          min_return_cosine: 0.02
+          mixed_pixels: true
+          beam_divergence: 0.01
+          mixed_pixel_jump: 0.10000000000000001
+        target:
+          pattern: chessboard
+          width: 0.80000000000000004
+          height: 0.80000000000000004
+          square: 0.088999999999999996
+          band_centre: 0.40000000000000002
+          band_height: 0.16
+          marker_size: 0.088999999999999996
+          albedo_black: 0.050000000000000003
+          albedo_white: 0.90000000000000002
+        sampler:
+          min_distance: 1.2
+          max_distance: 3
+          max_azimuth_deg: 15
+          max_yaw_deg: 35
+          max_pitch_deg: 25
+          max_height_jitter: 0.029999999999999999
+          max_attempts: 100000
+        scene:
+          floor: true
+          floor_albedo: 0.29999999999999999
+          back_wall_distance: 4.5
+          side_wall_distance: 2.5
+          wall_albedo: 0.59999999999999998
+    - name: modified
+      simulate: experiments/sim/paper_modified.yaml
       seed: 2015
-      threads: 2
-      poses: 16
-      write_raw_disparity: true
-      roi_growth: 0.25
-      rig:
-        depth_from_laser: {R: [0, -1, 0, 0, 0, -1, 1, 0, 0], t: [0.0, 0.10, 0.0]}
-        laser_height: 0.45
-      depth_camera:
-        width: 640
-        height: 480
-        fx: 575.8157
-        fy: 575.8157
-        cx: 314.5
-        cy: 235.5
-        baseline: 0.075
-        subpixel_steps: 8
-        disparity_noise_px: 0.1667
-        lateral_jitter_px: 0.5
-        nguyen_axial_noise: false
-        min_range: 0.8
-        max_range: 4.0
-        raw_offset: 1090
-      laser:
-        angle_min: -2.0862
-        angle_increment: 0.0061359
-        beams: 682
-        range_min: 0.02
-        range_max: 5.6
-        noise_sigma_near: 0.005
-        noise_near_limit: 1.0
-        noise_fraction_far: 0.005
-        bias_black: 0.0325
-        bias_incidence_gain: 5.0
-        bias_reference_range: 2.0
-        bias_range_exponent: 1.0
-        dropout_max: 0.8
-        dropout_onset_deg: 30.0
-        dropout_width_deg: 4.0
-        min_return_cosine: 0.02
-        mixed_pixels: true
-        beam_divergence: 0.01
-        mixed_pixel_jump: 0.10
-      target:
-        pattern: modified
-        width: 0.80
-        height: 0.80
-        square: 0.089
-        band_centre: 0.40
-        band_height: 0.16
-        marker_size: 0.089
-        albedo_black: 0.05
-        albedo_white: 0.90
-      sampler:
-        min_distance: 1.2
-        max_distance: 3.0
-        max_azimuth_deg: 15
-        max_yaw_deg: 35
-        max_pitch_deg: 25
-        max_height_jitter: 0.03
-      scene:
-        floor: true
-        floor_albedo: 0.3
-        back_wall_distance: 4.5
-        side_wall_distance: 2.5
-        wall_albedo: 0.6
+      resolved_config:   # every key as the simulator parsed it
+        format: lkcalib-sim/1
+        seed: 2015
+        threads: 2
+        poses: 16
+        write_raw_disparity: true
+        roi_growth: 0.25
+        rig:
+          depth_from_laser: {R: [0, -1, 0, 0, 0, -1, 1, 0, 0], t: [0, 0.10000000000000001, 0]}
+          laser_height: 0.45000000000000001
+        depth_camera:
+          width: 640
+          height: 480
+          fx: 575.81569999999999
+          fy: 575.81569999999999
+          cx: 314.5
+          cy: 235.5
+          baseline: 0.074999999999999997
+          subpixel_steps: 8
+          disparity_noise_px: 0.16669999999999999
+          lateral_jitter_px: 0.5
+          nguyen_axial_noise: false
+          min_range: 0.80000000000000004
+          max_range: 4
+          raw_offset: 1090
+          unit_fx: 0
+          unit_fy: 0
+          unit_disparity_offset_px: 0
+        laser:
+          angle_min: -2.0861999999999998
+          angle_increment: 0.0061358999999999997
+          beams: 682
+          range_min: 0.02
+          range_max: 5.5999999999999996
+          noise_sigma_near: 0.0050000000000000001
+          noise_near_limit: 1
+          noise_fraction_far: 0.0050000000000000001
+          bias_black: 0.032500000000000001
+          bias_incidence_gain: 5
+          bias_reference_range: 2
+          bias_range_exponent: 1
+          dropout_max: 0.80000000000000004
+          dropout_onset_deg: 30
+          dropout_width_deg: 4
+          min_return_cosine: 0.02
+          mixed_pixels: true
+          beam_divergence: 0.01
+          mixed_pixel_jump: 0.10000000000000001
+        target:
+          pattern: modified
+          width: 0.80000000000000004
+          height: 0.80000000000000004
+          square: 0.088999999999999996
+          band_centre: 0.40000000000000002
+          band_height: 0.16
+          marker_size: 0.088999999999999996
+          albedo_black: 0.050000000000000003
+          albedo_white: 0.90000000000000002
+        sampler:
+          min_distance: 1.2
+          max_distance: 3
+          max_azimuth_deg: 15
+          max_yaw_deg: 35
+          max_pitch_deg: 25
+          max_height_jitter: 0.029999999999999999
+          max_attempts: 100000
+        scene:
+          floor: true
+          floor_albedo: 0.29999999999999999
+          back_wall_distance: 4.5
+          side_wall_distance: 2.5
+          wall_albedo: 0.59999999999999998
+seeds: {laser_line_ransac: 1, solvers: none (deterministic)}
