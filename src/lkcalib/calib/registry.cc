@@ -44,6 +44,14 @@ std::vector<std::string> AvailableMethodNames() {
   return names;
 }
 
+std::string MethodNamesText() {
+  std::string names;
+  for (const SolverSpec& spec : SolverTable()) {
+    names += (names.empty() ? "" : ", ") + std::string(spec.name);
+  }
+  return names;
+}
+
 std::vector<std::string> ParseMethodList(const std::string& list, const std::string& field) {
   if (list == "all") return AvailableMethodNames();
   std::vector<std::string> requested;
@@ -55,11 +63,8 @@ std::vector<std::string> ParseMethodList(const std::string& list, const std::str
     if (item.empty()) continue;
     const SolverSpec* spec = FindSolver(item);
     if (spec == nullptr) {
-      std::string names;
-      for (const SolverSpec& row : SolverTable())
-        names += (names.empty() ? "" : ", ") + std::string(row.name);
       throw InputError(field + ": unknown method '" + item +
-                       "', expected 'all' or a comma-separated list of " + names);
+                       "', expected 'all' or a comma-separated list of " + MethodNamesText());
     }
     if (!spec->available()) {
       throw InputError(field + ": method '" + item + "' was not built (" + spec->not_built_reason +

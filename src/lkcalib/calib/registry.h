@@ -18,6 +18,8 @@ const std::vector<SolverSpec>& SolverTable();
 const SolverSpec* FindSolver(const std::string& name);
 // The methods built here, in table order.
 std::vector<std::string> AvailableMethodNames();
+// Every method of the table, "linear, t, ...", for help texts and messages.
+std::string MethodNamesText();
 
 // Parses "all" or a comma-separated list into table order, without duplicates. Throws
 // InputError naming `field` (the option or key the list came from) on an unknown or

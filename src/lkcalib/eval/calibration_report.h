@@ -26,7 +26,6 @@ struct MethodReport {
 
 struct CalibrationReport {
   std::string source;
-  std::string frame_plane = "depth";
   int num_points = 0;
   std::vector<MethodReport> methods;
   std::vector<int> poses_used;
