@@ -5,7 +5,6 @@ add_library(lkcalib_sim
   targets.cc
   kinect_model.cc
   laser_model.cc
-  pose_sampler.cc
   simulator.cc
 )
 target_include_directories(lkcalib_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,37 +1,45 @@
-// Seeded sampler of target poses for a calibration capture: m poses at 1-3 m, tilted
-// within limits, each crossing the scan plane (through the band of a modified target)
-// and wholly inside the depth camera's field of view, as a careful user would hold them.
+// The simulator's side of the one pose sampler (sim/synthetic/target_pose_sampler.h):
+// its target and Kinect configs reduced to the board and the view the sampler needs.
 #pragma once
 
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include "sim/kinect_model.h"
 #include "sim/synthetic/synthetic_correspondences.h"
+#include "sim/synthetic/target_pose_sampler.h"
 #include "sim/targets.h"
 
 namespace lkcalib::sim {
 
-struct PoseSamplerConfig {
-  double min_distance = 1.2, max_distance = 3.0;  // m, band centre from the laser
-  double max_azimuth_deg = 15.0;                  // direction of the target from the laser
-  double max_yaw_deg = 35.0;                      // turn about the vertical
-  double max_pitch_deg = 25.0;                    // tilt about the board's horizontal axis
-  double max_height_jitter = 0.03;                // m, band centre off the scan plane
-  int max_attempts = 100000;
-  bool Check(std::string* error) const;
+using lkcalib::PoseSamplerConfig;
+
+// The paper's rig by default.
+struct RigPlacement : lkcalib::RigPlacement {
+  RigPlacement() { depth_from_laser = PaperRigDepthFromLaser(); }
 };
 
-// world_from_target for each pose: target frame s right, t up (board coordinates of
-// targets.h), z towards the sensors.
-struct RigPlacement {
-  RigidTransform depth_from_laser = PaperRigDepthFromLaser();
-  double laser_height = 0.45;  // m above the floor; world = laser frame, floor z = -height
-};
-
-std::vector<RigidTransform> SampleTargetPoses(int count, const PoseSamplerConfig& config,
-                                              const TargetConfig& target, const RigPlacement& rig,
-                                              const DepthCameraConfig& camera, std::uint64_t seed);
+inline std::vector<RigidTransform> SampleTargetPoses(int count, const PoseSamplerConfig& config,
+                                                     const TargetConfig& target,
+                                                     const RigPlacement& rig,
+                                                     const DepthCameraConfig& camera,
+                                                     std::uint64_t seed) {
+  BoardGeometry board;
+  board.width = target.width;
+  board.height = target.height;
+  board.band_bottom = BandBottom(target);
+  board.band_top = BandTop(target);
+  board.anchor_t = target.pattern == "modified" ? target.band_centre : 0.5 * target.height;
+  DepthView view;
+  view.width = camera.width;
+  view.height = camera.height;
+  view.fx = camera.fx;
+  view.fy = camera.fy;
+  view.cx = camera.cx;
+  view.cy = camera.cy;
+  view.min_range = camera.min_range;
+  view.max_range = camera.max_range;
+  return lkcalib::SampleTargetPoses(count, config, board, rig, view, seed);
+}
 
 }  // namespace lkcalib::sim

@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper.yaml --out results/paper"
-date: 2026-12-14T20:17:13Z
+date: 2026-12-14T21:31:33Z
 lkcalib_version: 0.1.0
-git_revision: 31ef8fc0f4ca92985cea299957218807a8c249fc   # of the source tree when the build was configured
+git_revision: 34c252d18fca68b63a34599377608ead325720d5   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "lkcalib/common/random.h"
+#include "sim/synthetic/target_pose_sampler.h"
 
 namespace lkcalib {
 namespace {
@@ -27,69 +28,26 @@ Eigen::Matrix3d GaussianRotation(Random* random, double sigma) {
   return Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
 }
 
-// One target pose whose scan line crosses the target; false when the draw misses it.
-bool DrawPose(const SyntheticOptions& options, const RigidTransform& depth_from_laser,
-              Random* random, Plane* plane, Eigen::Vector3d* target_centre,
-              std::vector<Eigen::Vector2d>* points) {
-  const double distance = random->Uniform(options.min_distance, options.max_distance);
-  const double azimuth =
-      random->Uniform(-options.max_azimuth_deg, options.max_azimuth_deg) * kDegree;
-  const double height = random->Uniform(-0.3, 0.3) * options.target_size;
-  const Eigen::Vector3d centre_in_laser(distance * std::cos(azimuth), distance * std::sin(azimuth),
-                                        height);
-  const Eigen::Vector3d centre = depth_from_laser * centre_in_laser;
-  *target_centre = centre;
-
-  // Facing the depth camera, then tilted about the depth y (yaw) and x (pitch) axes.
-  const double yaw = random->Uniform(-options.max_tilt_deg, options.max_tilt_deg) * kDegree;
-  const double pitch = random->Uniform(-options.max_tilt_deg, options.max_tilt_deg) * kDegree;
-  const Eigen::Vector3d normal =
-      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) * centre.normalized())
-          .normalized();
-  *plane = Plane{normal, normal.dot(centre)}.Canonical();
-
-  // The target's own axes, for clipping the scan line to the square.
-  Eigen::Vector3d up = -Eigen::Vector3d::UnitY() + normal.y() * normal;
-  up.normalize();
-  const Eigen::Vector3d right = up.cross(normal).normalized();
-
-  // Scan line in the laser frame: m . p = offset, m = R^T n, offset = d - n.t.
-  const Eigen::Vector3d m = depth_from_laser.rotation.transpose() * normal;
-  const double offset = plane->distance - normal.dot(depth_from_laser.translation);
-  const Eigen::Vector2d m2(m.x(), m.y());
-  if (m2.norm() < 0.2) return false;  // target nearly parallel to the scan plane
-  const Eigen::Vector2d foot = offset * m2 / m2.squaredNorm();
-  const Eigen::Vector2d direction = Eigen::Vector2d(-m2.y(), m2.x()).normalized();
-
-  double s_min = -std::numeric_limits<double>::infinity();
-  double s_max = std::numeric_limits<double>::infinity();
-  const double half = 0.5 * options.target_size;
-  for (const Eigen::Vector3d& axis : {right, up}) {
-    const double alpha = axis.dot(depth_from_laser * LiftLaserPoint(foot) - centre);
-    const double beta = axis.dot(depth_from_laser.rotation * LiftLaserPoint(direction));
-    if (std::abs(beta) < 1e-12) {
-      if (std::abs(alpha) > half) return false;
-      continue;
-    }
-    const double a = (-half - alpha) / beta;
-    const double b = (half - alpha) / beta;
-    s_min = std::max(s_min, std::min(a, b));
-    s_max = std::min(s_max, std::max(a, b));
-  }
-  if (!(s_max - s_min > 0.2 * options.target_size)) return false;
-
-  points->clear();
+// The laser points where the scan plane z = 0 (world = laser frame) crosses the board of
+// world_from_target, evenly along the line, each with range noise along its beam.
+std::vector<Eigen::Vector2d> ScanLinePoints(const RigidTransform& world_from_target,
+                                            const BoardGeometry& board,
+                                            const SyntheticOptions& options, Random* random) {
+  const Eigen::Matrix3d& r = world_from_target.rotation;
+  const double z0 = world_from_target.translation.z();
+  std::vector<Eigen::Vector2d> points;
   const int n = options.points_per_pose;
-  const double margin = 0.02 * (s_max - s_min);
+  const double margin = 0.02 * board.width;
   for (int i = 0; i < n; ++i) {
     const double fraction = n == 1 ? 0.5 : static_cast<double>(i) / (n - 1);
-    const Eigen::Vector2d exact =
-        foot + (s_min + margin + fraction * (s_max - s_min - 2 * margin)) * direction;
+    const double s = margin + fraction * (board.width - 2 * margin);
+    const double t = -(z0 + r(2, 0) * s) / r(2, 1);  // z(s, t) = 0; r(2, 1) != 0 when sampled
+    const Eigen::Vector3d p = world_from_target * Eigen::Vector3d(s, t, 0.0);
+    const Eigen::Vector2d exact(p.x(), p.y());
     const double range = exact.norm();
-    points->push_back(exact * (range + random->Gaussian(options.range_noise)) / range);
+    points.push_back(exact * (range + random->Gaussian(options.range_noise)) / range);
   }
-  return true;
+  return points;
 }
 
 }  // namespace
@@ -115,14 +73,38 @@ SyntheticScene GenerateSyntheticCorrespondences(const SyntheticOptions& options)
       Eigen::Vector3d(random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-1, 1)) *
       options.rig_perturbation_m;
 
+  // The boards, by the sampler the simulator uses (target_pose_sampler.h): a square
+  // target, the scan line anywhere across it, no floor, the OpenNI depth view.
+  PoseSamplerConfig sampler;
+  sampler.min_distance = options.min_distance;
+  sampler.max_distance = options.max_distance;
+  sampler.max_azimuth_deg = options.max_azimuth_deg;
+  sampler.max_yaw_deg = options.max_tilt_deg;
+  sampler.max_pitch_deg = options.max_tilt_deg;
+  sampler.max_height_jitter = 0.3 * options.target_size;
+  BoardGeometry board;
+  board.width = board.height = board.band_top = options.target_size;
+  board.anchor_t = 0.5 * options.target_size;
+  RigPlacement rig;
+  rig.depth_from_laser = scene.depth_from_laser;
+  rig.laser_height = 1e3;  // no floor to stay above
+  DepthView view;
+  view.min_range = 0.3;
+  view.max_range = 10.0;
+  const std::vector<RigidTransform> boards =
+      SampleTargetPoses(options.num_poses, sampler, board, rig, view, random.Index(1ULL << 62));
+
   for (int j = 0; j < options.num_poses; ++j) {
     PoseObservation observation;
     observation.id = j;
-    Plane plane;
-    Eigen::Vector3d centre;
-    while (!DrawPose(options, scene.depth_from_laser, &random, &plane, &centre,
-                     &observation.points_in_laser)) {
-    }
+    const RigidTransform& world_from_target = boards[j];
+    observation.points_in_laser = ScanLinePoints(world_from_target, board, options, &random);
+    const Eigen::Vector3d centre =
+        scene.depth_from_laser *
+        (world_from_target * Eigen::Vector3d(0.5 * board.width, 0.5 * board.height, 0.0));
+    const Eigen::Vector3d normal =
+        scene.depth_from_laser.rotation * world_from_target.rotation.col(2);
+    const Plane plane = Plane{normal, normal.dot(centre)}.Canonical();
     scene.true_planes.push_back(plane);
     // A plane fitted to the target's depth pixels errs by tilting about their centroid
     // (the target centre) and shifting along n, not by turning about the camera.

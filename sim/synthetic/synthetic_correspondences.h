@@ -1,7 +1,8 @@
-// Exact plane-line correspondences of a simulated rig, with stated noise: target planes
-// at 1-3 m facing the sensors with random tilts, laser points on the intersection of
-// each plane with the scan plane (the geometry of the paper's Eq. 4), then Gaussian
-// range noise along each ray and Gaussian noise on the planes. Used by the tests, the
+// Exact plane-line correspondences of a simulated rig, with stated noise: square boards
+// placed by the simulator's pose sampler (target_pose_sampler.h: 1-3 m, tilted, wholly in
+// the depth view, crossed by the scan plane), laser points on the intersection of each
+// board with the scan plane (the geometry of the paper's Eq. 4), then Gaussian range
+// noise along each ray and Gaussian noise on the planes. Used by the tests, the
 // benchmarks and `lkcalib generate` for datasets/examples/.
 #pragma once
 
@@ -22,8 +23,8 @@ struct SyntheticOptions {
   int points_per_pose = 80;
   double min_distance = 1.0;  // metres, target centre from the laser
   double max_distance = 3.0;
-  double max_tilt_deg = 30.0;         // about the target's vertical and horizontal axes
-  double max_azimuth_deg = 20.0;      // target centre direction, inside the depth field of view
+  double max_tilt_deg = 30.0;         // yaw and pitch of the board (sampler's limits)
+  double max_azimuth_deg = 20.0;      // direction of the board from the laser
   double target_size = 0.8;           // square side, metres
   double range_noise = 0.0;           // laser range sigma along the ray, metres
   double normal_noise_deg = 0.0;      // plane normal sigma, degrees

@@ -152,8 +152,7 @@ TEST(RotationTranslationSolver, CovarianceMatchesTheSpreadOverNoiseDraws) {
   std::vector<Eigen::Vector3d> translations;
   Eigen::Vector3d predicted_variance = Eigen::Vector3d::Zero();
   const int draws = 40;
-  SyntheticOptions base;
-  base.range_noise = 0.01;
+  SyntheticOptions base;  // exact: the only noise is the 1 cm drawn below
   base.rig_perturbation_deg = 0.0;
   base.rig_perturbation_m = 0.0;
   const std::vector<PoseObservation> exact = GenerateSyntheticCorrespondences(base).observations;

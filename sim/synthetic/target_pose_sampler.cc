@@ -1,4 +1,4 @@
-#include "sim/pose_sampler.h"
+#include "sim/synthetic/target_pose_sampler.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -7,14 +7,14 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/random.h"
 
-namespace lkcalib::sim {
+namespace lkcalib {
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 // Where the scan plane z = 0 (world = laser frame) cuts the board: the t coordinate at
 // the board's left and right edges; false when the board is parallel to the plane.
-bool ScanLineHeights(const RigidTransform& world_from_target, const TargetConfig& target,
+bool ScanLineHeights(const RigidTransform& world_from_target, const BoardGeometry& target,
                      double* t_left, double* t_right) {
   const Eigen::Matrix3d& r = world_from_target.rotation;
   const double z0 = world_from_target.translation.z();
@@ -25,7 +25,7 @@ bool ScanLineHeights(const RigidTransform& world_from_target, const TargetConfig
   return true;
 }
 
-bool Project(const RigidTransform& depth_from_world, const DepthCameraConfig& camera,
+bool Project(const RigidTransform& depth_from_world, const DepthView& camera,
              const Eigen::Vector3d& point_in_world) {
   const Eigen::Vector3d p = depth_from_world * point_in_world;
   if (p.z() < camera.min_range) return false;
@@ -48,11 +48,11 @@ bool PoseSamplerConfig::Check(std::string* error) const {
 }
 
 std::vector<RigidTransform> SampleTargetPoses(int count, const PoseSamplerConfig& config,
-                                              const TargetConfig& target, const RigPlacement& rig,
-                                              const DepthCameraConfig& camera, std::uint64_t seed) {
+                                              const BoardGeometry& target, const RigPlacement& rig,
+                                              const DepthView& camera, std::uint64_t seed) {
   Random random(seed);
   const RigidTransform depth_from_world = rig.depth_from_laser;  // world = laser frame
-  const double anchor_t = target.pattern == "modified" ? target.band_centre : 0.5 * target.height;
+  const double anchor_t = target.anchor_t;
   std::vector<RigidTransform> poses;
   int attempts = 0;
   while (static_cast<int>(poses.size()) < count) {
@@ -97,11 +97,11 @@ std::vector<RigidTransform> SampleTargetPoses(int count, const PoseSamplerConfig
     }
     double t_left = 0, t_right = 0;
     ok = ok && ScanLineHeights(world_from_target, target, &t_left, &t_right);
-    const double low = BandBottom(target) + 0.01, high = BandTop(target) - 0.01;
+    const double low = target.band_bottom + 0.01, high = target.band_top - 0.01;
     ok = ok && t_left > low && t_left < high && t_right > low && t_right < high;
     if (ok) poses.push_back(world_from_target);
   }
   return poses;
 }
 
-}  // namespace lkcalib::sim
+}  // namespace lkcalib
