@@ -57,3 +57,13 @@ notes:
     **Where the paper's findings hold**: `results/sweeps/findings/` (`findings.csv`,
     `findings.png`, and its README) maps, over laser noise, board width and poses, the share of
     trials in which each finding holds, both targets in every trial.
+  - >-
+    **`rt-depth` (issue 10).** A method beyond the paper that estimates the unit's focal scale
+    and disparity offset with R and t (README, "The depth unit's own error"). On this unit
+    it is 1.74 deg / 7.8 mm from the truth on the chessboard (`rt` 11.05 deg / 325.4 mm) and
+    0.23 deg / 7.8 mm on the modified target (`rt` 7.07 deg / 173.3 mm), where it finds the
+    scale to 0.03 % (1.02436 against 1.02463) and the offset to 0.017 px (0.233 against
+    0.250); on the chessboard the crenels bias its scale by 1.7 % (1.04115). Its mean
+    orthogonal error is 0.41 / 0.12 cm in sample and 0.58 / 0.17 cm leave-one-pose-out
+    (`rt` 2.63 / 1.50 cm). The paper's findings below are checked on the paper's methods
+    only; `ground_truth_errors.csv` has every method against the truth.

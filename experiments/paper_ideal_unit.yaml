@@ -38,3 +38,11 @@ notes:
     longer differ significantly (Table 2, smallest p 0.84); on the chessboard they still do
     (t against rt p 0.0006). This is a consequence of the anchored noise, not a tuning to the
     paper's p-value; `results/sweeps/findings/` maps where each finding holds.
+  - >-
+    **`rt-depth` (issue 10)** on a unit without error, what its two extra parameters cost: on
+    the modified target 0.15 deg / 4.5 mm from the truth against `rt`'s 0.23 deg / 2.4 mm
+    (scale found 1.00072, offset -0.015 px); on the chessboard 1.25 deg / 3.3 mm against
+    1.00 deg / 25.7 mm, its scale pulled 1.3 % off by the crenels. Leave-one-pose-out it is
+    0.63 / 0.16 cm against `rt`'s 0.57 / 0.13 cm: with nothing to correct, the unit's
+    estimation noise is added to the held-out poses. `results/sweeps/unit_error/` has the
+    same comparison over the spread of real units.

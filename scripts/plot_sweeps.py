@@ -4,6 +4,8 @@
 errors.png      rotation and translation error against the first factor, per method: the
                 median with the inter-quartile band over the trials, and sqrt(CRLB)
 efficiency.png  RMSE / sqrt(CRLB) against the first factor, per method (1 = the bound)
+unit.png        (methods that estimate the depth unit, rt-depth) the error of the found focal
+                scale and disparity offset against the first factor: median and quartiles
 findings.png    (paired sweeps) the share of the trials in which each of the paper's findings
                 holds, a heat map over the settings
 
@@ -24,7 +26,7 @@ import numpy as np  # noqa: E402
 
 METADATA = {"Software": None, "Creation Time": None}
 FIXED = {"setting", "trial", "method", "rot_err_deg", "trans_err_mm", "reproj_mean_cm",
-         "converged", "ok", "poses_used", "points"}
+         "converged", "ok", "poses_used", "points", "scale_err", "offset_err_px"}
 
 
 def as_number(text):
@@ -66,7 +68,8 @@ def main(folder):
             if any(b for _, b in bound):
                 ax.plot([b[0] for b in bound], [b[1] for b in bound], "k--", lw=2,
                         label="sqrt(CRLB)")
-            if all(isinstance(x, float) and x > 0 for x, _ in bound):
+            xs_all = [x for x, _ in bound]
+            if all(isinstance(x, float) and x > 0 for x in xs_all) and max(xs_all) >= 3 * min(xs_all):
                 ax.set_xscale("log")
                 ax.set_yscale("log")
             ax.set_xlabel(first)
@@ -98,6 +101,39 @@ def main(folder):
         ax.legend(fontsize=6, ncol=2)
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "efficiency.png"), dpi=80, metadata=METADATA)
+    plt.close(fig)
+    unit_plot(folder, trials, first, second, columns)
+
+
+def unit_plot(folder, trials, first, second, columns):
+    rows = [r for r in trials if r.get("scale_err") and r["ok"] == "1"]
+    if not rows:
+        return
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    fig, axes = plt.subplots(2, len(columns), figsize=(5 * len(columns), 6), squeeze=False)
+    for c, column in enumerate(columns):
+        for a, (key, label) in enumerate((("scale_err", "focal scale error (found - true)"),
+                                          ("offset_err_px", "disparity offset error (px)"))):
+            ax = axes[a][c]
+            for method in methods:
+                of = defaultdict(list)
+                for r in rows:
+                    if r["method"] == method and (not second or r[second] == column):
+                        of[as_number(r[first])].append(float(r[key]))
+                xs = sorted(of)
+                median = [np.median(of[x]) for x in xs]
+                line, = ax.plot(xs, median, "o-", ms=3, label=method)
+                ax.fill_between(xs, [np.percentile(of[x], 25) for x in xs],
+                                [np.percentile(of[x], 75) for x in xs], color=line.get_color(),
+                                alpha=0.15)
+            ax.axhline(0.0, color="k", lw=1)
+            ax.set_xlabel(first)
+            ax.set_ylabel(label)
+            ax.set_title(f"{second} {column}" if second else os.path.basename(folder.rstrip("/")))
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "unit.png"), dpi=80, metadata=METADATA)
     plt.close(fig)
 
 

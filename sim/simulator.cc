@@ -85,6 +85,13 @@ std::string DescribeUnitError(const DepthCameraConfig& camera) {
   return text;
 }
 
+DepthCorrection TrueDepthCorrection(const DepthCameraConfig& camera) {
+  DepthCorrection unit;
+  if (camera.unit_fx > 0) unit.scale = camera.unit_fx / camera.fx;
+  unit.disparity_offset_px = camera.unit_disparity_offset_px;
+  return unit;
+}
+
 SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string& path) {
   const YamlContext context(path, "");
   SimulationConfig config;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "lkcalib/geometry/depth_correction.h"
 #include "lkcalib/geometry/plane.h"
 #include "lkcalib/sensor/depth_image.h"
 #include "lkcalib/sensor/laser_scan.h"
@@ -61,6 +62,9 @@ struct SimulationConfig {
 // "unit_fx 590 px, ..." when the simulated Kinect has its own calibration error; empty
 // when it matches its nominal calibration.
 std::string DescribeUnitError(const DepthCameraConfig& camera);
+// The unit's error as rt-depth models it (geometry/depth_correction.h): scale unit_fx / fx
+// (rt-depth has one scale for both axes; unit_fy is not used) and the disparity offset.
+DepthCorrection TrueDepthCorrection(const DepthCameraConfig& camera);
 
 // Reads and checks a simulation config (a `base: FILE` is loaded first and the file merged
 // over it); InputError names the file and the field.

@@ -48,6 +48,7 @@ lkcalib_stage(lkcalib_correspondences SOURCES lkcalib/correspondences/pose_obser
 lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc PUBLIC lkcalib_common)
 lkcalib_stage(lkcalib_io
   SOURCES lkcalib/io/atomic_file.cc lkcalib/io/yaml_fields.cc lkcalib/io/geometry_yaml.cc
+          lkcalib/io/calibration.cc
           lkcalib/io/correspondences.cc lkcalib/io/dataset.cc lkcalib/io/png.cc
   PUBLIC lkcalib_correspondences lkcalib_sensor yaml-cpp
   PRIVATE PNG::PNG)
@@ -61,7 +62,6 @@ lkcalib_stage(lkcalib_calib
   SOURCES lkcalib/calib/solver.cc lkcalib/calib/pose_compression.cc lkcalib/calib/ceres_common.cc
           lkcalib/calib/observability.cc lkcalib/calib/registry.cc
           lkcalib/calib/robust_estimation.cc lkcalib/calib/pose_rejection.cc
-          lkcalib/calib/depth_unit_refinement.cc
           ${LKCALIB_SOLVER_SOURCES}
   PUBLIC lkcalib_correspondences Ceres::ceres)
 if(LKCALIB_HAVE_IPOPT)

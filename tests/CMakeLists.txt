@@ -23,11 +23,10 @@ lkcalib_test(calib_test
   calib/cost_functions_test.cc
   calib/observability_test.cc
   calib/pose_rejection_test.cc
-  calib/registry_test.cc
-  calib/depth_unit_refinement_test.cc)
+  calib/registry_test.cc)
 lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wallis_test.cc)
 lkcalib_test(extraction_test extraction/extraction_test.cc)
-lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc)
+lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc)
 lkcalib_test(cli_test cli/calibrate_command_test.cc)
 lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc)
 # PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is

@@ -1,17 +1,17 @@
 command: "lkcalib experiment experiments/paper.yaml --out results/paper"
-date: 2026-12-14T23:52:04Z
+date: 2026-12-15T01:23:11Z
 lkcalib_version: 0.1.0
-git_revision: fd240a5004e0fcaaae4a8e907faf0fa3a2fa6432   # of the source tree when the build was configured
+git_revision: 43937b0f524f6bd683d0a98b8ceebac135345768   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1
-  methods: [linear, t, rt, rt-ipopt, beam]
+  methods: [linear, t, rt, rt-ipopt, beam, rt-depth]
   extraction: {plane_threshold: 0.02, ransac_iterations: 1000, ransac_sample_points: 5000, laser_line_threshold: 0.070000000000000007, project_onto_line: true, use_ground_truth_beams: false, laser_line_seed: 1}
   leave_one_pose_out: true
   table3: [chessboard, modified]
   figure_pose: 3
   reference: "experiments/paper/reference.yaml"
-  notes: 4   # paragraphs, in README.md
+  notes: 5   # paragraphs, in README.md
   findings_map: "results/sweeps/findings/"
   targets:
     - name: chessboard

@@ -1,9 +1,10 @@
 // One Monte-Carlo trial of a sweep (issue "Monte-Carlo sweeps"):
 //   build/tests/trial_benchmark --benchmark_min_time=2
 // BM_SimulatedTrial16Poses: the paper's chessboard capture rendered, extracted in memory
-// and calibrated with all five methods on one core; the counters split the time into
+// and calibrated with every method (the paper's five and rt-depth) on one core; the counters split the time into
 // rendering, extraction and solving (seconds a trial). Goal: <= 0.25 s a trial.
-// BM_AnalyticTrial16Poses: the same methods on analytic correspondences (crlb_analytic).
+// BM_AnalyticTrial16Poses: the paper's methods on analytic correspondences (crlb_analytic;
+// they have no depth camera, so no rt-depth).
 #include <benchmark/benchmark.h>
 
 #include "lkcalib/calib/registry.h"
@@ -49,7 +50,9 @@ void BM_AnalyticTrial16Poses(benchmark::State& state) {
   options.range_noise = 0.005;
   SolverOptions solver;
   solver.rt.compute_covariance = false;
-  const std::vector<std::string> methods = AvailableMethodNames();
+  std::vector<std::string> methods;
+  for (const std::string& method : AvailableMethodNames())
+    if (!FindSolver(method)->needs_depth_camera) methods.push_back(method);
   for (auto _ : state) {
     ++options.seed;
     benchmark::DoNotOptimize(RunAnalyticTrial(options, methods, solver).methods.data());

@@ -57,8 +57,10 @@ TEST(TranslationOnlySolver, RecoversTranslationWithTheTrueRotation) {
 
 TEST(RegistryRunMethods, AllMethodsRecoverExactGeometry) {
   const SyntheticScene scene = GenerateSyntheticCorrespondences(ExactOptions(8));
+  SolverOptions options;
+  options.depth_unit.baseline_focal = 0.075 * 575.8157;  // rt-depth: exact planes, no unit error
   const std::vector<SolverResult> results =
-      Ok(RunMethods(scene.observations, AvailableMethodNames(), SolverOptions()));
+      Ok(RunMethods(scene.observations, AvailableMethodNames(), options));
   ASSERT_EQ(results.size(), AvailableMethodNames().size());
   for (const SolverResult& result : results) {
     EXPECT_LT(RotationError(result.depth_from_laser, scene.depth_from_laser), 1e-9)

@@ -9,9 +9,9 @@ namespace {
 
 TEST(ParseMethodList, AllIsEveryBuiltMethodInPaperOrder) {
 #ifdef LKCALIB_HAVE_IPOPT
-  const std::vector<std::string> expected = {"linear", "t", "rt", "rt-ipopt", "beam"};
+  const std::vector<std::string> expected = {"linear", "t", "rt", "rt-ipopt", "beam", "rt-depth"};
 #else
-  const std::vector<std::string> expected = {"linear", "t", "rt", "beam"};
+  const std::vector<std::string> expected = {"linear", "t", "rt", "beam", "rt-depth"};
 #endif
   EXPECT_EQ(ParseMethodList("all"), expected);
 }

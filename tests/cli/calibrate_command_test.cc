@@ -34,6 +34,27 @@ TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
   EXPECT_EQ(yaml.find("nan"), std::string::npos);
 }
 
+// Generated correspondences have no depth camera: "all" leaves rt-depth out with a note,
+// asking for it by name is an error naming the missing block.
+TEST_F(CalibrateCommand, RtDepthNeedsTheDepthCameraBlock) {
+  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code,
+            0);
+  const CommandRun all = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
+                                 " --methods all --output " + Path("cal.yaml"));
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  EXPECT_NE(all.err.find("note: rt-depth skipped (--methods all)"), std::string::npos) << all.err;
+  EXPECT_EQ(Slurp(Path("cal.yaml")).find("rt-depth"), std::string::npos);
+  std::ofstream(Path("old.yaml")) << "old\n";
+  const CommandRun named = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
+                                   " --methods rt,rt-depth --output " + Path("old.yaml"));
+  EXPECT_EQ(named.exit_code, 2);
+  EXPECT_NE(named.err.find("c.yaml: rt-depth: needs the depth camera's nominal intrinsics"),
+            std::string::npos)
+      << named.err;
+  EXPECT_NE(named.err.find("depth_camera: {fx, fy, cx, cy, baseline}"), std::string::npos);
+  EXPECT_EQ(Slurp(Path("old.yaml")), "old\n");
+}
+
 TEST_F(CalibrateCommand, SameInputGivesByteIdenticalOutput) {
   ASSERT_EQ(
       Lkcalib("generate --range-noise 0.01 --bad-poses 2 --poses 12 --output " + Path("c.yaml"))

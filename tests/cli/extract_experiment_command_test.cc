@@ -56,6 +56,80 @@ TEST_F(PipelineCommands, SimulateExtractCalibrateRecoversTheGroundTruth) {
   EXPECT_LT(error.translation_m, 0.05);
 }
 
+lkcalib::RigidTransform TransformOf(const YAML::Node& method) {
+  const std::vector<double> r = method["R"].as<std::vector<double>>();
+  const std::vector<double> t = method["t"].as<std::vector<double>>();
+  lkcalib::RigidTransform transform;
+  transform.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
+  transform.translation = Eigen::Vector3d(t[0], t[1], t[2]);
+  return transform;
+}
+
+// A Kinect whose own calibration is off (focal 583.3 px, disparity offset -0.31 px: a unit
+// used nowhere else in the repository), through the CLI: rt-depth finds the unit and an
+// extrinsic rt misses; extract --depth-correction applies it, after which plain rt agrees.
+TEST_F(PipelineCommands, RtDepthFindsTheUnitAndExtractAppliesIt) {
+  std::ofstream(Path("sim.yaml"))
+      << "format: lkcalib-sim/1\nbase: " << LKCALIB_SOURCE_DIR
+      << "/experiments/sim/paper_modified.yaml\nseed: 77\n"
+      << "depth_camera: {unit_fx: 583.3, unit_fy: 583.3, unit_disparity_offset_px: -0.31}\n";
+  ASSERT_EQ(Lkcalib("simulate --config " + Path("sim.yaml") + " --out " + Path("ds")).exit_code, 0);
+  ASSERT_EQ(Lkcalib("extract --dataset " + Path("ds") + " --out " + Path("c.yaml")).exit_code, 0);
+  const CommandRun calibrate = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
+                                       " --methods rt,rt-depth --output " + Path("cal.yaml"));
+  ASSERT_EQ(calibrate.exit_code, 0) << calibrate.err;
+  EXPECT_NE(calibrate.out.find("depth unit: scale"), std::string::npos) << calibrate.out;
+  const lkcalib::Dataset dataset = lkcalib::ReadDataset(Path("ds"));
+  const YAML::Node methods = YAML::LoadFile(Path("cal.yaml"))["methods"];
+  const YAML::Node unit = methods["rt-depth"]["depth_correction"];
+  ASSERT_TRUE(unit.IsMap());
+  EXPECT_NEAR(unit["scale"].as<double>(), 583.3 / 575.8157, 0.01 * 583.3 / 575.8157);
+  EXPECT_NEAR(unit["disparity_offset_px"].as<double>(), -0.31, 0.1);
+  EXPECT_GT(unit["std_dev"]["scale"].as<double>(), 0.0);
+  EXPECT_EQ(unit["covariance"].size(), 64u);
+  const lkcalib::TransformError rt_error =
+      lkcalib::ErrorBetween(TransformOf(methods["rt"]), *dataset.depth_from_laser);
+  const lkcalib::TransformError depth_error =
+      lkcalib::ErrorBetween(TransformOf(methods["rt-depth"]), *dataset.depth_from_laser);
+  EXPECT_LT(depth_error.translation_mm(), 15.0);
+  EXPECT_LT(depth_error.rotation_deg(), 0.6);
+  EXPECT_GT(rt_error.translation_mm(), 3 * depth_error.translation_mm());
+
+  const CommandRun corrected = Lkcalib("extract --dataset " + Path("ds") + " --depth-correction " +
+                                       Path("cal.yaml") + " --out " + Path("c2.yaml"));
+  ASSERT_EQ(corrected.exit_code, 0) << corrected.err;
+  EXPECT_NE(corrected.out.find("depth correction from"), std::string::npos);
+  const YAML::Node block = YAML::LoadFile(Path("c2.yaml"))["depth_camera"];
+  EXPECT_NEAR(block["fx"].as<double>(), 575.8157 * unit["scale"].as<double>(), 1e-6);
+  ASSERT_EQ(Lkcalib("calibrate --correspondences " + Path("c2.yaml") + " --methods rt --output " +
+                    Path("cal2.yaml"))
+                .exit_code,
+            0);
+  const lkcalib::TransformError after = lkcalib::ErrorBetween(
+      TransformOf(YAML::LoadFile(Path("cal2.yaml"))["methods"]["rt"]), *dataset.depth_from_laser);
+  EXPECT_LT(after.translation_mm(), depth_error.translation_mm() + 3.0);
+  EXPECT_LT(after.rotation_deg(), depth_error.rotation_deg() + 0.1);
+
+  // A method without a correction, and a dataset of other nominal constants, are refused.
+  std::ofstream(Path("c3.yaml")) << "old\n";
+  const CommandRun wrong_method =
+      Lkcalib("extract --dataset " + Path("ds") + " --depth-correction " + Path("cal.yaml") +
+              " --depth-correction-method rt --out " + Path("c3.yaml"));
+  EXPECT_EQ(wrong_method.exit_code, 2);
+  EXPECT_NE(wrong_method.err.find("cal.yaml: methods.rt.depth_correction: missing"),
+            std::string::npos)
+      << wrong_method.err;
+  std::string manifest = Slurp(Path("ds/dataset.yaml"));
+  const size_t baseline = manifest.find("baseline: ");
+  manifest.replace(baseline, manifest.find(',', baseline) - baseline, "baseline: 0.080");
+  std::ofstream(Path("ds/dataset.yaml")) << manifest;
+  const CommandRun other = Lkcalib("extract --dataset " + Path("ds") + " --depth-correction " +
+                                   Path("cal.yaml") + " --out " + Path("c3.yaml"));
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("depth_correction.baseline_focal"), std::string::npos) << other.err;
+  EXPECT_EQ(Slurp(Path("c3.yaml")), "old\n");
+}
+
 TEST_F(PipelineCommands, MalformedLaserCsvExits2NamingFileAndLine) {
   Simulate(Path("ds"));
   std::string csv = Slurp(Path("ds/laser/002.csv"));

@@ -11,7 +11,7 @@ trap 'rm -rf "$out"' EXIT
 /usr/bin/python3 "$source_dir/tests/experiments/check_tables.py" "$out/paper"
 status=0
 for file in errors.csv errors_lopo.csv table1.csv table1.md table1.tex table1_lopo.csv table1_lopo.md \
-            table2.csv table2_lopo.csv table3.csv table3_lopo.csv; do
+            table2.csv table2_lopo.csv table3.csv table3_lopo.csv ground_truth_errors.csv; do
   if ! cmp -s "$out/paper/$file" "$source_dir/results/paper/$file"; then
     echo "results/paper/$file differs from a fresh run: regenerate with scripts/reproduce"
     status=1

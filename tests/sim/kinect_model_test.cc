@@ -227,7 +227,7 @@ TEST(KinectModel, APlaneFittedToDepthOfAUnitWithItsOwnErrorIsCorrectedByTheClose
     const Plane truth =
         Plane{Eigen::Vector3d(std::sin(angle), 0, std::cos(angle)), z * std::cos(angle)}
             .Canonical();
-    const Plane corrected = CorrectPlane(measured, unit, camera.baseline, camera.fx);
+    const Plane corrected = CorrectPlane(measured, unit, camera.baseline * camera.fx);
     const double after = std::acos(std::min(1.0, corrected.normal.dot(truth.normal)));
     EXPECT_LT(after, 0.05 * 3.14159265358979323846 / 180) << "z " << z << " angle " << angle;
     EXPECT_NEAR(corrected.distance, truth.distance, 0.002) << "z " << z;

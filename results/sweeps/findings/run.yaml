@@ -1,6 +1,6 @@
 # How this folder was made; timing.csv and this file change from run to run.
 command: lkcalib sweep experiments/sweeps/findings.yaml --out results/sweeps/findings
-lkcalib: lkcalib 0.1.0 (git 9acea3a9232d48c4ded0d5a0f319a464ba3f009e)
+lkcalib: lkcalib 0.1.0 (git 43937b0f524f6bd683d0a98b8ceebac135345768)
 libraries: Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5
 config:
   format: lkcalib-sweep/1
@@ -113,4 +113,5 @@ config:
     - rt
     - rt-ipopt
     - beam
+    - rt-depth
   seed: 6

@@ -6,6 +6,7 @@
 #include "lkcalib/calib/solvers/beam.h"
 #include "lkcalib/calib/solvers/linear.h"
 #include "lkcalib/calib/solvers/rotation_translation.h"
+#include "lkcalib/calib/solvers/rotation_translation_depth.h"
 #include "lkcalib/calib/solvers/rotation_translation_ipopt.h"
 #include "lkcalib/calib/solvers/translation_only.h"
 #include "lkcalib/common/error.h"
@@ -22,9 +23,11 @@ const std::vector<SolverSpec>& SolverTable() {
 #ifdef LKCALIB_HAVE_IPOPT
       RotationTranslationIpoptSolver::Spec(),
 #else
-      {"rt-ipopt", "R & t opt. (Ipopt, H)", true, nullptr, "Ipopt not found at configure time"},
+      {"rt-ipopt", "R & t opt. (Ipopt, H)", true, false, nullptr,
+       "Ipopt not found at configure time"},
 #endif
       BeamSolver::Spec(),
+      RotationTranslationDepthSolver::Spec(),
   };
   return table;
 }
@@ -98,6 +101,7 @@ MethodsOutcome RunMethods(const std::vector<PoseObservation>& observations,
     const SolverSpec* spec = FindSolver(method);
     if (spec == nullptr || !spec->available()) {
       outcome.failure = "method '" + method + "' is unknown or was not built";
+      outcome.failed_method = method;
       return outcome;
     }
     needs_start = needs_start || spec->needs_initial;
@@ -109,6 +113,7 @@ MethodsOutcome RunMethods(const std::vector<PoseObservation>& observations,
     SolverOutcome linear_outcome = LinearSolver::Solve(observations, start, options);
     if (!linear_outcome.ok()) {
       outcome.failure = linear_outcome.failure;
+      outcome.failed_method = "linear";
       return outcome;
     }
     linear = std::move(linear_outcome.result);
@@ -123,6 +128,7 @@ MethodsOutcome RunMethods(const std::vector<PoseObservation>& observations,
     if (!method.ok()) {
       outcome.results.clear();
       outcome.failure = method.failure;
+      outcome.failed_method = spec->name;
       return outcome;
     }
     outcome.results.push_back(std::move(*method.result));

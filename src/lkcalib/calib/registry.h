@@ -3,6 +3,7 @@
 //   linear   Eq. (5)-(7)             t         Eq. (8), R fixed
 //   rt       LM on R and t (Ceres)   rt-ipopt  constrained H (Ipopt)
 //   beam     LM on R and t, beam metric of Dupont et al.
+//   rt-depth LM on R, t and the depth unit's scale and disparity offset (issue 10)
 #pragma once
 
 #include <string>
@@ -30,6 +31,7 @@ std::vector<std::string> ParseMethodList(const std::string& list,
 struct MethodsOutcome {
   std::vector<SolverResult> results;  // the requested methods in table order; empty on failure
   std::string failure;                // the first solver that could not solve, and why
+  std::string failed_method;          // its name
   bool ok() const { return failure.empty(); }
 };
 

@@ -42,6 +42,17 @@ std::optional<RobustLoss> RobustLoss::Parse(const std::string& text, std::string
   return std::nullopt;
 }
 
+std::vector<PoseObservation> CorrectedObservations(const std::vector<PoseObservation>& observations,
+                                                   const SolverResult& result) {
+  std::vector<PoseObservation> corrected = observations;
+  if (!result.depth_correction) return corrected;
+  const DepthUnitResult& unit = *result.depth_correction;
+  for (PoseObservation& pose : corrected) {
+    pose.plane_in_depth = CorrectPlane(pose.plane_in_depth, unit.correction, unit.baseline_focal);
+  }
+  return corrected;
+}
+
 bool SolverOptions::Check(std::string* error) const {
   if (max_iterations <= 0) {
     *error = "max_iterations must be positive";
@@ -54,6 +65,11 @@ bool SolverOptions::Check(std::string* error) const {
   }
   if (loss.enabled() && !(loss.scale > 0.0 && std::isfinite(loss.scale))) {
     *error = "loss: expected a positive finite scale";
+    return false;
+  }
+  if (!(depth_unit.baseline_focal >= 0.0) || !std::isfinite(depth_unit.baseline_focal) ||
+      !(depth_unit.max_scale_sd > 0.0) || !(depth_unit.max_offset_sd_px > 0.0)) {
+    *error = "depth_unit: expected baseline_focal >= 0 and positive standard deviation bounds";
     return false;
   }
   return true;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lkcalib/correspondences/pose_observation.h"
+#include "lkcalib/geometry/depth_correction.h"
 #include "lkcalib/geometry/rigid_transform.h"
 
 namespace lkcalib {
@@ -43,8 +44,33 @@ struct SolverOptions {
   struct Ipopt {
     bool exact_hessian = true;  // exact or limited-memory (L-BFGS) Hessian
   } rt_ipopt;
+  struct DepthUnit {
+    // b f (m px) of the nominal constants that turned the planes' disparity into metres:
+    // baseline x fx of the correspondences' depth_camera block; 0 when unknown, and then
+    // rt-depth refuses to run.
+    double baseline_focal = 0.0;
+    // rt-depth is refused when the poses leave the scale's or the offset's standard
+    // deviation, at the residual's own noise, above these: about the spread of real units
+    // (anchors.md: focal 571-594 px, a uniform +-2 % with sd 1.2 %; offsets within
+    // +-0.5 px, sd 0.29 px), so that a kept estimate carries information about the unit.
+    double max_scale_sd = 0.01;
+    double max_offset_sd_px = 0.25;
+  } depth_unit;
 
   bool Check(std::string* error) const;
+};
+
+// What `rt-depth` found about the depth camera itself (geometry/depth_correction.h).
+struct DepthUnitResult {
+  DepthCorrection correction;
+  double baseline_focal = 0.0;  // b f of the nominal constants the correction applies to
+  double scale_sd = 0.0, offset_sd_px = 0.0;  // from the 8x8 covariance (0 when not computed)
+  // Largest |correlation| of the scale and of the offset with one of the extrinsic's six
+  // parameters, and that parameter's name (rx, ry, rz, tx, ty, tz).
+  double scale_max_correlation = 0.0, offset_max_correlation = 0.0;
+  std::string scale_correlated_with, offset_correlated_with;
+  // Covariance of (rotation vector, t, scale, offset), in that order.
+  std::optional<Eigen::Matrix<double, 8, 8>> covariance;
 };
 
 struct SolverResult {
@@ -59,7 +85,15 @@ struct SolverResult {
   // Covariance of (rotation vector in the depth frame [rad], translation [m]), rows and
   // columns in that order; left empty by solvers that do not compute it.
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;
+  // Set by solvers that also estimate the depth camera's own error (rt-depth): the planes
+  // this transform fits are the measured ones corrected by it (CorrectedObservations).
+  std::optional<DepthUnitResult> depth_correction;
 };
+
+// The observations as `result` sees them: the planes corrected by its depth correction,
+// when it has one (how every error of an rt-depth result is measured); otherwise a copy.
+std::vector<PoseObservation> CorrectedObservations(const std::vector<PoseObservation>& observations,
+                                                   const SolverResult& result);
 
 // A solver's answer: a result, or why there is none (too few poses, a rank-deficient
 // system). `failure` names the solver and what is missing.
@@ -77,10 +111,11 @@ using SolveFunction = SolverOutcome (*)(const std::vector<PoseObservation>& obse
 
 // One row of the solver table (registry.cc).
 struct SolverSpec {
-  const char* name;        // in --methods, configs and every output file
-  const char* paper_name;  // its column in the paper's Table 1
-  bool needs_initial;      // started from `linear`'s solution; otherwise the start is ignored
-  SolveFunction solve;     // null when the solver was not built
+  const char* name;         // in --methods, configs and every output file
+  const char* paper_name;   // its column in the paper's Table 1
+  bool needs_initial;       // started from `linear`'s solution; otherwise the start is ignored
+  bool needs_depth_camera;  // needs SolverOptions::depth_unit.baseline_focal (rt-depth)
+  SolveFunction solve;      // null when the solver was not built
   const char* not_built_reason = "";
   bool available() const { return solve != nullptr; }
 };

@@ -30,8 +30,24 @@ struct CalibrateArgs {
   bool limited_memory_hessian = false;
 };
 
+// "all" is every method the input allows: rt-depth only with the depth camera's
+// intrinsics, and dropped with a note (not a failure) when the poses cannot determine the
+// unit; asked for by name, either is an error.
+void DropDepthUnitMethod(std::vector<std::string>* methods, const std::string& why) {
+  for (auto it = methods->begin(); it != methods->end();) {
+    const SolverSpec* spec = FindSolver(*it);
+    if (spec != nullptr && spec->needs_depth_camera) {
+      std::cerr << "note: " << *it << " skipped (--methods all): " << why << "\n";
+      it = methods->erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
 int RunCalibrate(const CalibrateArgs& args) {
-  const std::vector<std::string> methods = ParseMethodList(args.methods, "--methods");
+  std::vector<std::string> methods = ParseMethodList(args.methods, "--methods");
+  const bool all_methods = args.methods == "all";
   SolverOptions solver_options;
   std::string error;
   const std::optional<RobustLoss> loss = RobustLoss::Parse(args.loss, &error);
@@ -39,6 +55,12 @@ int RunCalibrate(const CalibrateArgs& args) {
   solver_options.loss = *loss;
   solver_options.rt_ipopt.exact_hessian = !args.limited_memory_hessian;
   const CorrespondenceSet input = ReadCorrespondences(args.correspondences);
+  solver_options.depth_unit.baseline_focal = NominalBaselineFocal(input);
+  if (all_methods && !(solver_options.depth_unit.baseline_focal > 0)) {
+    DropDepthUnitMethod(&methods, args.correspondences +
+                                      " has no depth_camera block with a baseline (extract "
+                                      "writes one)");
+  }
   std::optional<RigidTransform> ground_truth;
   if (!args.ground_truth.empty()) ground_truth = ReadDepthFromLaser(args.ground_truth);
 
@@ -56,7 +78,14 @@ int RunCalibrate(const CalibrateArgs& args) {
     used = SelectPoses(input.poses, rejection->inlier_ids);
   }
   const ObservabilityReport spread = CheckObservability(used, observability);
-  const MethodsOutcome outcome = RunMethods(used, methods, solver_options);
+  MethodsOutcome outcome = RunMethods(used, methods, solver_options);
+  if (!outcome.ok() && all_methods) {
+    const SolverSpec* failed = FindSolver(outcome.failed_method);
+    if (failed != nullptr && failed->needs_depth_camera) {
+      DropDepthUnitMethod(&methods, outcome.failure);
+      outcome = RunMethods(used, methods, solver_options);
+    }
+  }
   if (!outcome.ok()) throw InputError(args.correspondences + ": " + outcome.failure);
 
   CalibrationReport report = BuildCalibrationReport(input.poses, used, outcome.results);

@@ -1,13 +1,18 @@
 // `lkcalib extract --dataset DIR --out correspondences.yaml`: RANSAC planes and laser
 // lines of every pose (experiment/dataset_extraction.h), written as
 // lkcalib-correspondences/1. The options carry the names of a config's `extraction:` map.
+// `--depth-correction calib.yaml` applies the depth unit's error rt-depth found to every
+// depth point first; the correspondences then name the corrected focal length.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/experiment/dataset_extraction.h"
+#include "lkcalib/io/calibration.h"
 
 namespace lkcalib {
 
@@ -16,6 +21,8 @@ CommandRunner AddExtractCommand(CLI::App* app) {
     std::string dataset;
     std::string out;
     ExtractionOptions options;
+    std::string depth_correction;
+    std::string depth_correction_method = "rt-depth";
   };
   auto args = std::make_shared<Args>();
   ExtractionOptions& o = args->options;
@@ -38,10 +45,41 @@ CommandRunner AddExtractCommand(CLI::App* app) {
                 "Simulated data: take the target's beams from the ground truth");
   app->add_option("--laser-line-seed", o.line.seed, "Seed of the laser line RANSAC")
       ->capture_default_str();
+  app->add_option("--depth-correction", args->depth_correction,
+                  "lkcalib-calibration/1 file whose method found the depth unit's error "
+                  "(rt-depth): applied to every depth point before the plane fit");
+  app->add_option("--depth-correction-method", args->depth_correction_method,
+                  "The method of that file whose depth_correction to apply")
+      ->capture_default_str();
   return [args] {
+    const Dataset dataset = ReadDataset(args->dataset);
+    if (!args->depth_correction.empty()) {
+      const CalibrationFile calibration = ReadCalibration(args->depth_correction);
+      const CalibratedMethod& method =
+          calibration.Method(args->depth_correction_method, "--depth-correction-method");
+      if (!method.depth_correction) {
+        throw InputError(args->depth_correction + ": methods." + method.name +
+                         ".depth_correction: missing (only methods that estimate the depth "
+                         "unit, rt-depth, write one)");
+      }
+      // The correction is relative to the nominal constants it was estimated with.
+      const double dataset_bf = dataset.depth_camera.baseline * dataset.depth_camera.fx;
+      if (!(std::abs(method.baseline_focal - dataset_bf) <= 1e-6 * dataset_bf)) {
+        std::ostringstream message;
+        message << args->depth_correction << ": methods." << method.name
+                << ".depth_correction.baseline_focal: " << method.baseline_focal << " m px, but "
+                << args->dataset << " has depth_camera baseline x fx = " << dataset_bf
+                << ": the correction belongs to other nominal constants";
+        throw InputError(message.str());
+      }
+      args->options.depth_correction = method.depth_correction;
+      args->options.depth_correction_baseline_focal = method.baseline_focal;
+      std::cout << "depth correction from " << args->depth_correction << " (" << method.name
+                << "): scale " << method.depth_correction->scale << ", disparity offset "
+                << method.depth_correction->disparity_offset_px << " px\n";
+    }
     std::string error;
     if (!args->options.Check(&error)) throw InputError("extraction options: " + error);
-    const Dataset dataset = ReadDataset(args->dataset);
     const ExtractionResult result = ExtractDataset(dataset, args->options);
     for (const PoseExtraction& pose : result.poses) {
       std::cout << "pose " << std::setw(3) << pose.id << ": ";

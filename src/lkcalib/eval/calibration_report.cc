@@ -51,7 +51,9 @@ CalibrationReport BuildCalibrationReport(const std::vector<PoseObservation>& all
   for (const SolverResult& result : results) {
     MethodReport method;
     method.result = result;
-    const std::vector<PointError> errors = ComputePointErrors(used, result.depth_from_laser);
+    // An rt-depth result is measured against the planes it corrected.
+    const std::vector<PoseObservation> seen = CorrectedObservations(used, result);
+    const std::vector<PointError> errors = ComputePointErrors(seen, result.depth_from_laser);
     std::vector<double> orthogonal, beam;
     orthogonal.reserve(errors.size());
     beam.reserve(errors.size());
@@ -61,8 +63,8 @@ CalibrationReport BuildCalibrationReport(const std::vector<PoseObservation>& all
     }
     method.orthogonal = SummarizeAbsolute(orthogonal);
     method.beam = SummarizeAbsolute(beam);
-    method.overall_rms = ComputeOverallRms(used, result.depth_from_laser);
-    method.pose_rms = ComputePoseRms(all, result.depth_from_laser);
+    method.overall_rms = ComputeOverallRms(seen, result.depth_from_laser);
+    method.pose_rms = ComputePoseRms(CorrectedObservations(all, result), result.depth_from_laser);
     report.methods.push_back(std::move(method));
   }
   return report;
@@ -96,6 +98,17 @@ std::string FormatTable(const CalibrationReport& report) {
           << std::setprecision(1) << error.translation_mm() << " mm";
     }
     out << "\n";
+    if (r.depth_correction) {
+      const DepthUnitResult& unit = *r.depth_correction;
+      out << "         depth unit: scale " << std::setprecision(5) << unit.correction.scale
+          << " +- " << unit.scale_sd << " (focal " << std::setprecision(4)
+          << 100.0 * (unit.correction.scale - 1.0) << " % off nominal), disparity offset "
+          << std::setprecision(3) << unit.correction.disparity_offset_px << " +- "
+          << unit.offset_sd_px << " px; largest correlation with the extrinsic "
+          << std::setprecision(2) << unit.scale_max_correlation << " (scale, "
+          << unit.scale_correlated_with << ") and " << unit.offset_max_correlation << " (offset, "
+          << unit.offset_correlated_with << ")\n";
+    }
   }
   if (report.observability) {
     // How well the poses' normals span 3-D: the rms angles out of the best line and plane.
@@ -190,6 +203,29 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
       out << "    covariance: "
           << List(Eigen::Map<const Eigen::Matrix<double, 36, 1>>(covariance.data())) << "\n";
       out << "    std_dev: " << List(std_dev) << "\n";
+    }
+    if (r.depth_correction) {
+      const DepthUnitResult& unit = *r.depth_correction;
+      out << "    depth_correction:   # apply with extract --depth-correction\n";
+      out << "      scale: " << RoundTrip(unit.correction.scale) << "   # unit focal / nominal\n";
+      out << "      disparity_offset_px: " << RoundTrip(unit.correction.disparity_offset_px)
+          << "\n";
+      out << "      baseline_focal: " << RoundTrip(unit.baseline_focal)
+          << "   # nominal baseline x fx it applies to, m px\n";
+      out << "      std_dev: {scale: " << RoundTrip(unit.scale_sd)
+          << ", disparity_offset_px: " << RoundTrip(unit.offset_sd_px) << "}\n";
+      out << "      max_correlation_with_extrinsic: {scale: {value: "
+          << RoundTrip(unit.scale_max_correlation) << ", parameter: "
+          << (unit.scale_correlated_with.empty() ? "none" : unit.scale_correlated_with)
+          << "}, disparity_offset_px: {value: " << RoundTrip(unit.offset_max_correlation)
+          << ", parameter: "
+          << (unit.offset_correlated_with.empty() ? "none" : unit.offset_correlated_with) << "}}\n";
+      if (unit.covariance) {
+        const Eigen::Matrix<double, 8, 8, Eigen::RowMajor> covariance = *unit.covariance;
+        out << "      covariance_order: [rx, ry, rz, tx, ty, tz, scale, disparity_offset_px]\n";
+        out << "      covariance: "
+            << List(Eigen::Map<const Eigen::Matrix<double, 64, 1>>(covariance.data())) << "\n";
+      }
     }
     out << "    per_pose_rms:\n";
     for (const PoseRms& pose : method.pose_rms) {

@@ -10,6 +10,11 @@ ExtractionResult ExtractDataset(const Dataset& dataset, const ExtractionOptions&
                                 int keep_cloud_of) {
   ExtractionResult result;
   result.correspondences.depth_camera = dataset.depth_camera;  // for rt-depth
+  if (options.depth_correction) {
+    // The corrected points are those of a unit with focal s fx and no offset (CorrectPoint).
+    result.correspondences.depth_camera->fx *= options.depth_correction->scale;
+    result.correspondences.depth_camera->fy *= options.depth_correction->scale;
+  }
   for (const DatasetPose& pose : dataset.poses) {
     const DepthImage depth = ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera);
     const LaserScanRecord scan = ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);

@@ -104,6 +104,8 @@ ExperimentSummary RunExperiment(const std::string& config_path, const std::strin
   if (config.leave_one_pose_out) {
     WriteTables(BuildTables(runs, config, /*lopo=*/true), out, "_lopo", /*with_tex=*/false);
   }
+  const std::string truth_errors = BuildGroundTruthErrors(runs);
+  if (!truth_errors.empty()) WriteText(out / "ground_truth_errors.csv", truth_errors);
   const std::string command = "lkcalib experiment " + config_path + " --out " + out_folder;
   WriteText(out / "README.md", BuildReadme(runs, config, reference, command));
   WriteText(out / "run.yaml", FormatRunYaml(config, command, resolved));

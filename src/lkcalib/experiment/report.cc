@@ -43,6 +43,23 @@ std::vector<std::string> PaperHeadings(const ExperimentConfig& config) {
   return headings;
 }
 
+// The methods the paper had (those of its Table 1 in `reference`, or all but the ones
+// beyond it when there is no reference): what the paper's findings are checked on.
+std::vector<std::string> PaperMethods(const ExperimentConfig& config,
+                                      const PaperReference& reference,
+                                      const std::vector<TargetRun>& runs) {
+  std::vector<std::string> in_reference, not_beyond;
+  for (const std::string& m : config.methods) {
+    bool in_paper = false;
+    for (const TargetRun& run : runs)
+      in_paper = in_paper || reference.Table1(run.name, "mean", "orthogonal", m).has_value();
+    if (in_paper) in_reference.push_back(m);
+    const SolverSpec* spec = FindSolver(m);
+    if (spec != nullptr && !spec->needs_depth_camera) not_beyond.push_back(m);
+  }
+  return in_reference.empty() ? not_beyond : in_reference;
+}
+
 const TargetRun* FindRun(const std::vector<TargetRun>& runs, const std::string& name) {
   for (const TargetRun& run : runs) {
     if (run.name == name) return &run;
@@ -120,6 +137,30 @@ ExperimentTables BuildTables(const std::vector<TargetRun>& runs, const Experimen
   return {errors.str(), t1.str(), md.str(), tex.str(), t2.str(), t3.str()};
 }
 
+std::string BuildGroundTruthErrors(const std::vector<TargetRun>& runs) {
+  std::ostringstream out;
+  bool any = false;
+  out << "target,method,rot_err_deg,trans_err_mm,scale_err,offset_err_px\n";
+  for (const TargetRun& run : runs) {
+    if (!run.ground_truth) continue;
+    any = true;
+    for (const SolverResult& result : run.results) {
+      const TransformError error = ErrorBetween(result.depth_from_laser, *run.ground_truth);
+      out << run.name << "," << result.method << "," << RoundTrip(error.rotation_deg()) << ","
+          << RoundTrip(error.translation_mm()) << ",";
+      if (result.depth_correction && run.true_depth_unit) {
+        const DepthCorrection& found = result.depth_correction->correction;
+        out << RoundTrip(found.scale - run.true_depth_unit->scale) << ","
+            << RoundTrip(found.disparity_offset_px - run.true_depth_unit->disparity_offset_px);
+      } else {
+        out << ",";
+      }
+      out << "\n";
+    }
+  }
+  return any ? out.str() : std::string();
+}
+
 std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConfig& config,
                         const PaperReference& reference, const std::string& command) {
   std::ostringstream out;
@@ -162,7 +203,7 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
         out << (i ? "; " : "") << run.results[i].method << " " << Fixed(error.rotation_deg(), 2)
             << "° / " << Fixed(error.translation_mm(), 1) << " mm";
       }
-      out << ".\n\n";
+      out << " (`ground_truth_errors.csv`).\n\n";
     }
   }
   // What the reprojection error cannot show: the error of the calibration itself, and
@@ -209,18 +250,49 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
       }
       out << ", and the residual stays small.\n";
     }
-    out << "\n";
+    // rt-depth models the unit's own error: how close it came, to the extrinsic and to the unit.
+    for (const TargetRun& run : runs) {
+      if (!run.ground_truth) continue;
+      for (const SolverResult& result : run.results) {
+        if (!result.depth_correction) continue;
+        const TransformError error = ErrorBetween(result.depth_from_laser, *run.ground_truth);
+        const DepthUnitResult& unit = *result.depth_correction;
+        out << "\n- " << run.name << ": `" << result.method
+            << "`, which estimates the depth unit's focal scale and disparity offset with the "
+               "extrinsic, is "
+            << Fixed(error.rotation_deg(), 2) << "° and " << Fixed(error.translation_mm(), 1)
+            << " mm from the truth; it found a scale of " << Fixed(unit.correction.scale, 5)
+            << " ± " << Fixed(unit.scale_sd, 5) << " and an offset of "
+            << Fixed(unit.correction.disparity_offset_px, 3) << " ± " << Fixed(unit.offset_sd_px, 3)
+            << " px";
+        if (run.true_depth_unit) {
+          out << " (truth " << Fixed(run.true_depth_unit->scale, 5) << " and "
+              << Fixed(run.true_depth_unit->disparity_offset_px, 3) << " px)";
+        }
+        out << "; largest correlations with the extrinsic " << Fixed(unit.scale_max_correlation, 2)
+            << " (scale, " << unit.scale_correlated_with << ") and "
+            << Fixed(unit.offset_max_correlation, 2) << " (offset, " << unit.offset_correlated_with
+            << ").";
+      }
+    }
+    out << "\n\n";
   }
   // Findings, in words, from the numbers above.
   out << "## The paper's findings, checked\n\n";
+  const std::vector<std::string> paper_methods = PaperMethods(config, reference, runs);
+  if (paper_methods.size() < config.methods.size()) {
+    out << "On the paper's methods (";
+    for (size_t i = 0; i < paper_methods.size(); ++i) out << (i ? ", " : "") << paper_methods[i];
+    out << "); the others are beyond the paper.\n\n";
+  }
   std::vector<std::string> nonlinear;
-  for (const std::string& m : config.methods) {
+  for (const std::string& m : paper_methods) {
     if (m != "linear") nonlinear.push_back(m);
   }
   const bool has_linear =
-      std::find(config.methods.begin(), config.methods.end(), "linear") != config.methods.end();
+      std::find(paper_methods.begin(), paper_methods.end(), "linear") != paper_methods.end();
   for (const TargetRun& run : runs) {
-    const std::vector<MethodErrors> errors = InSampleErrors(run, config.methods);
+    const std::vector<MethodErrors> errors = InSampleErrors(run, paper_methods);
     if (has_linear) {
       const FindingResult worse = LinearWorse(errors);
       out << "- " << run.name
@@ -264,7 +336,7 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
       if (run.name == config.table3_targets[1]) b = &run;
     }
     const FindingResult second_better =
-        SecondBetter(InSampleErrors(*a, config.methods), InSampleErrors(*b, config.methods));
+        SecondBetter(InSampleErrors(*a, paper_methods), InSampleErrors(*b, paper_methods));
     const bool better = second_better.holds;
     const std::string& detail = second_better.detail;
     out << "- " << b->name << " better than " << a->name
@@ -325,7 +397,13 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
     out << "## What moved\n\n";
     for (const std::string& note : config.notes) out << note << "\n\n";
   }
-  out << "## Files\n\n- `errors.csv`: `target,method,metric,pose,point,error_m`, one row per laser "
+  out << "## Files\n\n";
+  if (any_truth) {
+    out << "- `ground_truth_errors.csv`: `target,method,rot_err_deg,trans_err_mm,scale_err,"
+           "offset_err_px`, each calibration against the simulator's truth (the last two for "
+           "methods that estimate the depth unit: found minus true).\n";
+  }
+  out << "- `errors.csv`: `target,method,metric,pose,point,error_m`, one row per laser "
          "point, "
          "method and metric (absolute error, the sample of every statistic); `errors_lopo.csv` "
          "likewise.\n"

@@ -21,6 +21,11 @@ struct ExperimentTables {
 ExperimentTables BuildTables(const std::vector<TargetRun>& runs, const ExperimentConfig& config,
                              bool lopo);
 
+// `ground_truth_errors.csv`: per target with a known truth and method, the rotation and
+// translation error, and for rt-depth the unit's scale and offset errors (found - true);
+// empty when no target has a truth.
+std::string BuildGroundTruthErrors(const std::vector<TargetRun>& runs);
+
 std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConfig& config,
                         const PaperReference& reference, const std::string& command);
 

@@ -8,6 +8,7 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/eval/metrics.h"
 #include "lkcalib/eval/summary.h"
+#include "lkcalib/io/correspondences.h"
 #ifdef LKCALIB_HAVE_EMBREE
 #include "sim/simulator.h"
 #endif
@@ -48,6 +49,7 @@ TargetRun RunTarget(const TargetSpec& spec, const ExperimentConfig& config,
     const sim::SimulationConfig simulation =
         sim::ParseSimulationConfig(ResolvedSimConfig(spec), spec.simulate);
     run.unit_error = sim::DescribeUnitError(simulation.depth_camera);
+    run.true_depth_unit = sim::TrueDepthCorrection(simulation.depth_camera);
     run.resolved_sim_config = simulation.resolved;
     sim::Simulate(simulation, run.dataset_folder);
 #else
@@ -62,13 +64,17 @@ TargetRun RunTarget(const TargetSpec& spec, const ExperimentConfig& config,
   ObservabilityOptions observability;
   observability.source = run.dataset_folder;
   CheckObservability(run.observations, observability);
-  run.results = Calibrate(run.observations, config.methods, SolverOptions(), run.dataset_folder);
+  SolverOptions options;
+  options.depth_unit.baseline_focal = NominalBaselineFocal(run.extraction.correspondences);
+  run.results = Calibrate(run.observations, config.methods, options, run.dataset_folder);
   for (const SolverResult& result : run.results) {
-    Append(ComputePointErrors(run.observations, result.depth_from_laser),
+    // rt-depth's errors on the planes it corrected (calib/solver.h).
+    Append(ComputePointErrors(CorrectedObservations(run.observations, result),
+                              result.depth_from_laser),
            &run.in_sample[result.method]);
   }
   if (config.leave_one_pose_out) {
-    SolverOptions lopo_options;
+    SolverOptions lopo_options = options;
     lopo_options.rt.compute_covariance = false;
     for (size_t j = 0; j < run.observations.size(); ++j) {
       std::vector<PoseObservation> rest;
@@ -79,7 +85,9 @@ TargetRun RunTarget(const TargetSpec& spec, const ExperimentConfig& config,
           Calibrate(rest, config.methods, lopo_options,
                     run.dataset_folder + " without pose " + std::to_string(run.observations[j].id));
       for (const SolverResult& result : results) {
-        Append(ComputePointErrors({run.observations[j]}, result.depth_from_laser),
+        // The held-out plane corrected by the correction found without it.
+        Append(ComputePointErrors(CorrectedObservations({run.observations[j]}, result),
+                                  result.depth_from_laser),
                &run.lopo[result.method]);
       }
     }

@@ -33,9 +33,10 @@ struct TargetRun {
   std::map<std::string, ErrorSample> in_sample;  // per method
   std::map<std::string, ErrorSample> lopo;       // per method
   std::optional<RigidTransform> ground_truth;
-  std::string unit_error;
-  YAML::Node resolved_sim_config;  // every key the simulator parsed (simulated targets)  // the
-                                   // simulated depth camera's own calibration error, if any
+  std::string unit_error;  // the simulated depth camera's own calibration error, if any
+  // The same as the correction rt-depth should find (simulated targets).
+  std::optional<DepthCorrection> true_depth_unit;
+  YAML::Node resolved_sim_config;  // every key the simulator parsed (simulated targets)
   ExtractionResult extraction;     // the cloud kept for config.figure_pose
 };
 

@@ -201,7 +201,8 @@ void CreateSchema(Database* db) {
       "CREATE TABLE IF NOT EXISTS methods(setting INTEGER NOT NULL, trial INTEGER NOT NULL,"
       " ordinal INTEGER NOT NULL, method TEXT NOT NULL, ok INTEGER, failure TEXT,"
       " rot_err_deg REAL, trans_err_mm REAL, reproj_mean_cm REAL, converged INTEGER,"
-      " solve_s REAL, PRIMARY KEY(setting, trial, ordinal));"
+      " solve_s REAL, has_unit INTEGER, scale_err REAL, offset_err_px REAL,"
+      " PRIMARY KEY(setting, trial, ordinal));"
       "CREATE TABLE IF NOT EXISTS findings(setting INTEGER NOT NULL, trial INTEGER NOT NULL,"
       " ordinal INTEGER NOT NULL, finding TEXT NOT NULL, holds INTEGER,"
       " PRIMARY KEY(setting, trial, ordinal));");
@@ -219,11 +220,8 @@ void SetMeta(Database* db, const std::string& key, const std::string& value) {
   insert.Step();
 }
 
-struct StoredMethod {
-  std::string method, failure;
-  bool ok = false, converged = false;
-  double rot_err_deg = 0, trans_err_mm = 0, reproj_mean_cm = 0, solve_s = 0;
-};
+// A method's row is the trial's own record, without the per-point errors.
+using StoredMethod = MethodTrial;
 
 struct StoredTrial {
   int setting = 0, trial = 0, poses_used = 0, points = 0;
@@ -250,7 +248,7 @@ void InsertTrial(Database* db, const StoredTrial& trial) {
         .Bind(10, trial.solve_s);
     insert.Step();
     Database::Statement method(
-        db, "INSERT OR REPLACE INTO methods VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        db, "INSERT OR REPLACE INTO methods VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     for (size_t m = 0; m < trial.methods.size(); ++m) {
       const StoredMethod& r = trial.methods[m];
       method.Reset();
@@ -264,7 +262,10 @@ void InsertTrial(Database* db, const StoredTrial& trial) {
           .Bind(8, r.trans_err_mm)
           .Bind(9, r.reproj_mean_cm)
           .Bind(10, r.converged ? 1 : 0)
-          .Bind(11, r.solve_s);
+          .Bind(11, r.solve_s)
+          .Bind(12, r.has_unit ? 1 : 0)
+          .Bind(13, r.scale_err)
+          .Bind(14, r.offset_err_px);
       method.Step();
     }
     Database::Statement finding(db, "INSERT OR REPLACE INTO findings VALUES(?, ?, ?, ?, ?)");
@@ -316,6 +317,9 @@ std::vector<StoredTrial> ReadTrials(Database* db) {
     m.reproj_mean_cm = methods.Double(8);
     m.converged = methods.Int(9) != 0;
     m.solve_s = methods.Double(10);
+    m.has_unit = methods.Int(11) != 0;
+    m.scale_err = methods.Double(12);
+    m.offset_err_px = methods.Double(13);
     trials[at->second].methods.push_back(m);
   }
   Database::Statement findings(db, "SELECT * FROM findings ORDER BY setting, trial, ordinal");
@@ -354,13 +358,16 @@ void WriteOutputs(const SweepConfig& config, const std::vector<SweepSetting>& se
                   const std::string& command) {
   std::ostringstream csv;
   csv << "setting" << FactorHeader(config)
-      << ",trial,method,rot_err_deg,trans_err_mm,reproj_mean_cm,converged,ok,poses_used,points\n";
+      << ",trial,method,rot_err_deg,trans_err_mm,reproj_mean_cm,converged,ok,poses_used,points,"
+         "scale_err,offset_err_px\n";
   for (const StoredTrial& t : trials) {
     for (const StoredMethod& m : t.methods) {
       csv << t.setting << FactorValues(settings, t.setting) << "," << t.trial << "," << m.method
           << "," << Number(m.rot_err_deg) << "," << Number(m.trans_err_mm) << ","
           << Number(m.reproj_mean_cm) << "," << (m.converged ? 1 : 0) << "," << (m.ok ? 1 : 0)
-          << "," << t.poses_used << "," << t.points << "\n";
+          << "," << t.poses_used << "," << t.points << ","
+          << (m.has_unit ? Number(m.scale_err) + "," + Number(m.offset_err_px) : std::string(","))
+          << "\n";
     }
   }
   WriteFileAtomically((out / "trials.csv").string(), csv.str());
@@ -368,7 +375,8 @@ void WriteOutputs(const SweepConfig& config, const std::vector<SweepSetting>& se
   std::ostringstream summary, timing;
   summary << "setting" << FactorHeader(config)
           << ",method,trials,failed,rot_rmse_deg,trans_rmse_mm,rot_median_deg,trans_median_mm,"
-             "rot_crlb_deg,trans_crlb_mm,rot_efficiency,trans_efficiency,reproj_mean_cm\n";
+             "rot_crlb_deg,trans_crlb_mm,rot_efficiency,trans_efficiency,reproj_mean_cm,"
+             "scale_err_rms,offset_err_rms_px\n";
   timing << "setting" << FactorHeader(config)
          << ",trials,render_s,extract_s,solve_s,trial_s   # means, wall time; not reproducible\n";
   for (const SweepSetting& setting : settings) {
@@ -397,7 +405,7 @@ void WriteOutputs(const SweepConfig& config, const std::vector<SweepSetting>& se
     const double trans_crlb_mm = bounded ? std::sqrt(trans_bound / bounded) * 1e3 : 0.0;
     const std::vector<std::string> labels = config.Labels();
     for (size_t m = 0; m < labels.size(); ++m) {
-      std::vector<double> rot, trans;
+      std::vector<double> rot, trans, scale, offset;
       double reproj = 0;
       int failed = 0;
       for (const StoredTrial* t : of_setting) {
@@ -408,6 +416,10 @@ void WriteOutputs(const SweepConfig& config, const std::vector<SweepSetting>& se
         rot.push_back(t->methods[m].rot_err_deg);
         trans.push_back(t->methods[m].trans_err_mm);
         reproj += t->methods[m].reproj_mean_cm;
+        if (t->methods[m].has_unit) {
+          scale.push_back(t->methods[m].scale_err);
+          offset.push_back(t->methods[m].offset_err_px);
+        }
       }
       const double rot_rmse = Rms(rot), trans_rmse = Rms(trans);
       summary << setting.index << FactorValues(settings, setting.index) << "," << labels[m] << ","
@@ -416,7 +428,9 @@ void WriteOutputs(const SweepConfig& config, const std::vector<SweepSetting>& se
               << "," << Number(rot_crlb_deg) << "," << Number(trans_crlb_mm) << ","
               << Number(rot_crlb_deg > 0 ? rot_rmse / rot_crlb_deg : 0.0) << ","
               << Number(trans_crlb_mm > 0 ? trans_rmse / trans_crlb_mm : 0.0) << ","
-              << Number(rot.empty() ? 0.0 : reproj / static_cast<double>(rot.size())) << "\n";
+              << Number(rot.empty() ? 0.0 : reproj / static_cast<double>(rot.size())) << ","
+              << (scale.empty() ? "" : Number(Rms(scale))) << ","
+              << (offset.empty() ? "" : Number(Rms(offset))) << "\n";
     }
   }
   WriteFileAtomically((out / "summary.csv").string(), summary.str());
@@ -464,6 +478,9 @@ constexpr double kCrenelMm = 57.6;
 std::vector<MethodErrors> ErrorsOf(const TrialOutcome& outcome) {
   std::vector<MethodErrors> errors;
   for (const MethodTrial& m : outcome.methods) {
+    // The paper's findings are about the paper's methods.
+    const SolverSpec* spec = FindSolver(m.method);
+    if (spec != nullptr && spec->needs_depth_camera) continue;
     if (!m.ok) return {};  // a finding needs every method's sample
     errors.push_back({m.method, m.orthogonal_errors, m.beam_errors});
   }
@@ -540,17 +557,10 @@ StoredTrial RunOneTrial(const SweepConfig& config, const SweepSetting& setting, 
   stored.extract_s = outcome.extract_s;
   stored.solve_s = outcome.solve_s;
   stored.findings = findings;
-  for (const MethodTrial& m : outcome.methods) {
-    StoredMethod r;
-    r.method = m.method;
-    r.ok = m.ok;
-    r.failure = m.failure;
-    r.rot_err_deg = m.rot_err_deg;
-    r.trans_err_mm = m.trans_err_mm;
-    r.reproj_mean_cm = m.reproj_mean_cm;
-    r.converged = m.converged;
-    r.solve_s = m.solve_s;
-    stored.methods.push_back(r);
+  for (MethodTrial& m : outcome.methods) {
+    std::vector<double>().swap(m.orthogonal_errors);  // used by the findings, not stored
+    std::vector<double>().swap(m.beam_errors);
+    stored.methods.push_back(std::move(m));
   }
   return stored;
 }
@@ -702,6 +712,22 @@ SweepConfig ReadSweepConfig(const std::string& path) {
   if (seed < 0) context.Fail("seed", "expected a non-negative integer");
   config.seed = static_cast<std::uint64_t>(seed);
   config.methods = ParseMethods(root["methods"], context, path);
+  if (config.analytic) {
+    // Analytic correspondences have no depth camera: "all" leaves out what needs one.
+    const YAML::Node methods = root["methods"];
+    const bool all = !methods.IsDefined() || methods.IsNull() ||
+                     (methods.IsScalar() && methods.Scalar() == "all");
+    std::vector<std::string> kept;
+    for (const std::string& m : config.methods) {
+      if (!FindSolver(m)->needs_depth_camera) {
+        kept.push_back(m);
+      } else if (!all) {
+        context.Fail("methods", m + " needs a depth camera's intrinsics: expected a simulated base "
+                                    "(base.simulate), not base.generate");
+      }
+    }
+    config.methods = kept;
+  }
 
   // Every setting must parse: a bad value is found now, not in a trial half-way.
   const std::vector<SweepSetting> settings = ExpandSettings(config);

@@ -31,8 +31,10 @@ void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d* b1, Eigen::Vector3d
 
 // Every method on the observations, each on its own: one method's failure leaves the
 // others. The nonlinear ones start from `linear`'s solution, as RunMethods does.
+// `true_unit`: the depth unit's error, when the capture was simulated.
 std::vector<MethodTrial> SolveAll(const std::vector<PoseObservation>& observations,
                                   const RigidTransform& truth,
+                                  const std::optional<DepthCorrection>& true_unit,
                                   const std::vector<std::string>& methods,
                                   const SolverOptions& options) {
   std::vector<MethodTrial> trials;
@@ -68,9 +70,15 @@ std::vector<MethodTrial> SolveAll(const std::vector<PoseObservation>& observatio
       trial.rot_err_deg = trial.ok ? error.rotation_deg() : 0.0;
       trial.trans_err_mm = trial.ok ? error.translation_mm() : 0.0;
       trial.converged = result->converged;
+      if (trial.ok && result->depth_correction && true_unit) {
+        trial.has_unit = true;
+        trial.scale_err = result->depth_correction->correction.scale - true_unit->scale;
+        trial.offset_err_px = result->depth_correction->correction.disparity_offset_px -
+                              true_unit->disparity_offset_px;
+      }
       double sum = 0.0;
-      const std::vector<PointError> errors =
-          ComputePointErrors(observations, result->depth_from_laser);
+      const std::vector<PointError> errors = ComputePointErrors(
+          CorrectedObservations(observations, *result), result->depth_from_laser);
       for (const PointError& e : errors) {
         sum += std::abs(e.orthogonal);
         trial.orthogonal_errors.push_back(std::abs(e.orthogonal));
@@ -257,7 +265,10 @@ TrialOutcome RunSimulatedTrial(const sim::SimulationConfig& config,
       &outcome.rot_crlb_trace, &outcome.trans_crlb_trace);
   outcome.bound_s += Seconds(bound_start);
   const Clock::time_point solve_start = Clock::now();
-  outcome.methods = SolveAll(observations, truth, methods, solver_options);
+  SolverOptions options = solver_options;
+  options.depth_unit.baseline_focal = intrinsics.baseline * intrinsics.fx;  // for rt-depth
+  outcome.methods = SolveAll(observations, truth, sim::TrueDepthCorrection(config.depth_camera),
+                             methods, options);
   outcome.solve_s = Seconds(solve_start);
   return outcome;
 }
@@ -287,7 +298,8 @@ TrialOutcome RunAnalyticTrial(const SyntheticOptions& options,
                                     range_sigmas, plane_information),
                   &outcome.rot_crlb_trace, &outcome.trans_crlb_trace);
   const Clock::time_point solve_start = Clock::now();
-  outcome.methods = SolveAll(scene.observations, scene.depth_from_laser, methods, solver_options);
+  outcome.methods =
+      SolveAll(scene.observations, scene.depth_from_laser, std::nullopt, methods, solver_options);
   outcome.solve_s = Seconds(solve_start);
   return outcome;
 }

@@ -1,8 +1,15 @@
 #include "lkcalib/extraction/extract.h"
 
+#include <cmath>
+
 namespace lkcalib {
 
 bool ExtractionOptions::Check(std::string* error) const {
+  if (depth_correction && !(depth_correction_baseline_focal > 0 && depth_correction->scale > 0 &&
+                            std::isfinite(depth_correction->disparity_offset_px))) {
+    *error = "depth correction: expected a positive scale and b fx and a finite offset";
+    return false;
+  }
   return plane.Check(error) && line.Check(error);
 }
 
@@ -13,6 +20,17 @@ PoseExtraction ExtractPose(int id, const DepthImage& depth, const DepthIntrinsic
   PoseExtraction extraction;
   extraction.id = id;
   extraction.cloud = BackProject(depth, intrinsics, roi);
+  if (options.depth_correction) {
+    size_t kept = 0;
+    for (const Eigen::Vector3d& point : extraction.cloud) {
+      Eigen::Vector3d corrected;
+      if (CorrectPoint(point, *options.depth_correction, options.depth_correction_baseline_focal,
+                       &corrected)) {
+        extraction.cloud[kept++] = corrected;
+      }
+    }
+    extraction.cloud.resize(kept);
+  }
   const std::optional<PlaneFit> plane =
       FitTargetPlane(extraction.cloud, options.plane, &extraction.plane_inliers);
   if (!plane) {

@@ -12,6 +12,7 @@
 #include "lkcalib/correspondences/pose_observation.h"
 #include "lkcalib/extraction/depth_plane.h"
 #include "lkcalib/extraction/laser_line.h"
+#include "lkcalib/geometry/depth_correction.h"
 #include "lkcalib/sensor/depth_image.h"
 #include "lkcalib/sensor/laser_scan.h"
 
@@ -24,6 +25,11 @@ struct ExtractionOptions {
   PlaneExtractionOptions plane;
   LineExtractionOptions line;
   bool use_ground_truth_beams = false;  // simulated data: the true beam interval
+  // A depth unit's error found by rt-depth (`extract --depth-correction`), applied to every
+  // back-projected point before the plane fit (geometry/depth_correction.h, CorrectPoint),
+  // with the b fx it was estimated against.
+  std::optional<DepthCorrection> depth_correction;
+  double depth_correction_baseline_focal = 0.0;
   bool Check(std::string* error) const;
 };
 

@@ -49,25 +49,40 @@ bool CorrectPlane(const T measured_normal[3], const T& measured_distance, const 
   return true;
 }
 
-// The same on a Plane (canonical: d >= 0).
-inline Plane CorrectPlane(const Plane& measured, const DepthCorrection& correction, double baseline,
-                          double fx) {
+// The same on a Plane (canonical: d >= 0); baseline_focal = b fx of the nominal constants.
+inline Plane CorrectPlane(const Plane& measured, const DepthCorrection& correction,
+                          double baseline_focal) {
   const Plane m = measured.Canonical();
   double normal[3], distance = 0.0;
   const double measured_normal[3] = {m.normal.x(), m.normal.y(), m.normal.z()};
   if (!CorrectPlane(measured_normal, m.distance, correction.scale, correction.disparity_offset_px,
-                    baseline * fx, normal, &distance)) {
+                    baseline_focal, normal, &distance)) {
     return m;
   }
   return Plane{Eigen::Vector3d(normal[0], normal[1], normal[2]), distance}.Canonical();
 }
 
+// The same correction on one point the driver back-projected with the nominal constants,
+// P_m = z_m (x, y, 1): the true point of that pixel is P = z (x / s, y / s, 1) with
+// 1 / z = (1 / z_m - c) / s (the first lines above). False when 1 / z_m <= c (the pixel's
+// corrected disparity is not positive: no finite depth), as for an invalid pixel.
+inline bool CorrectPoint(const Eigen::Vector3d& measured, const DepthCorrection& correction,
+                         double baseline_focal, Eigen::Vector3d* corrected) {
+  const double z_m = measured.z();
+  if (!(z_m > 0)) return false;
+  const double inverse = (1.0 / z_m - correction.disparity_offset_px / baseline_focal);
+  if (!(inverse > 0)) return false;
+  const double z = correction.scale / inverse;
+  const double along = z / (z_m * correction.scale);  // maps z_m x to z x / s
+  *corrected = Eigen::Vector3d(measured.x() * along, measured.y() * along, z);
+  return true;
+}
+
 // The forward model: how a unit with this error sees a true plane (a = (n_x / d, n_y / d,
 // s n_z / d + c) above). For tests and for reasoning about what a capture can observe.
-inline Plane MeasuredPlane(const Plane& truth, const DepthCorrection& unit, double baseline,
-                           double fx) {
+inline Plane MeasuredPlane(const Plane& truth, const DepthCorrection& unit, double baseline_focal) {
   const Plane t = truth.Canonical();
-  const double c = unit.disparity_offset_px / (baseline * fx);
+  const double c = unit.disparity_offset_px / baseline_focal;
   const Eigen::Vector3d a(t.normal.x() / t.distance, t.normal.y() / t.distance,
                           unit.scale * t.normal.z() / t.distance + c);
   return Plane{a / a.norm(), 1.0 / a.norm()}.Canonical();

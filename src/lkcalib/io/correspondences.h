@@ -27,6 +27,12 @@ struct CorrespondenceSet {
   std::optional<DepthIntrinsics> depth_camera;
 };
 
+// b fx of the depth_camera block, what rt-depth needs (SolverOptions::depth_unit); 0 when the
+// file has no block or no baseline.
+inline double NominalBaselineFocal(const CorrespondenceSet& set) {
+  return set.depth_camera ? set.depth_camera->baseline * set.depth_camera->fx : 0.0;
+}
+
 inline constexpr char kCorrespondenceFormat[] = "lkcalib-correspondences/1";
 
 CorrespondenceSet ReadCorrespondences(const std::string& path);

@@ -18,10 +18,12 @@ TEST(SolverTable, EverySolverRecoversANoisyWellPosedSceneWithinItsNoise) {
   options.normal_noise_deg = 0.2;  // a RANSAC plane of a Kinect target at 1-3 m
   options.distance_noise = 0.002;
   const SyntheticScene scene = GenerateSyntheticCorrespondences(options);
+  SolverOptions solver_options;
+  solver_options.depth_unit.baseline_focal = 0.075 * 575.8157;  // for rt-depth
   int solved = 0;
   for (const SolverSpec& spec : SolverTable()) {
     if (!spec.available()) continue;
-    const MethodsOutcome outcome = RunMethods(scene.observations, {spec.name}, SolverOptions());
+    const MethodsOutcome outcome = RunMethods(scene.observations, {spec.name}, solver_options);
     ASSERT_TRUE(outcome.ok()) << spec.name << ": " << outcome.failure;
     ASSERT_EQ(outcome.results.size(), 1u);
     const SolverResult& result = outcome.results[0];
@@ -32,7 +34,7 @@ TEST(SolverTable, EverySolverRecoversANoisyWellPosedSceneWithinItsNoise) {
     EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 0.02) << spec.name;
     ++solved;
   }
-  EXPECT_GE(solved, 4);
+  EXPECT_GE(solved, 5);
 }
 
 TEST(SolverTable, EverySolverFailsAsAValueOnTooFewPoses) {
@@ -41,7 +43,9 @@ TEST(SolverTable, EverySolverFailsAsAValueOnTooFewPoses) {
   const SyntheticScene scene = GenerateSyntheticCorrespondences(options);
   for (const SolverSpec& spec : SolverTable()) {
     if (!spec.available()) continue;
-    const MethodsOutcome outcome = RunMethods(scene.observations, {spec.name}, SolverOptions());
+    SolverOptions solver_options;
+    solver_options.depth_unit.baseline_focal = 0.075 * 575.8157;
+    const MethodsOutcome outcome = RunMethods(scene.observations, {spec.name}, solver_options);
     EXPECT_FALSE(outcome.ok()) << spec.name;
     EXPECT_TRUE(outcome.results.empty()) << spec.name;
     EXPECT_NE(outcome.failure.find("at least 5"), std::string::npos) << outcome.failure;

@@ -4,7 +4,9 @@
 
 namespace lkcalib {
 
-SolverSpec BeamSolver::Spec() { return {"beam", "beam opt.", /*needs_initial=*/true, &Solve}; }
+SolverSpec BeamSolver::Spec() {
+  return {"beam", "beam opt.", /*needs_initial=*/true, /*needs_depth_camera=*/false, &Solve};
+}
 
 SolverOutcome BeamSolver::Solve(const std::vector<PoseObservation>& observations,
                                 const RigidTransform& initial_depth_from_laser,

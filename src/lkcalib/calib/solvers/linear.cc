@@ -42,7 +42,9 @@ RigidTransform LinearSolver::TransformFromH(const Eigen::Matrix3d& h_matrix) {
   return depth_from_laser;
 }
 
-SolverSpec LinearSolver::Spec() { return {"linear", "Linear", /*needs_initial=*/false, &Solve}; }
+SolverSpec LinearSolver::Spec() {
+  return {"linear", "Linear", /*needs_initial=*/false, /*needs_depth_camera=*/false, &Solve};
+}
 
 SolverOutcome LinearSolver::Solve(const std::vector<PoseObservation>& observations,
                                   const RigidTransform& /*initial_depth_from_laser*/,

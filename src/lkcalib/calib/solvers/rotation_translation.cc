@@ -5,7 +5,7 @@
 namespace lkcalib {
 
 SolverSpec RotationTranslationSolver::Spec() {
-  return {"rt", "R & t opt.", /*needs_initial=*/true, &Solve};
+  return {"rt", "R & t opt.", /*needs_initial=*/true, /*needs_depth_camera=*/false, &Solve};
 }
 
 SolverOutcome RotationTranslationSolver::Solve(const std::vector<PoseObservation>& observations,

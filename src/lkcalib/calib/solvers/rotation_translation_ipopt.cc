@@ -209,7 +209,8 @@ std::string StatusName(Ipopt::ApplicationReturnStatus status) {
 }  // namespace
 
 SolverSpec RotationTranslationIpoptSolver::Spec() {
-  return {"rt-ipopt", "R & t opt. (Ipopt, H)", /*needs_initial=*/true, &Solve};
+  return {"rt-ipopt", "R & t opt. (Ipopt, H)", /*needs_initial=*/true, /*needs_depth_camera=*/false,
+          &Solve};
 }
 
 SolverOutcome RotationTranslationIpoptSolver::Solve(

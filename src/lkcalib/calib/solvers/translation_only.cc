@@ -8,7 +8,9 @@
 
 namespace lkcalib {
 
-SolverSpec TranslationOnlySolver::Spec() { return {"t", "t opt.", /*needs_initial=*/true, &Solve}; }
+SolverSpec TranslationOnlySolver::Spec() {
+  return {"t", "t opt.", /*needs_initial=*/true, /*needs_depth_camera=*/false, &Solve};
+}
 
 SolverOutcome TranslationOnlySolver::Solve(const std::vector<PoseObservation>& observations,
                                            const RigidTransform& initial_depth_from_laser,

@@ -1,0 +1,249 @@
+#include "lkcalib/calib/solvers/rotation_translation_depth.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "lkcalib/calib/ceres_common.h"
+
+namespace lkcalib {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr const char* kParameterNames[8] = {"rx", "ry", "rz", "tx", "ty", "tz", "scale", "offset"};
+
+// One pose: its measured plane and laser points; residuals one a point.
+struct CorrectedPlaneResidual {
+  CorrectedPlaneResidual(const PoseObservation& pose, double baseline_focal)
+      : normal(pose.plane_in_depth.normal),
+        distance(pose.plane_in_depth.distance),
+        points(pose.points_in_laser),
+        baseline_focal(baseline_focal) {}
+
+  template <typename T>
+  bool operator()(const T* const rotation_xyzw, const T* const translation, const T* const unit,
+                  T* residuals) const {
+    const T measured_normal[3] = {T(normal.x()), T(normal.y()), T(normal.z())};
+    T n[3], d;
+    if (!CorrectPlane(measured_normal, T(distance), unit[0], unit[1], baseline_focal, n, &d))
+      return false;
+    const Eigen::Map<const Eigen::Quaternion<T>> rotation(rotation_xyzw);
+    const Eigen::Matrix<T, 3, 3> r = rotation.toRotationMatrix();
+    const Eigen::Matrix<T, 3, 1> normal_t(n[0], n[1], n[2]);
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(translation);
+    for (size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Matrix<T, 3, 1> p(T(points[i].x()), T(points[i].y()), T(0));
+      residuals[i] = normal_t.dot(r * p + t) - d;
+    }
+    return true;
+  }
+
+  const Eigen::Vector3d normal;
+  const double distance;
+  const std::vector<Eigen::Vector2d> points;
+  const double baseline_focal;
+};
+
+// The Jacobian of every residual with respect to (rotation vector, t, s, delta) at the
+// problem's current parameters. Ceres evaluates it in the quaternion manifold's tangent
+// space, whose delta rotates by 2 |delta|: the rotation columns are halved.
+Eigen::MatrixXd DenseJacobian(ceres::Problem* problem) {
+  ceres::CRSMatrix crs;
+  problem->Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &crs);
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int row = 0; row < crs.num_rows; ++row) {
+    for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k) {
+      jacobian(row, crs.cols[k]) = crs.values[k];
+    }
+  }
+  jacobian.leftCols<3>() *= 0.5;
+  return jacobian;
+}
+
+// "0.71 offset - 0.70 tz": the components of a parameter direction above 0.1, largest first.
+std::string DescribeDirection(const Eigen::Matrix<double, 8, 1>& direction) {
+  std::vector<int> order;
+  for (int k = 0; k < 8; ++k) {
+    if (std::abs(direction(k)) >= 0.1) order.push_back(k);
+  }
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return std::abs(direction(a)) > std::abs(direction(b)); });
+  const double sign = order.empty() || direction(order.front()) > 0 ? 1.0 : -1.0;
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2);
+  for (size_t i = 0; i < order.size(); ++i) {
+    const double value = sign * direction(order[i]);
+    if (i == 0) {
+      out << value << " " << kParameterNames[order[i]];
+    } else {
+      out << (value < 0 ? " - " : " + ") << std::abs(value) << " " << kParameterNames[order[i]];
+    }
+  }
+  return out.str();
+}
+
+// The capture's geometry, for the refusal's advice: range of plane distances (m) and rms
+// angle of the normals about their mean (degrees).
+std::string DescribeCapture(const std::vector<PoseObservation>& observations) {
+  double nearest = 1e300, farthest = 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const PoseObservation& pose : observations) {
+    const Plane plane = pose.plane_in_depth.Canonical();
+    nearest = std::min(nearest, plane.distance);
+    farthest = std::max(farthest, plane.distance);
+    mean += plane.normal;
+  }
+  mean.normalize();
+  double sum = 0.0;
+  for (const PoseObservation& pose : observations) {
+    const double angle = std::acos(std::min(1.0, pose.plane_in_depth.Canonical().normal.dot(mean)));
+    sum += angle * angle;
+  }
+  const double tilt_deg = std::sqrt(sum / static_cast<double>(observations.size())) * 180.0 / kPi;
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << "planes at " << nearest << "-" << farthest
+      << " m, normals within " << std::setprecision(1) << tilt_deg << " deg rms of their mean";
+  return out.str();
+}
+
+}  // namespace
+
+SolverSpec RotationTranslationDepthSolver::Spec() {
+  return {"rt-depth", "R & t & depth unit", /*needs_initial=*/true, /*needs_depth_camera=*/true,
+          &Solve};
+}
+
+SolverOutcome RotationTranslationDepthSolver::Solve(
+    const std::vector<PoseObservation>& observations,
+    const RigidTransform& initial_depth_from_laser, const SolverOptions& options) {
+  const double baseline_focal = options.depth_unit.baseline_focal;
+  if (!(baseline_focal > 0) || !std::isfinite(baseline_focal)) {
+    return SolverOutcome::Failure(
+        "rt-depth: needs the depth camera's nominal intrinsics (the correspondences' "
+        "depth_camera: {fx, fy, cx, cy, baseline}, with baseline > 0)");
+  }
+  const int num_points = CountPoints(observations);
+  if (observations.size() < 5 || num_points < 9) {
+    return SolverOutcome::Failure(
+        "rt-depth: expected at least 5 poses and 9 laser points (8 parameters)");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  // rt's solution first: the start of the joint refinement, scale 1 and offset 0.
+  SolverOptions rt_options = options;
+  rt_options.rt.compute_covariance = false;
+  const SolverResult rt = SolveRotationTranslation("rt", observations, initial_depth_from_laser,
+                                                   rt_options, PoseMetric::kOrthogonal, false);
+  Eigen::Quaterniond rotation(rt.depth_from_laser.rotation);
+  rotation.normalize();
+  Eigen::Vector3d translation = rt.depth_from_laser.translation;
+  double unit[2] = {1.0, 0.0};
+
+  ceres::Problem problem;
+  for (const PoseObservation& pose : observations) {
+    if (pose.points_in_laser.empty()) continue;
+    auto* cost = new ceres::AutoDiffCostFunction<CorrectedPlaneResidual, ceres::DYNAMIC, 4, 3, 2>(
+        new CorrectedPlaneResidual(pose, baseline_focal),
+        static_cast<int>(pose.points_in_laser.size()));
+    problem.AddResidualBlock(cost, MakeLossFunction(options.loss), rotation.coeffs().data(),
+                             translation.data(), unit);
+  }
+  problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
+  // A plausible unit: focal within +-20 %, offset within +-3 px.
+  constexpr double kScaleBound = 0.2, kOffsetBound = 3.0;
+  problem.SetParameterLowerBound(unit, 0, 1.0 - kScaleBound);
+  problem.SetParameterUpperBound(unit, 0, 1.0 + kScaleBound);
+  problem.SetParameterLowerBound(unit, 1, -kOffsetBound);
+  problem.SetParameterUpperBound(unit, 1, kOffsetBound);
+  ceres::Solver::Summary summary;
+  ceres::Solve(LevenbergMarquardtOptions(options), &problem, &summary);
+  if (!summary.IsSolutionUsable() || !std::isfinite(unit[0]) || !std::isfinite(unit[1]) ||
+      !translation.allFinite() || !rotation.coeffs().allFinite()) {
+    return SolverOutcome::Failure("rt-depth: no usable solution (" + summary.message + ")");
+  }
+
+  const std::string capture = DescribeCapture(observations);
+  const std::string advice =
+      "; the offset needs planes at several distances (e.g. 1 to 3 m), the scale planes "
+      "tilted 20-40 deg in both axes";
+  if (std::abs(unit[0] - 1.0) > kScaleBound - 1e-6 || std::abs(unit[1]) > kOffsetBound - 1e-6) {
+    std::ostringstream message;
+    message << "rt-depth: the depth unit ran to the bound of plausible units (scale " << unit[0]
+            << ", offset " << unit[1] << " px; bounds 1 +- " << kScaleBound << ", +-"
+            << kOffsetBound << " px): the poses cannot separate the unit's error from the "
+            << "extrinsic (" << capture << ")" << advice;
+    return SolverOutcome::Failure(message.str());
+  }
+
+  SolverResult result;
+  result.method = "rt-depth";
+  result.depth_from_laser.rotation = rotation.normalized().toRotationMatrix();
+  result.depth_from_laser.translation = translation;
+  FillFromSummary(summary, &result);
+  result.loss = options.loss;
+  DepthUnitResult depth;
+  depth.correction = {unit[0], unit[1]};
+  depth.baseline_focal = baseline_focal;
+
+  {
+    // Information in the eight parameters, normalised to unit diagonal so that its
+    // smallest eigenvector is the least determined combination whatever the units.
+    const Eigen::MatrixXd jacobian = DenseJacobian(&problem);
+    const Eigen::Matrix<double, 8, 8> information = jacobian.transpose() * jacobian;
+    const Eigen::Matrix<double, 8, 1> scales = information.diagonal().cwiseMax(1e-300).cwiseSqrt();
+    const Eigen::Matrix<double, 8, 8> normalised =
+        scales.cwiseInverse().asDiagonal() * information * scales.cwiseInverse().asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>> eigen(normalised);
+    const Eigen::Matrix<double, 8, 1> weakest = eigen.eigenvectors().col(0);
+    if (!(eigen.eigenvalues()(0) > 1e-12)) {
+      return SolverOutcome::Failure(
+          "rt-depth: the poses cannot separate the depth unit's error from the extrinsic (" +
+          capture + "): unobservable is " + DescribeDirection(weakest) + advice);
+    }
+    const int dof = num_points - 8;
+    const double variance = dof > 0 ? 2.0 * summary.final_cost / dof : 0.0;
+    const Eigen::Matrix<double, 8, 8> covariance = variance * information.inverse();
+    depth.covariance = covariance;
+    result.covariance = covariance.topLeftCorner<6, 6>();
+    depth.scale_sd = std::sqrt(std::max(0.0, covariance(6, 6)));
+    depth.offset_sd_px = std::sqrt(std::max(0.0, covariance(7, 7)));
+    for (int k = 0; k < 6; ++k) {
+      const double sk = std::sqrt(std::max(0.0, covariance(k, k)));
+      if (!(sk > 0)) continue;
+      if (depth.scale_sd > 0) {
+        const double c = std::abs(covariance(6, k)) / (sk * depth.scale_sd);
+        if (c > depth.scale_max_correlation) {
+          depth.scale_max_correlation = c;
+          depth.scale_correlated_with = kParameterNames[k];
+        }
+      }
+      if (depth.offset_sd_px > 0) {
+        const double c = std::abs(covariance(7, k)) / (sk * depth.offset_sd_px);
+        if (c > depth.offset_max_correlation) {
+          depth.offset_max_correlation = c;
+          depth.offset_correlated_with = kParameterNames[k];
+        }
+      }
+    }
+    if (depth.scale_sd > options.depth_unit.max_scale_sd ||
+        depth.offset_sd_px > options.depth_unit.max_offset_sd_px) {
+      std::ostringstream message;
+      message << "rt-depth: the poses leave the depth unit undetermined (" << capture
+              << "): scale sd " << std::setprecision(3) << depth.scale_sd << " (limit "
+              << options.depth_unit.max_scale_sd << "), offset sd " << depth.offset_sd_px
+              << " px (limit " << options.depth_unit.max_offset_sd_px << "); least determined is "
+              << DescribeDirection(weakest) << advice;
+      return SolverOutcome::Failure(message.str());
+    }
+  }
+  result.depth_correction = depth;
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return SolverOutcome::Success(std::move(result));
+}
+
+}  // namespace lkcalib

@@ -1,0 +1,35 @@
+// rt-depth (issue 10): the extrinsic and the depth camera's own error together.
+// Levenberg-Marquardt on R, t, the depth scale s and the disparity offset delta, started
+// from `rt`'s solution with s = 1 and delta = 0, minimising the orthogonal cost of the
+// paper's Eq. (8) over the planes corrected by the closed form of
+// geometry/depth_correction.h:
+//   r = n'(s, delta) . (R p_laser + t) - d'(s, delta).
+// Needs the nominal b f the planes' depth was converted with
+// (SolverOptions::depth_unit.baseline_focal, from the correspondences' depth_camera block).
+//
+// Observability. delta moves 1/z by a constant and s scales it (and the normals' tilt), so
+// on planes at one distance and one attitude they are indistinguishable from a
+// translation along the normal; the offset needs several distances and the scale tilted
+// planes. From the Jacobian at the solution the solver computes the 8x8 covariance of
+// (rotation vector, t, s, delta), scaled by the residual variance, and refuses (a failure
+// naming the direction) when the information is singular or when s or delta is left
+// less certain than the spread of real units (SolverOptions::depth_unit): the least
+// determined combination of the eight parameters is named, with the planes' distance and
+// tilt spread and what to add to the capture.
+#pragma once
+
+#include <vector>
+
+#include "lkcalib/calib/solver.h"
+
+namespace lkcalib {
+
+class RotationTranslationDepthSolver {
+ public:
+  static SolverSpec Spec();
+  static SolverOutcome Solve(const std::vector<PoseObservation>& observations,
+                             const RigidTransform& initial_depth_from_laser,
+                             const SolverOptions& options);
+};
+
+}  // namespace lkcalib

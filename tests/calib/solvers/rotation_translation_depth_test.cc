@@ -1,0 +1,137 @@
+// rt-depth: the extrinsic and the depth unit's own error (focal scale, disparity offset)
+// from correspondences whose planes a unit with an error used nowhere else in the
+// repository measured; the refusals when the capture cannot separate the two.
+#include "lkcalib/calib/solvers/rotation_translation_depth.h"
+
+#include <gtest/gtest.h>
+
+#include "lkcalib/calib/registry.h"
+#include "lkcalib/calib/solvers/linear.h"
+#include "lkcalib/geometry/transform_error.h"
+#include "sim/synthetic/synthetic_correspondences.h"
+
+namespace lkcalib {
+namespace {
+
+constexpr double kBaselineFocal = 0.075 * 575.8157;
+
+// Correspondences whose planes are seen by a unit with its own error (a focal of 587.9 px
+// and 0.37 px of disparity offset: used nowhere else in the repository).
+SyntheticScene SceneSeenByUnit(const DepthCorrection& unit, SyntheticOptions options) {
+  SyntheticScene scene = GenerateSyntheticCorrespondences(options);
+  for (size_t j = 0; j < scene.observations.size(); ++j)
+    scene.observations[j].plane_in_depth =
+        MeasuredPlane(scene.true_planes[j], unit, kBaselineFocal);
+  return scene;
+}
+
+SyntheticOptions PaperLikeCapture(double range_noise) {
+  SyntheticOptions options;
+  options.num_poses = 16;
+  options.points_per_pose = 60;
+  options.range_noise = range_noise;
+  options.seed = 41;
+  return options;
+}
+
+SolverOptions WithIntrinsics() {
+  SolverOptions options;
+  options.depth_unit.baseline_focal = kBaselineFocal;
+  return options;
+}
+
+SolverOutcome SolveFromLinear(const SyntheticScene& scene, const SolverOptions& options) {
+  const SolverOutcome linear = LinearSolver::Solve(scene.observations, RigidTransform(), options);
+  if (!linear.ok()) return linear;
+  return RotationTranslationDepthSolver::Solve(scene.observations, linear.result->depth_from_laser,
+                                               options);
+}
+
+TEST(RotationTranslationDepth, RecoversTheUnitErrorAndTheExtrinsicThatRtMisses) {
+  const DepthCorrection unit{587.9 / 575.8157, 0.37};
+  const SyntheticScene scene = SceneSeenByUnit(unit, PaperLikeCapture(0.002));
+  const MethodsOutcome both = RunMethods(scene.observations, {"rt", "rt-depth"}, WithIntrinsics());
+  ASSERT_TRUE(both.ok()) << both.failure;
+  const SolverResult& rt = both.results[0];
+  const SolverResult& result = both.results[1];
+  ASSERT_EQ(result.method, "rt-depth");
+  ASSERT_TRUE(result.depth_correction.has_value());
+  const DepthUnitResult& depth = *result.depth_correction;
+  EXPECT_NEAR(depth.correction.scale, unit.scale, 0.003);
+  EXPECT_NEAR(depth.correction.disparity_offset_px, unit.disparity_offset_px, 0.03);
+  EXPECT_DOUBLE_EQ(depth.baseline_focal, kBaselineFocal);
+  const TransformError error = ErrorBetween(result.depth_from_laser, scene.depth_from_laser);
+  EXPECT_LT(error.rotation_deg(), 0.3);
+  EXPECT_LT(error.translation_mm(), 5.0);
+  // rt, blind to the unit, is pulled far off by the same planes.
+  EXPECT_GT(ErrorBetween(rt.depth_from_laser, scene.depth_from_laser).translation_mm(),
+            4 * error.translation_mm());
+  // The standard deviations cover the error, and are not absurdly loose.
+  EXPECT_GT(depth.scale_sd, 0.0);
+  EXPECT_LT(std::abs(depth.correction.scale - unit.scale), 4 * depth.scale_sd + 1e-4);
+  EXPECT_LT(depth.scale_sd, 0.01);
+  EXPECT_GT(depth.offset_sd_px, 0.0);
+  EXPECT_LT(std::abs(depth.correction.disparity_offset_px - unit.disparity_offset_px),
+            4 * depth.offset_sd_px + 1e-3);
+  EXPECT_LE(depth.scale_max_correlation, 1.0);
+  EXPECT_FALSE(depth.scale_correlated_with.empty());
+  ASSERT_TRUE(depth.covariance.has_value());
+  EXPECT_TRUE(result.covariance->isApprox(depth.covariance->topLeftCorner<6, 6>()));
+  // Its own planes, corrected, are what its transform fits: the corrected residual is
+  // the noise, the measured planes' is not.
+  const std::vector<PoseObservation> corrected = CorrectedObservations(scene.observations, result);
+  EXPECT_NE(corrected[0].plane_in_depth.distance, scene.observations[0].plane_in_depth.distance);
+  EXPECT_NEAR(corrected[0].plane_in_depth.distance, scene.true_planes[0].Canonical().distance,
+              0.005);
+}
+
+TEST(RotationTranslationDepth, NoUnitErrorLeavesScaleOneAndOffsetZero) {
+  const SyntheticScene scene = SceneSeenByUnit(DepthCorrection{}, PaperLikeCapture(0.0));
+  const SolverOutcome outcome = SolveFromLinear(scene, WithIntrinsics());
+  ASSERT_TRUE(outcome.ok()) << outcome.failure;
+  EXPECT_NEAR(outcome.result->depth_correction->correction.scale, 1.0, 1e-6);
+  EXPECT_NEAR(outcome.result->depth_correction->correction.disparity_offset_px, 0.0, 1e-5);
+  EXPECT_LT(ErrorBetween(outcome.result->depth_from_laser, scene.depth_from_laser).translation_mm(),
+            1e-3);
+}
+
+TEST(RotationTranslationDepth, WithoutTheIntrinsicsItIsRefusedNamingTheField) {
+  const SyntheticScene scene = SceneSeenByUnit(DepthCorrection{}, PaperLikeCapture(0.0));
+  const MethodsOutcome outcome = RunMethods(scene.observations, {"rt-depth"}, SolverOptions());
+  EXPECT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.failure.find("depth_camera"), std::string::npos) << outcome.failure;
+}
+
+// Fronto-parallel planes: the tilt that tells the scale from the offset and the
+// translation is missing, and the unit runs off to the bound of plausible units.
+TEST(RotationTranslationDepth, UntiltedPlanesAreRefusedAsUnseparable) {
+  SyntheticOptions options = PaperLikeCapture(0.002);
+  options.max_tilt_deg = 0.5;
+  const SyntheticScene scene = SceneSeenByUnit(DepthCorrection{1.01, 0.2}, options);
+  const SolverOutcome outcome = SolveFromLinear(scene, WithIntrinsics());
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.failure.find("cannot separate"), std::string::npos) << outcome.failure;
+  EXPECT_NE(outcome.failure.find("tilted"), std::string::npos) << outcome.failure;
+}
+
+// Five noisy poses at one distance: a solution, but the unit no better known than the
+// spread of real units; refused with the least determined combination named.
+TEST(RotationTranslationDepth, FewNoisyPosesAtOneDistanceAreRefusedNamingTheWeakDirection) {
+  SyntheticOptions options = PaperLikeCapture(0.01);
+  options.num_poses = 5;
+  options.min_distance = 2.0;
+  options.max_distance = 2.0;
+  const SyntheticScene scene = SceneSeenByUnit(DepthCorrection{1.01, 0.2}, options);
+  const SolverOutcome outcome = SolveFromLinear(scene, WithIntrinsics());
+  ASSERT_FALSE(outcome.ok());
+  EXPECT_NE(outcome.failure.find("undetermined"), std::string::npos) << outcome.failure;
+  EXPECT_NE(outcome.failure.find("scale sd"), std::string::npos) << outcome.failure;
+  EXPECT_NE(outcome.failure.find("least determined is"), std::string::npos) << outcome.failure;
+  EXPECT_NE(outcome.failure.find("several distances"), std::string::npos) << outcome.failure;
+  // The same capture with sixteen poses from 1 to 3 m determines it.
+  const SyntheticScene good = SceneSeenByUnit(DepthCorrection{1.01, 0.2}, PaperLikeCapture(0.01));
+  EXPECT_TRUE(SolveFromLinear(good, WithIntrinsics()).ok());
+}
+
+}  // namespace
+}  // namespace lkcalib
