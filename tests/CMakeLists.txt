@@ -71,6 +71,10 @@ if(LKCALIB_HAVE_EMBREE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/run_paper_experiment.sh
                    $<TARGET_FILE:lkcalib> ${PROJECT_SOURCE_DIR})
   set_tests_properties(ExperimentPaper.TablesCheckAndMatchCommittedResults PROPERTIES TIMEOUT 300)
+  # rt-depth on the committed real-unit experiment (issue 10's thresholds).
+  add_test(NAME ExperimentPaper.RtDepthFindsTheUnitAndTheExtrinsic
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/check_depth_unit.py
+                   ${PROJECT_SOURCE_DIR}/results/paper)
   # Sweeps: the same bytes on 1 or 2 threads, in shards, killed and resumed.
   add_test(NAME Sweep.AnalyticSameBytesOnThreadsShardsAndResume
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweep_determinism.sh
@@ -95,7 +99,8 @@ if(LKCALIB_HAVE_EMBREE)
   set_tests_properties(Sweep.SlurmArrayMergedGivesTheUnshardedBytes PROPERTIES
                        TIMEOUT 200 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
   lkcalib_test(sweep_test experiments/sweep_test.cc)
-  target_link_libraries(sweep_test PRIVATE lkcalib_sim)
+  find_package(SQLite3 REQUIRED)  # the test edits a store (src/CMakeLists.txt finds it too)
+  target_link_libraries(sweep_test PRIVATE lkcalib_sim SQLite::SQLite3)
 endif()
 
 # The layering of the stages (src/CMakeLists.txt): no upward include, no include cycle.

@@ -10,6 +10,7 @@
 #include "lkcalib/calib/solvers/beam.h"
 #include "lkcalib/calib/solvers/linear.h"
 #include "lkcalib/calib/solvers/rotation_translation.h"
+#include "lkcalib/calib/solvers/rotation_translation_depth.h"
 #include "lkcalib/calib/solvers/translation_only.h"
 #include "sim/synthetic/synthetic_correspondences.h"
 #ifdef LKCALIB_HAVE_IPOPT
@@ -42,6 +43,7 @@ void RunNonlinear(benchmark::State& state, Solve solve) {
   const RigidTransform start = Ok(LinearSolver::Solve(scene.observations, {}, {})).depth_from_laser;
   SolverOptions options;
   options.rt.compute_covariance = false;
+  options.depth_unit.baseline_focal = 0.075 * 575.8157;  // rt-depth
   for (auto _ : state) benchmark::DoNotOptimize(solve(scene.observations, start, options));
   state.counters["points"] = CountPoints(scene.observations);
 }
@@ -59,6 +61,10 @@ void BM_RotationTranslation(benchmark::State& state) {
   RunNonlinear(state, &RotationTranslationSolver::Solve);
 }
 void BM_Beam(benchmark::State& state) { RunNonlinear(state, &BeamSolver::Solve); }
+// rt's solve, then the 8-parameter refinement, its Jacobian and the 8x8 covariance.
+void BM_RotationTranslationDepth(benchmark::State& state) {
+  RunNonlinear(state, &RotationTranslationDepthSolver::Solve);
+}
 #ifdef LKCALIB_HAVE_IPOPT
 void BM_RotationTranslationIpopt(benchmark::State& state) {
   RunNonlinear(state, &RotationTranslationIpoptSolver::Solve);
@@ -70,14 +76,17 @@ void BM_CalibrateAllMethods(benchmark::State& state) {
   const SyntheticScene& scene =
       Scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const std::vector<std::string> methods = AvailableMethodNames();
+  SolverOptions options;
+  options.depth_unit.baseline_focal = 0.075 * 575.8157;  // rt-depth
   for (auto _ : state)
-    benchmark::DoNotOptimize(Ok(RunMethods(scene.observations, methods, SolverOptions())));
+    benchmark::DoNotOptimize(Ok(RunMethods(scene.observations, methods, options)));
 }
 
 #define LKCALIB_SIZES Args({16, 80})->Args({1000, 700})->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_Linear)->LKCALIB_SIZES;
 BENCHMARK(BM_TranslationOnly)->LKCALIB_SIZES;
 BENCHMARK(BM_RotationTranslation)->LKCALIB_SIZES;
+BENCHMARK(BM_RotationTranslationDepth)->LKCALIB_SIZES;
 #ifdef LKCALIB_HAVE_IPOPT
 BENCHMARK(BM_RotationTranslationIpopt)->LKCALIB_SIZES;
 #endif

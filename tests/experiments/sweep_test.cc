@@ -1,6 +1,7 @@
 #include "lkcalib/experiment/sweep.h"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -160,6 +161,42 @@ TEST(Sweep, ResumingWithAnotherConfigIsRefusedAndTheStoreKept) {
   text << trials.rdbuf();
   const std::string csv = text.str();
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + 3 trials
+}
+
+// A store written by an older lkcalib (another table layout) is refused by name on
+// --resume and by sweep-merge, never half-read.
+TEST(Sweep, AStoreOfAnOlderLayoutIsRefused) {
+  const fs::path folder = TempFolder("old_store");
+  const std::string config =
+      WriteConfig(folder,
+                  "format: lkcalib-sweep/1\nbase:\n  generate: {poses: 8, points: 20}\n"
+                  "factors:\n  - {key: range_noise, values: [0.005]}\nmethods: [linear]\nseed: 1\n"
+                  "trials: 2\n");
+  RunSweep(config, (folder / "out").string(), SweepOptions());
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((folder / "out" / "trials.sqlite").c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "UPDATE meta SET value = 'lkcalib-sweep-store/1' WHERE key = 'format'",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  SweepOptions resume;
+  resume.resume = true;
+  for (int merge = 0; merge < 2; ++merge) {
+    try {
+      if (merge) {
+        MergeSweeps({(folder / "out").string()}, (folder / "merged").string());
+      } else {
+        RunSweep(config, (folder / "out").string(), resume);
+      }
+      FAIL() << "expected an InputError";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what())
+                    .find("trials.sqlite: format: expected lkcalib-sweep-store/2, got "
+                          "lkcalib-sweep-store/1"),
+                std::string::npos)
+          << error.what();
+    }
+  }
 }
 
 }  // namespace

@@ -214,6 +214,18 @@ std::string Meta(Database* db, const std::string& key) {
   return query.Step() ? query.Text(0) : "";
 }
 
+// The store's own layout: /2 added the depth unit's errors (has_unit, scale_err,
+// offset_err_px) to `methods`. A store of another layout is refused, never half-read.
+constexpr char kStoreFormat[] = "lkcalib-sweep-store/2";
+
+void RequireStoreFormat(Database* db, const std::string& store_path) {
+  const std::string format = Meta(db, "format");
+  if (!format.empty() && format != kStoreFormat) {
+    throw InputError(store_path + ": format: expected " + kStoreFormat + ", got " + format +
+                     " (written by an older lkcalib): run the sweep into a new --out");
+  }
+}
+
 void SetMeta(Database* db, const std::string& key, const std::string& value) {
   Database::Statement insert(db, "INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)");
   insert.Bind(1, key).Bind(2, value);
@@ -827,6 +839,7 @@ SweepRun RunSweep(const std::string& config_path, const std::string& out_folder,
   CreateSchema(&db);
   const std::string shard = ShardText(options.shard, options.shards);
   if (existed) {
+    RequireStoreFormat(&db, store_path);
     const std::string fingerprint = Meta(&db, "config");
     if (!options.resume && !fingerprint.empty()) {
       throw InputError(store_path +
@@ -842,7 +855,7 @@ SweepRun RunSweep(const std::string& config_path, const std::string& out_folder,
   }
   SetMeta(&db, "config", config.fingerprint);
   SetMeta(&db, "shard", shard);
-  SetMeta(&db, "format", "lkcalib-sweep-store/1");
+  SetMeta(&db, "format", kStoreFormat);
 
   std::set<std::pair<int, int>> done;
   for (const StoredTrial& t : ReadTrials(&db)) done.insert({t.setting, t.trial});
@@ -926,6 +939,7 @@ void MergeSweeps(const std::vector<std::string>& shard_folders, const std::strin
     const std::string store_path = (fs::path(folder) / "trials.sqlite").string();
     if (!fs::exists(store_path)) throw InputError(store_path + ": no results store in this shard");
     Database db(store_path);
+    RequireStoreFormat(&db, store_path);
     const std::string this_fingerprint = Meta(&db, "config");
     if (this_fingerprint.empty()) throw InputError(store_path + ": config: no sweep recorded");
     if (fingerprint.empty()) fingerprint = this_fingerprint;
@@ -987,7 +1001,7 @@ void MergeSweeps(const std::vector<std::string>& shard_folders, const std::strin
   CreateSchema(&db);
   SetMeta(&db, "config", fingerprint);
   SetMeta(&db, "shard", "0/1");
-  SetMeta(&db, "format", "lkcalib-sweep-store/1");
+  SetMeta(&db, "format", kStoreFormat);
   std::vector<StoredTrial> ordered;
   for (auto& [key, trial] : trials) {
     InsertTrial(&db, trial);

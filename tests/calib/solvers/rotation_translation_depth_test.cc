@@ -85,6 +85,28 @@ TEST(RotationTranslationDepth, RecoversTheUnitErrorAndTheExtrinsicThatRtMisses) 
               0.005);
 }
 
+// Without a loss the cost is compressed to three residuals a pose; with a Huber loss
+// whose corner is far beyond every residual it is the same least squares one point a
+// residual: both paths must agree.
+TEST(RotationTranslationDepth, CompressedAndPerPointCostsGiveTheSameSolution) {
+  const SyntheticScene scene =
+      SceneSeenByUnit(DepthCorrection{0.991, -0.12}, PaperLikeCapture(0.003));
+  const SolverOutcome compressed = SolveFromLinear(scene, WithIntrinsics());
+  SolverOptions per_point = WithIntrinsics();
+  per_point.loss = {RobustLoss::Kind::kHuber, 1e3};
+  const SolverOutcome points = SolveFromLinear(scene, per_point);
+  ASSERT_TRUE(compressed.ok() && points.ok()) << compressed.failure << points.failure;
+  const TransformError apart =
+      ErrorBetween(compressed.result->depth_from_laser, points.result->depth_from_laser);
+  EXPECT_LT(apart.rotation_deg(), 1e-6);
+  EXPECT_LT(apart.translation_mm(), 1e-5);
+  EXPECT_NEAR(compressed.result->depth_correction->correction.scale,
+              points.result->depth_correction->correction.scale, 1e-9);
+  EXPECT_NEAR(compressed.result->depth_correction->scale_sd,
+              points.result->depth_correction->scale_sd,
+              1e-6 * points.result->depth_correction->scale_sd);
+}
+
 TEST(RotationTranslationDepth, NoUnitErrorLeavesScaleOneAndOffsetZero) {
   const SyntheticScene scene = SceneSeenByUnit(DepthCorrection{}, PaperLikeCapture(0.0));
   const SolverOutcome outcome = SolveFromLinear(scene, WithIntrinsics());

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "lkcalib/calib/ceres_common.h"
+#include "lkcalib/calib/pose_compression.h"
 
 namespace lkcalib {
 namespace {
@@ -46,6 +47,40 @@ struct CorrectedPlaneResidual {
   const Eigen::Vector3d normal;
   const double distance;
   const std::vector<Eigen::Vector2d> points;
+  const double baseline_focal;
+};
+
+// The same cost compressed to three residuals a pose (calib/pose_compression.h): each
+// point's residual is p~_i . c with p~ = (x, y, 1) and c = H^T n' - d' e3, H = [r1 r2 t], so
+// sum_i r_i^2 = |P c|^2 = |R c|^2 with R the pose's QR factor: the same cost and J^T J.
+struct CompressedCorrectedPlaneResidual {
+  CompressedCorrectedPlaneResidual(const PoseObservation& pose, double baseline_focal)
+      : r_factor(CompressPose(pose).r_factor),
+        normal(pose.plane_in_depth.normal),
+        distance(pose.plane_in_depth.distance),
+        baseline_focal(baseline_focal) {}
+
+  template <typename T>
+  bool operator()(const T* const rotation_xyzw, const T* const translation, const T* const unit,
+                  T* residuals) const {
+    const T measured_normal[3] = {T(normal.x()), T(normal.y()), T(normal.z())};
+    T n[3], d;
+    if (!CorrectPlane(measured_normal, T(distance), unit[0], unit[1], baseline_focal, n, &d))
+      return false;
+    const Eigen::Map<const Eigen::Quaternion<T>> rotation(rotation_xyzw);
+    const Eigen::Matrix<T, 3, 3> r = rotation.toRotationMatrix();
+    const Eigen::Matrix<T, 3, 1> normal_t(n[0], n[1], n[2]);
+    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(translation);
+    const Eigen::Matrix<T, 3, 1> c(r.col(0).dot(normal_t), r.col(1).dot(normal_t),
+                                   t.dot(normal_t) - d);
+    const Eigen::Matrix<T, 3, 1> compressed = r_factor.cast<T>() * c;
+    for (int k = 0; k < 3; ++k) residuals[k] = compressed(k);
+    return true;
+  }
+
+  const Eigen::Matrix3d r_factor;
+  const Eigen::Vector3d normal;
+  const double distance;
   const double baseline_focal;
 };
 
@@ -146,11 +181,17 @@ SolverOutcome RotationTranslationDepthSolver::Solve(
   ceres::Problem problem;
   for (const PoseObservation& pose : observations) {
     if (pose.points_in_laser.empty()) continue;
-    auto* cost = new ceres::AutoDiffCostFunction<CorrectedPlaneResidual, ceres::DYNAMIC, 4, 3, 2>(
-        new CorrectedPlaneResidual(pose, baseline_focal),
-        static_cast<int>(pose.points_in_laser.size()));
-    problem.AddResidualBlock(cost, MakeLossFunction(options.loss), rotation.coeffs().data(),
-                             translation.data(), unit);
+    if (options.loss.enabled()) {  // the loss must see each point
+      auto* cost = new ceres::AutoDiffCostFunction<CorrectedPlaneResidual, ceres::DYNAMIC, 4, 3, 2>(
+          new CorrectedPlaneResidual(pose, baseline_focal),
+          static_cast<int>(pose.points_in_laser.size()));
+      problem.AddResidualBlock(cost, MakeLossFunction(options.loss), rotation.coeffs().data(),
+                               translation.data(), unit);
+    } else {
+      auto* cost = new ceres::AutoDiffCostFunction<CompressedCorrectedPlaneResidual, 3, 4, 3, 2>(
+          new CompressedCorrectedPlaneResidual(pose, baseline_focal));
+      problem.AddResidualBlock(cost, nullptr, rotation.coeffs().data(), translation.data(), unit);
+    }
   }
   problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
   // A plausible unit: focal within +-20 %, offset within +-3 px.
