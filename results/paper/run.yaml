@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper.yaml --out results/paper"
-date: 2026-12-15T01:31:54Z
+date: 2026-12-15T01:44:39Z
 lkcalib_version: 0.1.0
-git_revision: 43b9f143556a74671c05ba820e061d6e467b1c4c   # of the source tree when the build was configured
+git_revision: 34b4307b903524eeeecd48484ff584ddf3148c1d   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1

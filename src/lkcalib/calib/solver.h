@@ -49,12 +49,12 @@ struct SolverOptions {
     // baseline x fx of the correspondences' depth_camera block; 0 when unknown, and then
     // rt-depth refuses to run.
     double baseline_focal = 0.0;
-    // rt-depth is refused when the poses leave the scale's or the offset's standard
-    // deviation, at the residual's own noise, above these: about the spread of real units
-    // (anchors.md: focal 571-594 px, a uniform +-2 % with sd 1.2 %; offsets within
-    // +-0.5 px, sd 0.29 px), so that a kept estimate carries information about the unit.
-    double max_scale_sd = 0.01;
-    double max_offset_sd_px = 0.25;
+    // rt-depth marks its unit undetermined when the poses leave the scale's or the
+    // offset's standard deviation above these: about the spread of real units (anchors.md:
+    // focal 571-594 px, a uniform +-2 % with sd 1.2 %; offsets within +-0.5 px, sd
+    // 0.29 px), where the estimate carries no information about the unit.
+    double max_scale_sd = 0.0115;
+    double max_offset_sd_px = 0.29;
   } depth_unit;
 
   bool Check(std::string* error) const;
@@ -71,6 +71,11 @@ struct DepthUnitResult {
   std::string scale_correlated_with, offset_correlated_with;
   // Covariance of (rotation vector, t, scale, offset), in that order.
   std::optional<Eigen::Matrix<double, 8, 8>> covariance;
+  // False when the scale's or the offset's standard deviation is above the spread of real
+  // units (SolverOptions::depth_unit): the extrinsic stands, the correction should not be
+  // applied; `warning` says why and what the capture lacks.
+  bool determined = true;
+  std::string warning;
 };
 
 struct SolverResult {

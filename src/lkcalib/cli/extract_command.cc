@@ -62,6 +62,12 @@ CommandRunner AddExtractCommand(CLI::App* app) {
                          ".depth_correction: missing (only methods that estimate the depth "
                          "unit, rt-depth, write one)");
       }
+      if (!method.depth_correction_determined) {
+        throw InputError(args->depth_correction + ": methods." + method.name +
+                         ".depth_correction.determined: false: the capture did not determine "
+                         "the unit better than the spread of real units; recapture (more "
+                         "distances and tilts) rather than apply it");
+      }
       // The correction is relative to the nominal constants it was estimated with.
       const double dataset_bf = dataset.depth_camera.baseline * dataset.depth_camera.fx;
       if (!(std::abs(method.baseline_focal - dataset_bf) <= 1e-6 * dataset_bf)) {

@@ -108,6 +108,10 @@ std::string FormatTable(const CalibrationReport& report) {
           << std::setprecision(2) << unit.scale_max_correlation << " (scale, "
           << unit.scale_correlated_with << ") and " << unit.offset_max_correlation << " (offset, "
           << unit.offset_correlated_with << ")\n";
+      if (!unit.determined) {
+        out << "         WARNING: " << unit.warning
+            << ". Its extrinsic stands; its correction should not be applied.\n";
+      }
     }
   }
   if (report.observability) {
@@ -212,6 +216,8 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
           << "\n";
       out << "      baseline_focal: " << RoundTrip(unit.baseline_focal)
           << "   # nominal baseline x fx it applies to, m px\n";
+      out << "      determined: " << (unit.determined ? "true" : "false")
+          << "   # standard deviations within the spread of real units\n";
       out << "      std_dev: {scale: " << RoundTrip(unit.scale_sd)
           << ", disparity_offset_px: " << RoundTrip(unit.offset_sd_px) << "}\n";
       out << "      max_correlation_with_extrinsic: {scale: {value: "

@@ -272,7 +272,13 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
         out << "; largest correlations with the extrinsic " << Fixed(unit.scale_max_correlation, 2)
             << " (scale, " << unit.scale_correlated_with << ") and "
             << Fixed(unit.offset_max_correlation, 2) << " (offset, " << unit.offset_correlated_with
-            << ").";
+            << ")";
+        if (!unit.determined) {
+          out << ". The capture leaves the unit **undetermined** (standard deviations, from the "
+                 "jackknife over poses, above the spread of real units): the extrinsic stands, "
+                 "the correction should not be applied";
+        }
+        out << ".";
       }
     }
     out << "\n\n";

@@ -56,6 +56,10 @@ CalibrationFile ParseRoot(const YAML::Node& root, const std::string& source) {
         context.Fail(unit_field + ".baseline_focal", "a positive b fx (m px)",
                      unit["baseline_focal"]);
       }
+      if (unit["determined"]) {
+        method.depth_correction_determined =
+            context.Bool(unit["determined"], unit_field + ".determined");
+      }
       method.depth_correction = correction;
     }
     file.methods.push_back(std::move(method));

@@ -22,7 +22,8 @@ struct CalibratedMethod {
   // Of (rotation vector in the depth frame, t), as written; absent when not computed.
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;
   std::optional<DepthCorrection> depth_correction;
-  double baseline_focal = 0.0;  // b fx the depth correction applies to (with it only)
+  double baseline_focal = 0.0;              // b fx the depth correction applies to (with it only)
+  bool depth_correction_determined = true;  // `determined:` (absent: true)
 };
 
 struct CalibrationFile {

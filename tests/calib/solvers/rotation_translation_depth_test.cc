@@ -136,23 +136,59 @@ TEST(RotationTranslationDepth, UntiltedPlanesAreRefusedAsUnseparable) {
   EXPECT_NE(outcome.failure.find("tilted"), std::string::npos) << outcome.failure;
 }
 
-// Five noisy poses at one distance: a solution, but the unit no better known than the
-// spread of real units; refused with the least determined combination named.
-TEST(RotationTranslationDepth, FewNoisyPosesAtOneDistanceAreRefusedNamingTheWeakDirection) {
+// Six noisy poses at one distance: a solution whose extrinsic stands, but the unit no
+// better known than the spread of real units: marked undetermined, with the least
+// determined combination named and what the capture lacks.
+TEST(RotationTranslationDepth, FewNoisyPosesAtOneDistanceLeaveTheUnitUndetermined) {
   SyntheticOptions options = PaperLikeCapture(0.01);
-  options.num_poses = 5;
+  options.num_poses = 6;
   options.min_distance = 2.0;
   options.max_distance = 2.0;
   const SyntheticScene scene = SceneSeenByUnit(DepthCorrection{1.01, 0.2}, options);
   const SolverOutcome outcome = SolveFromLinear(scene, WithIntrinsics());
-  ASSERT_FALSE(outcome.ok());
-  EXPECT_NE(outcome.failure.find("undetermined"), std::string::npos) << outcome.failure;
-  EXPECT_NE(outcome.failure.find("scale sd"), std::string::npos) << outcome.failure;
-  EXPECT_NE(outcome.failure.find("least determined is"), std::string::npos) << outcome.failure;
-  EXPECT_NE(outcome.failure.find("several distances"), std::string::npos) << outcome.failure;
+  ASSERT_TRUE(outcome.ok()) << outcome.failure;
+  const DepthUnitResult& unit = *outcome.result->depth_correction;
+  EXPECT_FALSE(unit.determined);
+  EXPECT_GT(std::max(unit.scale_sd / 0.0115, unit.offset_sd_px / 0.29), 1.0);
+  EXPECT_NE(unit.warning.find("undetermined"), std::string::npos) << unit.warning;
+  EXPECT_NE(unit.warning.find("least determined is"), std::string::npos) << unit.warning;
+  EXPECT_NE(unit.warning.find("several distances"), std::string::npos) << unit.warning;
   // The same capture with sixteen poses from 1 to 3 m determines it.
   const SyntheticScene good = SceneSeenByUnit(DepthCorrection{1.01, 0.2}, PaperLikeCapture(0.01));
-  EXPECT_TRUE(SolveFromLinear(good, WithIntrinsics()).ok());
+  const SolverOutcome sixteen = SolveFromLinear(good, WithIntrinsics());
+  ASSERT_TRUE(sixteen.ok()) << sixteen.failure;
+  EXPECT_TRUE(sixteen.result->depth_correction->determined);
+  EXPECT_TRUE(sixteen.result->depth_correction->warning.empty());
+}
+
+// Planes with the errors of a depth fit (0.3 deg, 3 mm) and a nearly exact laser: the
+// laser residuals alone would claim the unit ten times better than it is, since each
+// pose's plane error, which they cannot see, pulls it. The jackknife's standard deviations
+// cover the actual errors: within 3 sd in at least 17 of 20 captures, and on average the
+// same size as the errors (their rms ratio between 0.5 and 2).
+TEST(RotationTranslationDepth, TheStandardDeviationsCoverPlaneErrorsTheResidualsCannotSee) {
+  int covered = 0, solved = 0;
+  double ratio2 = 0.0;
+  for (std::uint64_t seed = 100; seed < 120; ++seed) {
+    SyntheticOptions options = PaperLikeCapture(0.0005);
+    options.num_poses = 10;
+    options.normal_noise_deg = 0.3;
+    options.distance_noise = 0.003;
+    options.seed = seed;
+    const DepthCorrection unit{1.012, 0.15};
+    const SolverOutcome outcome = SolveFromLinear(SceneSeenByUnit(unit, options), WithIntrinsics());
+    if (!outcome.ok()) continue;
+    ++solved;
+    const DepthUnitResult& d = *outcome.result->depth_correction;
+    const double z = (d.correction.scale - unit.scale) / d.scale_sd;
+    covered += std::abs(z) <= 3.0;
+    ratio2 += z * z;
+  }
+  ASSERT_GE(solved, 15);
+  EXPECT_GE(covered, solved - 3);
+  const double rms_ratio = std::sqrt(ratio2 / solved);
+  EXPECT_GT(rms_ratio, 0.5);
+  EXPECT_LT(rms_ratio, 2.0);
 }
 
 }  // namespace

@@ -146,6 +146,78 @@ std::string DescribeCapture(const std::vector<PoseObservation>& observations) {
   return out.str();
 }
 
+// (R, t, s, delta) and their joint refinement over `observations`, from and into `joint`;
+// `problem` keeps the residuals for the Jacobian. False when Ceres found nothing usable.
+struct JointEstimate {
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  double unit[2] = {1.0, 0.0};
+};
+
+constexpr double kScaleBound = 0.2, kOffsetBound = 3.0;  // plausible units: focal +-20 %, +-3 px
+
+bool RefineJointly(const std::vector<PoseObservation>& observations, double baseline_focal,
+                   const SolverOptions& options, JointEstimate* joint, ceres::Problem* problem,
+                   ceres::Solver::Summary* summary) {
+  double* q = joint->rotation.coeffs().data();
+  for (const PoseObservation& pose : observations) {
+    if (pose.points_in_laser.empty()) continue;
+    if (options.loss.enabled()) {  // the loss must see each point
+      auto* cost = new ceres::AutoDiffCostFunction<CorrectedPlaneResidual, ceres::DYNAMIC, 4, 3, 2>(
+          new CorrectedPlaneResidual(pose, baseline_focal),
+          static_cast<int>(pose.points_in_laser.size()));
+      problem->AddResidualBlock(cost, MakeLossFunction(options.loss), q, joint->translation.data(),
+                                joint->unit);
+    } else {
+      auto* cost = new ceres::AutoDiffCostFunction<CompressedCorrectedPlaneResidual, 3, 4, 3, 2>(
+          new CompressedCorrectedPlaneResidual(pose, baseline_focal));
+      problem->AddResidualBlock(cost, nullptr, q, joint->translation.data(), joint->unit);
+    }
+  }
+  problem->SetManifold(q, new ceres::EigenQuaternionManifold);
+  problem->SetParameterLowerBound(joint->unit, 0, 1.0 - kScaleBound);
+  problem->SetParameterUpperBound(joint->unit, 0, 1.0 + kScaleBound);
+  problem->SetParameterLowerBound(joint->unit, 1, -kOffsetBound);
+  problem->SetParameterUpperBound(joint->unit, 1, kOffsetBound);
+  ceres::Solve(LevenbergMarquardtOptions(options), problem, summary);
+  joint->rotation.normalize();
+  return summary->IsSolutionUsable() && std::isfinite(joint->unit[0]) &&
+         std::isfinite(joint->unit[1]) && joint->translation.allFinite() &&
+         joint->rotation.coeffs().allFinite();
+}
+
+// The jackknife over poses: the joint estimate without each pose in turn, started from the
+// full one; the spread of the eight parameters (rotation vector of R_j R^T in the depth
+// frame, t, s, delta) is (m - 1) / m sum (x_j - mean)(x_j - mean)^T. Unlike the residuals'
+// covariance it sees each plane's own error (depth noise, the RANSAC fit), which the laser
+// residuals cannot, and a capture that only determines the unit with every pose in it.
+// False when a fold has no usable solution.
+bool JackknifeCovariance(const std::vector<PoseObservation>& observations, double baseline_focal,
+                         const SolverOptions& options, const JointEstimate& full,
+                         Eigen::Matrix<double, 8, 8>* covariance) {
+  const int m = static_cast<int>(observations.size());
+  std::vector<Eigen::Matrix<double, 8, 1>> folds;
+  for (int j = 0; j < m; ++j) {
+    std::vector<PoseObservation> rest;
+    for (int k = 0; k < m; ++k)
+      if (k != j) rest.push_back(observations[k]);
+    JointEstimate fold = full;
+    ceres::Problem problem;
+    ceres::Solver::Summary summary;
+    if (!RefineJointly(rest, baseline_focal, options, &fold, &problem, &summary)) return false;
+    const Eigen::AngleAxisd delta(fold.rotation * full.rotation.conjugate());
+    Eigen::Matrix<double, 8, 1> x;
+    x << delta.angle() * delta.axis(), fold.translation, fold.unit[0], fold.unit[1];
+    folds.push_back(x);
+  }
+  Eigen::Matrix<double, 8, 1> mean = Eigen::Matrix<double, 8, 1>::Zero();
+  for (const auto& x : folds) mean += x / m;
+  covariance->setZero();
+  for (const auto& x : folds) *covariance += (x - mean) * (x - mean).transpose();
+  *covariance *= static_cast<double>(m - 1) / m;
+  return covariance->allFinite();
+}
+
 }  // namespace
 
 SolverSpec RotationTranslationDepthSolver::Spec() {
@@ -162,8 +234,7 @@ SolverOutcome RotationTranslationDepthSolver::Solve(
         "rt-depth: needs the depth camera's nominal intrinsics (the correspondences' "
         "depth_camera: {fx, fy, cx, cy, baseline}, with baseline > 0)");
   }
-  const int num_points = CountPoints(observations);
-  if (observations.size() < 5 || num_points < 9) {
+  if (observations.size() < 5 || CountPoints(observations) < 9) {
     return SolverOutcome::Failure(
         "rt-depth: expected at least 5 poses and 9 laser points (8 parameters)");
   }
@@ -173,39 +244,17 @@ SolverOutcome RotationTranslationDepthSolver::Solve(
   rt_options.rt.compute_covariance = false;
   const SolverResult rt = SolveRotationTranslation("rt", observations, initial_depth_from_laser,
                                                    rt_options, PoseMetric::kOrthogonal, false);
-  Eigen::Quaterniond rotation(rt.depth_from_laser.rotation);
-  rotation.normalize();
-  Eigen::Vector3d translation = rt.depth_from_laser.translation;
-  double unit[2] = {1.0, 0.0};
-
+  JointEstimate joint;
+  joint.rotation = Eigen::Quaterniond(rt.depth_from_laser.rotation).normalized();
+  joint.translation = rt.depth_from_laser.translation;
   ceres::Problem problem;
-  for (const PoseObservation& pose : observations) {
-    if (pose.points_in_laser.empty()) continue;
-    if (options.loss.enabled()) {  // the loss must see each point
-      auto* cost = new ceres::AutoDiffCostFunction<CorrectedPlaneResidual, ceres::DYNAMIC, 4, 3, 2>(
-          new CorrectedPlaneResidual(pose, baseline_focal),
-          static_cast<int>(pose.points_in_laser.size()));
-      problem.AddResidualBlock(cost, MakeLossFunction(options.loss), rotation.coeffs().data(),
-                               translation.data(), unit);
-    } else {
-      auto* cost = new ceres::AutoDiffCostFunction<CompressedCorrectedPlaneResidual, 3, 4, 3, 2>(
-          new CompressedCorrectedPlaneResidual(pose, baseline_focal));
-      problem.AddResidualBlock(cost, nullptr, rotation.coeffs().data(), translation.data(), unit);
-    }
-  }
-  problem.SetManifold(rotation.coeffs().data(), new ceres::EigenQuaternionManifold);
-  // A plausible unit: focal within +-20 %, offset within +-3 px.
-  constexpr double kScaleBound = 0.2, kOffsetBound = 3.0;
-  problem.SetParameterLowerBound(unit, 0, 1.0 - kScaleBound);
-  problem.SetParameterUpperBound(unit, 0, 1.0 + kScaleBound);
-  problem.SetParameterLowerBound(unit, 1, -kOffsetBound);
-  problem.SetParameterUpperBound(unit, 1, kOffsetBound);
   ceres::Solver::Summary summary;
-  ceres::Solve(LevenbergMarquardtOptions(options), &problem, &summary);
-  if (!summary.IsSolutionUsable() || !std::isfinite(unit[0]) || !std::isfinite(unit[1]) ||
-      !translation.allFinite() || !rotation.coeffs().allFinite()) {
+  if (!RefineJointly(observations, baseline_focal, options, &joint, &problem, &summary)) {
     return SolverOutcome::Failure("rt-depth: no usable solution (" + summary.message + ")");
   }
+  Eigen::Quaterniond& rotation = joint.rotation;
+  Eigen::Vector3d& translation = joint.translation;
+  double* unit = joint.unit;
 
   const std::string capture = DescribeCapture(observations);
   const std::string advice =
@@ -245,9 +294,12 @@ SolverOutcome RotationTranslationDepthSolver::Solve(
           "rt-depth: the poses cannot separate the depth unit's error from the extrinsic (" +
           capture + "): unobservable is " + DescribeDirection(weakest) + advice);
     }
-    const int dof = num_points - 8;
-    const double variance = dof > 0 ? 2.0 * summary.final_cost / dof : 0.0;
-    const Eigen::Matrix<double, 8, 8> covariance = variance * information.inverse();
+    Eigen::Matrix<double, 8, 8> covariance;
+    if (!JackknifeCovariance(observations, baseline_focal, options, joint, &covariance)) {
+      return SolverOutcome::Failure(
+          "rt-depth: without one of the poses the depth unit is undetermined (" + capture +
+          "): least determined is " + DescribeDirection(weakest) + advice);
+    }
     depth.covariance = covariance;
     result.covariance = covariance.topLeftCorner<6, 6>();
     depth.scale_sd = std::sqrt(std::max(0.0, covariance(6, 6)));
@@ -270,15 +322,21 @@ SolverOutcome RotationTranslationDepthSolver::Solve(
         }
       }
     }
-    if (depth.scale_sd > options.depth_unit.max_scale_sd ||
-        depth.offset_sd_px > options.depth_unit.max_offset_sd_px) {
+    // Kept, but marked: the extrinsic may still be far better than rt's (the unit's error
+    // is taken out of it), yet the correction itself is worth no more than the nominal one.
+    depth.determined = depth.scale_sd <= options.depth_unit.max_scale_sd &&
+                       depth.offset_sd_px <= options.depth_unit.max_offset_sd_px;
+    if (!depth.determined) {
       std::ostringstream message;
-      message << "rt-depth: the poses leave the depth unit undetermined (" << capture
-              << "): scale sd " << std::setprecision(3) << depth.scale_sd << " (limit "
+      message << "the poses leave the depth unit undetermined (" << capture << "): scale sd "
+              << std::setprecision(3) << depth.scale_sd << " (limit "
               << options.depth_unit.max_scale_sd << "), offset sd " << depth.offset_sd_px
               << " px (limit " << options.depth_unit.max_offset_sd_px << "); least determined is "
-              << DescribeDirection(weakest) << advice;
-      return SolverOutcome::Failure(message.str());
+              << DescribeDirection(weakest) << advice
+              << "; with both, the laser points are biased differently from pose to pose (a "
+                 "target whose colours bias the laser, like a chessboard's crenels): use one "
+                 "that is uniform where the laser crosses it";
+      depth.warning = message.str();
     }
   }
   result.depth_correction = depth;

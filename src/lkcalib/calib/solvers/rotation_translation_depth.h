@@ -10,12 +10,14 @@
 // Observability. delta moves 1/z by a constant and s scales it (and the normals' tilt), so
 // on planes at one distance and one attitude they are indistinguishable from a
 // translation along the normal; the offset needs several distances and the scale tilted
-// planes. From the Jacobian at the solution the solver computes the 8x8 covariance of
-// (rotation vector, t, s, delta), scaled by the residual variance, and refuses (a failure
-// naming the direction) when the information is singular or when s or delta is left
-// less certain than the spread of real units (SolverOptions::depth_unit): the least
-// determined combination of the eight parameters is named, with the planes' distance and
-// tilt spread and what to add to the capture.
+// planes. The solver refuses (a failure naming the direction) when the information of
+// (rotation vector, t, s, delta) from the Jacobian at the solution is singular, when the
+// unit runs to the bound of plausible units, or when s or delta is left less certain than
+// the spread of real units (SolverOptions::depth_unit). Its 8x8 covariance is the
+// jackknife over poses (each pose left out in turn): the laser residuals alone cannot see
+// the planes' own errors, which with few poses the unit would absorb with a confidence the
+// residuals' covariance overstates tenfold. The least determined combination of the eight
+// parameters is named, with the planes' distance and tilt spread and what to add.
 #pragma once
 
 #include <vector>
