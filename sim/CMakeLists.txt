@@ -6,7 +6,13 @@ add_library(lkcalib_sim
   kinect_model.cc
   laser_model.cc
   simulator.cc
+  scip2_emulator.cc
 )
 target_include_directories(lkcalib_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(lkcalib_sim PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib_sim PUBLIC lkcalib_io lkcalib_sim_synthetic embree Threads::Threads)
+
+# A SCIP 2.0 device on a pty or TCP serving a dataset's scans (sim/scip2_emulator.h).
+add_executable(lkcalib-scip2-emulator tools/scip2_emulator_main.cc)
+target_compile_options(lkcalib-scip2-emulator PRIVATE -Wall -Wextra)
+target_link_libraries(lkcalib-scip2-emulator PRIVATE lkcalib_sim CLI11::CLI11)

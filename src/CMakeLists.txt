@@ -100,6 +100,11 @@ if(LKCALIB_HAVE_EMBREE)
   target_link_libraries(lkcalib_experiment PRIVATE lkcalib_sim embree SQLite::SQLite3)
 endif()
 
+# Capture from devices: SCIP 2.0 lasers (POSIX serial and TCP).
+lkcalib_stage(lkcalib_capture
+  SOURCES lkcalib/capture/scip2_protocol.cc lkcalib/capture/scip2_laser.cc
+  PUBLIC lkcalib_sensor lkcalib_io)
+
 add_executable(lkcalib
   lkcalib/cli/main.cc
   lkcalib/cli/calibrate_command.cc

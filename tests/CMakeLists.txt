@@ -99,6 +99,9 @@ if(LKCALIB_HAVE_EMBREE)
   set_tests_properties(Sweep.SlurmArrayMergedGivesTheUnshardedBytes PROPERTIES
                        TIMEOUT 200 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
   lkcalib_test(sweep_test experiments/sweep_test.cc)
+  # The SCIP 2.0 driver against the emulator (pty and TCP).
+  lkcalib_test(capture_test capture/scip2_test.cc)
+  target_link_libraries(capture_test PRIVATE lkcalib_capture lkcalib_sim)
   find_package(SQLite3 REQUIRED)  # the test edits a store (src/CMakeLists.txt finds it too)
   target_link_libraries(sweep_test PRIVATE lkcalib_sim SQLite::SQLite3)
 endif()

@@ -19,12 +19,13 @@ ALLOWED = {
     "calib": {"common", "geometry", "correspondences"},
     "eval": {"common", "geometry", "correspondences", "calib"},
     "extraction": {"common", "geometry", "correspondences", "sensor"},
+    "capture": {"common", "geometry", "correspondences", "sensor", "io"},
     "sim/synthetic": {"common", "geometry", "correspondences"},
     "sim": {"common", "geometry", "correspondences", "sensor", "io", "sim/synthetic"},
     "experiment": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
                    "extraction", "sim", "sim/synthetic"},
     "cli": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-            "extraction", "experiment", "sim", "sim/synthetic"},
+            "extraction", "experiment", "sim", "sim/synthetic", "capture"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
