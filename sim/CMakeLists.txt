@@ -16,3 +16,8 @@ target_link_libraries(lkcalib_sim PUBLIC lkcalib_io lkcalib_sim_synthetic embree
 add_executable(lkcalib-scip2-emulator tools/scip2_emulator_main.cc)
 target_compile_options(lkcalib-scip2-emulator PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib-scip2-emulator PRIVATE lkcalib_sim CLI11::CLI11)
+
+# A fakenect dump (Debian libfreenect-bin's replay) of a dataset's raw disparity frames.
+add_executable(lkcalib-fakenect-dump tools/fakenect_dump_main.cc)
+target_compile_options(lkcalib-fakenect-dump PRIVATE -Wall -Wextra)
+target_link_libraries(lkcalib-fakenect-dump PRIVATE lkcalib_io CLI11::CLI11)

@@ -436,6 +436,8 @@ void Simulate(const SimulationConfig& config, const std::string& folder) {
   dataset.source = "simulated: lkcalib simulate, target " + config.target.pattern + ", seed " +
                    std::to_string(config.seed);
   dataset.depth_camera = DatasetIntrinsics(config.depth_camera);
+  // The raw frames' conversion (z = 8 fx b / (raw_offset - raw)), when they are written.
+  if (config.write_raw_disparity) dataset.depth_camera.raw_offset = config.depth_camera.raw_offset;
   dataset.laser = {config.laser.angle_min, config.laser.angle_increment, config.laser.beams,
                    config.laser.range_min, config.laser.range_max};
   dataset.depth_from_laser = config.rig.depth_from_laser;

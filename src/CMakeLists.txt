@@ -101,9 +101,14 @@ if(LKCALIB_HAVE_EMBREE)
 endif()
 
 # Capture from devices: SCIP 2.0 lasers (POSIX serial and TCP).
+# Kinect v1 through libfreenect (Debian libfreenect-dev; linked dynamically, so that
+# Debian's fakenect can replay a dump through the same calls).
+pkg_check_modules(FREENECT REQUIRED IMPORTED_TARGET libfreenect)
 lkcalib_stage(lkcalib_capture
   SOURCES lkcalib/capture/scip2_protocol.cc lkcalib/capture/scip2_laser.cc
-  PUBLIC lkcalib_sensor lkcalib_io)
+          lkcalib/capture/freenect_kinect.cc
+  PUBLIC lkcalib_sensor lkcalib_io
+  PRIVATE PkgConfig::FREENECT)
 
 add_executable(lkcalib
   lkcalib/cli/main.cc
@@ -111,9 +116,11 @@ add_executable(lkcalib
   lkcalib/cli/generate_command.cc
   lkcalib/cli/extract_command.cc
   lkcalib/cli/experiment_command.cc
+  lkcalib/cli/record_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
-target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_sim_synthetic CLI11::CLI11)
+target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_sim_synthetic lkcalib_capture
+                                      CLI11::CLI11)
 if(LKCALIB_HAVE_EMBREE)
   target_sources(lkcalib PRIVATE lkcalib/cli/simulate_command.cc lkcalib/cli/sweep_command.cc)
   target_compile_definitions(lkcalib PRIVATE LKCALIB_HAVE_EMBREE)

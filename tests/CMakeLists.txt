@@ -2,7 +2,8 @@ include(GoogleTest)
 
 # One test binary a folder of src/, mirroring it.
 function(lkcalib_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(TEST "" "" "PROPERTIES" ${ARGN})
+  add_executable(${name} ${TEST_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE lkcalib_experiment lkcalib_sim_synthetic GTest::gtest
                                         GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -10,7 +11,7 @@ function(lkcalib_test name)
     LKCALIB_BINARY="$<TARGET_FILE:lkcalib>")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(${name} lkcalib)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 ${TEST_PROPERTIES})
 endfunction()
 
 lkcalib_test(geometry_test geometry/rigid_transform_test.cc geometry/depth_correction_test.cc)
@@ -52,6 +53,9 @@ endif()
 
 if(LKCALIB_HAVE_EMBREE)
   lkcalib_test(pipeline_cli_test cli/extract_experiment_command_test.cc)
+  # lkcalib record against fakenect and the SCIP 2.0 emulator (tools built with the sim).
+  lkcalib_test(record_cli_test cli/record_command_test.cc PROPERTIES RESOURCE_LOCK pty)
+  add_dependencies(record_cli_test lkcalib-scip2-emulator lkcalib-fakenect-dump)
   lkcalib_test(sim_test sim/kinect_model_test.cc sim/laser_model_test.cc sim/simulator_test.cc)
   # The sensor report (experiments/sensors.yaml) against its tolerances and results/sensors/.
   lkcalib_test(sensor_report_test experiments/sensor_report_test.cc)
@@ -100,7 +104,9 @@ if(LKCALIB_HAVE_EMBREE)
                        TIMEOUT 200 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
   lkcalib_test(sweep_test experiments/sweep_test.cc)
   # The SCIP 2.0 driver against the emulator (pty and TCP).
-  lkcalib_test(capture_test capture/scip2_test.cc)
+  # A pty a vanished device gives back can be taken by another test's emulator: the tests
+  # that open ptys never run side by side.
+  lkcalib_test(capture_test capture/scip2_test.cc PROPERTIES RESOURCE_LOCK pty)
   target_link_libraries(capture_test PRIVATE lkcalib_capture lkcalib_sim)
   find_package(SQLite3 REQUIRED)  # the test edits a store (src/CMakeLists.txt finds it too)
   target_link_libraries(sweep_test PRIVATE lkcalib_sim SQLite::SQLite3)

@@ -21,10 +21,11 @@ void OnSignal(int) { g_stop = true; }
 int main(int argc, char** argv) {
   CLI::App app{"A SCIP 2.0 laser (URG-04LX) on a pty or TCP, serving a dataset's scans"};
   std::string dataset;
-  int tcp_port = -1;
+  int tcp_port = -1, only_pose = -1;
   lkcalib::sim::Scip2Faults faults;
   app.add_option("--dataset", dataset, "Dataset folder whose laser scans are served")->required();
   app.add_option("--tcp", tcp_port, "Listen on 127.0.0.1:PORT (0: any) instead of a pty");
+  app.add_option("--pose", only_pose, "Serve only this pose's scan (every scan the same)");
   app.add_option("--corrupt-checksum-every", faults.corrupt_checksum_every,
                  "Corrupt one line's checksum in every N-th scan reply");
   app.add_option("--garbage-every", faults.garbage_every, "Garbage bytes before every N-th scan");
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     const double step = 2.0 * M_PI / model.ares;
     std::vector<lkcalib::sim::Scip2Scan> scans;
     for (const lkcalib::DatasetPose& pose : data.poses) {
+      if (only_pose >= 0 && pose.id != only_pose) continue;
       const lkcalib::LaserScanRecord record =
           lkcalib::ReadLaserCsv(data.Path(pose.laser), data.laser);
       lkcalib::sim::Scip2Scan scan(model.amax - model.amin + 1, 6);  // 6: an error code
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
       }
       scans.push_back(scan);
     }
+    if (scans.empty()) throw lkcalib::InputError(dataset + ": poses: no laser scan to serve");
     lkcalib::sim::Scip2Emulator emulator(model, scans, faults);
     if (tcp_port >= 0) {
       emulator.ListenTcp(tcp_port);

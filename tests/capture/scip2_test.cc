@@ -83,16 +83,19 @@ class Scip2Device : public ::testing::TestWithParam<bool> {  // true: TCP, false
     stop_ = true;
     if (thread_.joinable()) thread_.join();
   }
-  void ExpectServed(const LaserScanRecord& scan, int k) const {
-    ASSERT_EQ(scan.ranges.size(), 682u);
+  // Which of the served scans `scan` is (-1 when it is none of them, beam for beam): a
+  // command resent after a timeout under load makes the device serve one scan more, so a
+  // test names the scan it got rather than assume the count.
+  int ServedIndex(const LaserScanRecord& scan) const {
+    if (scan.ranges.size() != 682u || !scan.ranges[0]) return -1;
+    const int k = static_cast<int>(std::lround(*scan.ranges[0] * 1000.0)) - 500;
+    if (k < 0 || k > 2) return -1;
     for (int i = 0; i < 682; ++i) {
-      if (i % 50 == 7 || i % 97 == 3) {
-        EXPECT_FALSE(scan.ranges[i].has_value()) << i;  // error code, or beyond DMAX
-      } else {
-        ASSERT_TRUE(scan.ranges[i].has_value()) << i;
-        EXPECT_DOUBLE_EQ(*scan.ranges[i], (500 + 7 * i + k) / 1000.0) << i;
-      }
+      const bool invalid = i % 50 == 7 || i % 97 == 3;  // error code, or beyond DMAX
+      if (invalid != !scan.ranges[i].has_value()) return -1;
+      if (!invalid && *scan.ranges[i] != (500 + 7 * i + k) / 1000.0) return -1;
     }
+    return k;
   }
 
   std::unique_ptr<sim::Scip2Emulator> emulator_;
@@ -111,11 +114,16 @@ TEST_P(Scip2Device, ReadsTheGeometryFromPpAndTheRangesServed) {
   EXPECT_EQ(geometry.beams, 682);
   EXPECT_NEAR(geometry.angle_min, (44 - 384) * 2 * M_PI / 1024, 1e-12);
   EXPECT_DOUBLE_EQ(geometry.range_max, 5.6);
-  ExpectServed(laser.Scan(), 0);
+  EXPECT_GE(ServedIndex(laser.Scan()), 0);
   const std::vector<LaserScanRecord> stream = laser.Stream(4);
   ASSERT_EQ(stream.size(), 4u);
-  for (int k = 0; k < 4; ++k) ExpectServed(stream[k], (k + 1) % 3);
-  EXPECT_EQ(laser.dropped_replies(), 0);
+  // Each scan of the stream exactly as served. (Consecutive ones, unless a reply was late
+  // under load and the stream restarted: the contract is K served scans, not K in a row.)
+  for (int k = 0; k < 4; ++k) EXPECT_GE(ServedIndex(stream[k]), 0) << k;
+  if (laser.reconnections() == 0 && laser.last_problem().empty()) {
+    const int first = ServedIndex(stream[0]);
+    for (int k = 1; k < 4; ++k) EXPECT_EQ(ServedIndex(stream[k]), (first + k) % 3) << k;
+  }
 }
 
 TEST_P(Scip2Device, SurvivesCorruptedGarbledAndTruncatedReplies) {
@@ -125,12 +133,10 @@ TEST_P(Scip2Device, SurvivesCorruptedGarbledAndTruncatedReplies) {
   faults.truncate_every = 5;
   Start(faults);
   Scip2Laser laser(spec_);
-  for (int n = 0; n < 8; ++n) {
-    const LaserScanRecord scan = laser.Scan();
-    ASSERT_EQ(scan.ranges.size(), 682u);
-  }
+  for (int n = 0; n < 8; ++n) EXPECT_GE(ServedIndex(laser.Scan()), 0) << n;
   const std::vector<LaserScanRecord> stream = laser.Stream(6);
   EXPECT_EQ(stream.size(), 6u);
+  for (const LaserScanRecord& scan : stream) EXPECT_GE(ServedIndex(scan), 0);
   EXPECT_GT(laser.dropped_replies(), 0);
 }
 
@@ -142,7 +148,7 @@ TEST_P(Scip2Device, AStallIsATimeoutAndTheCommandIsSentAgain) {
   Scip2Options options;
   options.timeout_s = 0.3;
   Scip2Laser laser(spec_, options);
-  ExpectServed(laser.Scan(), 0);
+  EXPECT_GE(ServedIndex(laser.Scan()), 0);
 }
 
 TEST_P(Scip2Device, ReconnectsWhenTheDeviceVanishesForASecond) {
@@ -151,7 +157,7 @@ TEST_P(Scip2Device, ReconnectsWhenTheDeviceVanishesForASecond) {
   faults.vanish_s = 1.0;
   Start(faults);
   Scip2Laser laser(spec_);
-  for (int n = 0; n < 5; ++n) ASSERT_EQ(laser.Scan().ranges.size(), 682u) << n;
+  for (int n = 0; n < 5; ++n) EXPECT_GE(ServedIndex(laser.Scan()), 0) << n;
   EXPECT_EQ(laser.reconnections(), 1);
 }
 

@@ -193,11 +193,13 @@ scip2::Reply Scip2Laser::Exchange(const std::string& command, bool key_value_lin
       Send(command);
       const std::optional<scip2::Reply> reply = Receive(command, options_.timeout_s);
       if (!reply) {
+        last_problem_ = "timeout on " + command;
         problem = "no reply to " + command + " within " + std::to_string(options_.timeout_s) + " s";
         continue;
       }
       std::string error;
       if (!scip2::CheckReply(*reply, key_value_lines, &error)) {
+        last_problem_ = command + ": " + error;
         ++dropped_replies_;
         problem = command + ": " + error;
         continue;
@@ -281,6 +283,7 @@ LaserScanRecord Scip2Laser::Scan() {
       }
       scip2::ScanData scan;
       if (scip2::ParseScan(reply, width, expected, &scan, &problem)) return ToRecord(scan);
+      last_problem_ = problem;
       ++dropped_replies_;
     } catch (const DeviceError& error) {
       Reconnect(error.what());
@@ -312,12 +315,16 @@ std::vector<LaserScanRecord> Scip2Laser::Stream(int count) {
       while (received < wanted) {
         // A scan takes 100 ms at 600 rpm; allow the timeout on top.
         const std::optional<scip2::Reply> reply = Receive(prefix, options_.timeout_s + 0.2);
-        if (!reply) break;  // a stall: restart the stream for what is missing
+        if (!reply) {  // a stall: restart the stream for what is missing
+          last_problem_ = "stream " + command + ": no scan within the timeout";
+          break;
+        }
         scip2::ScanData scan;
         std::string error;
         if (reply->status.substr(0, 2) == "00" && reply->lines.empty()) continue;  // an ack
         if (reply->status.substr(0, 2) != "99" ||
             !scip2::ParseScan(*reply, width, expected, &scan, &error)) {
+          last_problem_ = reply->echo + " " + reply->status + ": " + error;
           ++dropped_replies_;
           ++received;  // the device counted it; the stream ends all the same
           continue;
@@ -332,6 +339,7 @@ std::vector<LaserScanRecord> Scip2Laser::Stream(int count) {
       }
     } catch (const DeviceError& error) {
       ++restarts;
+      last_problem_ = error.what();
       Reconnect(error.what());
     }
   }

@@ -60,6 +60,8 @@ class Scip2Laser {
 
   int reconnections() const { return reconnections_; }
   int dropped_replies() const { return dropped_replies_; }
+  // Why the last reply was dropped (a checksum, a length), for diagnostics.
+  const std::string& last_problem() const { return last_problem_; }
 
  private:
   void Connect();     // open the transport (once)
@@ -84,7 +86,8 @@ class Scip2Laser {
   scip2::SensorParameters parameters_;
   std::map<std::string, std::string> version_;
   int reconnections_ = 0, dropped_replies_ = 0;
-  bool laser_on_ = false;  // BM sent since the last QT (GD needs it; MD turns it on itself)
+  bool laser_on_ = false;
+  std::string last_problem_;  // BM sent since the last QT (GD needs it; MD turns it on itself)
 };
 
 }  // namespace lkcalib

@@ -13,6 +13,7 @@ CommandRunner AddCalibrateCommand(CLI::App* app);
 CommandRunner AddGenerateCommand(CLI::App* app);
 CommandRunner AddExtractCommand(CLI::App* app);
 CommandRunner AddExperimentCommand(CLI::App* app);
+CommandRunner AddRecordCommand(CLI::App* app);
 #ifdef LKCALIB_HAVE_EMBREE
 CommandRunner AddSimulateCommand(CLI::App* app);
 CommandRunner AddSweepCommand(CLI::App* app);

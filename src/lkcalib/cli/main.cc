@@ -29,6 +29,8 @@ int Run(int argc, char** argv) {
   add("experiment",
       "Run an experiment config: simulate, extract, calibrate, tables (paper Tables 1-3)",
       &lkcalib::AddExperimentCommand);
+  add("record", "Record a dataset from a Kinect (libfreenect) and a SCIP 2.0 laser, pose by pose",
+      &lkcalib::AddRecordCommand);
 #ifdef LKCALIB_HAVE_EMBREE
   add("simulate", "Simulate a laser + Kinect calibration capture (Embree) into a dataset folder",
       &lkcalib::AddSimulateCommand);

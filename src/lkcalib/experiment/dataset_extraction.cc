@@ -16,6 +16,13 @@ ExtractionResult ExtractDataset(const Dataset& dataset, const ExtractionOptions&
     result.correspondences.depth_camera->fy *= options.depth_correction->scale;
   }
   for (const DatasetPose& pose : dataset.poses) {
+    if (pose.depth.empty() || pose.laser.empty()) {  // a recorded pose with one device only
+      PoseExtraction skipped;
+      skipped.id = pose.id;
+      skipped.problem = pose.depth.empty() ? "no depth frame" : "no laser scan";
+      result.poses.push_back(std::move(skipped));
+      continue;
+    }
     const DepthImage depth = ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera);
     const LaserScanRecord scan = ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);
     std::optional<std::array<int, 2>> beams = pose.laser_beams;

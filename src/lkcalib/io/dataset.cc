@@ -85,6 +85,8 @@ Dataset ReadDataset(const std::string& folder) {
   d.cx = file.FiniteDouble(file.Require(depth, "depth_camera", "cx"), "depth_camera.cx");
   d.cy = file.FiniteDouble(file.Require(depth, "depth_camera", "cy"), "depth_camera.cy");
   if (depth["baseline"]) d.baseline = file.FiniteDouble(depth["baseline"], "depth_camera.baseline");
+  if (depth["raw_offset"])
+    d.raw_offset = file.FiniteDouble(depth["raw_offset"], "depth_camera.raw_offset");
   d.depth_scale = file.FiniteDouble(file.Require(depth, "depth_camera", "depth_scale"),
                                     "depth_camera.depth_scale");
   if (d.width <= 0 || d.height <= 0 || !(d.fx > 0) || !(d.fy > 0) || !(d.depth_scale > 0)) {
@@ -121,8 +123,14 @@ Dataset ReadDataset(const std::string& folder) {
     const YamlContext context = file.At("pose " + std::to_string(pose.id));
     if (!ids.insert(pose.id).second)
       context.Fail("id", "expected unique pose ids, got a duplicate");
-    pose.depth = context.String(context.Require(node, "", "depth"), "depth");
-    pose.laser = context.String(context.Require(node, "", "laser"), "laser");
+    if (node["depth"]) pose.depth = context.String(node["depth"], "depth");
+    if (node["laser"]) pose.laser = context.String(node["laser"], "laser");
+    if (pose.depth.empty() && pose.laser.empty())
+      context.Fail("depth", "expected a depth frame, a laser scan or both");
+    if (node["accelerometer"]) {
+      const std::vector<double> a = context.FiniteVector(node["accelerometer"], "accelerometer", 3);
+      pose.accelerometer = std::array<double, 3>{a[0], a[1], a[2]};
+    }
     if (node["depth_raw"]) pose.depth_raw = context.String(node["depth_raw"], "depth_raw");
     if (node["roi"]) pose.roi = ParseRoi(node["roi"], context, d);
     if (node["laser_beams"])
@@ -153,7 +161,9 @@ std::string FormatManifest(const Dataset& dataset) {
   out << "depth_camera: {width: " << d.width << ", height: " << d.height
       << ", fx: " << RoundTrip(d.fx) << ", fy: " << RoundTrip(d.fy) << ", cx: " << RoundTrip(d.cx)
       << ", cy: " << RoundTrip(d.cy) << ", baseline: " << RoundTrip(d.baseline)
-      << ", depth_scale: " << RoundTrip(d.depth_scale) << "}   # PNG value x depth_scale = m\n";
+      << ", depth_scale: " << RoundTrip(d.depth_scale);
+  if (d.raw_offset > 0) out << ", raw_offset: " << RoundTrip(d.raw_offset);
+  out << "}   # PNG value x depth_scale = m\n";
   out << "laser: {angle_min: " << RoundTrip(l.angle_min)
       << ", angle_increment: " << RoundTrip(l.angle_increment) << ", beams: " << l.beams
       << ", range_min: " << RoundTrip(l.range_min) << ", range_max: " << RoundTrip(l.range_max)
@@ -164,8 +174,14 @@ std::string FormatManifest(const Dataset& dataset) {
   }
   out << "poses:\n";
   for (const DatasetPose& pose : dataset.poses) {
-    out << "  - id: " << pose.id << "\n    depth: " << pose.depth << "\n    laser: " << pose.laser
-        << "\n";
+    out << "  - id: " << pose.id << "\n";
+    if (!pose.depth.empty()) out << "    depth: " << pose.depth << "\n";
+    if (!pose.laser.empty()) out << "    laser: " << pose.laser << "\n";
+    if (pose.accelerometer) {
+      const auto& a = *pose.accelerometer;
+      out << "    accelerometer: [" << RoundTrip(a[0]) << ", " << RoundTrip(a[1]) << ", "
+          << RoundTrip(a[2]) << "]   # m/s^2, libfreenect's axes\n";
+    }
     if (!pose.depth_raw.empty()) out << "    depth_raw: " << pose.depth_raw << "\n";
     if (pose.roi && pose.roi->box) {
       const auto& b = *pose.roi->box;

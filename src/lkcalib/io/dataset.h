@@ -27,9 +27,14 @@ struct PoseGroundTruth {
 
 struct DatasetPose {
   int id = 0;
-  std::string depth;  // relative paths
+  // Relative paths; a recorded pose may have only one of them (the other device was not
+  // given), never neither.
+  std::string depth;
   std::string laser;
   std::string depth_raw;  // optional 11-bit disparity PNG
+  // The Kinect's accelerometer when the pose was taken (m/s^2, libfreenect's axes,
+  // freenect_get_mks_accel): the gravity's direction, up to the sign of each axis.
+  std::optional<std::array<double, 3>> accelerometer;
   std::optional<RegionOfInterest> roi;
   std::optional<std::array<int, 2>> laser_beams;  // user's beam interval on the target
   std::optional<PoseGroundTruth> ground_truth;

@@ -15,6 +15,9 @@ struct DepthIntrinsics {
   double fx = 575.8157, fy = 575.8157, cx = 314.5, cy = 235.5;
   double baseline = 0.075;
   double depth_scale = 0.001;  // stored value x scale = metres
+  // The Kinect's raw 11-bit value at infinite range: z = 8 fx baseline / (raw_offset - raw)
+  // (2047 invalid); 0 when the data were not converted from raw disparity.
+  double raw_offset = 0.0;
 };
 
 // Row-major stored depth values, 0 = invalid; value x depth_scale = metres.
