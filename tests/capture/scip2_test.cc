@@ -126,6 +126,31 @@ TEST_P(Scip2Device, ReadsTheGeometryFromPpAndTheRangesServed) {
   }
 }
 
+// GS and MS: two characters a value, so up to 4095 mm (the device caps longer ranges).
+TEST_P(Scip2Device, TwoCharacterScansAndStreams) {
+  Start(sim::Scip2Faults());
+  Scip2Options options;
+  options.three_characters = false;
+  Scip2Laser laser(spec_, options);
+  std::vector<LaserScanRecord> scans = laser.Stream(3);
+  scans.push_back(laser.Scan());
+  for (const LaserScanRecord& scan : scans) {
+    ASSERT_EQ(scan.ranges.size(), 682u);
+    ASSERT_TRUE(scan.ranges[0].has_value());
+    const int k = static_cast<int>(std::lround(*scan.ranges[0] * 1000.0)) - 500;
+    ASSERT_TRUE(k >= 0 && k <= 2);
+    for (int i = 0; i < 682; ++i) {
+      const int served = i % 50 == 7 ? 6 : (i % 97 == 3 ? 5700 : 500 + 7 * i + k);
+      if (served < 20) {
+        EXPECT_FALSE(scan.ranges[i].has_value()) << i;
+      } else {
+        ASSERT_TRUE(scan.ranges[i].has_value()) << i;
+        EXPECT_DOUBLE_EQ(*scan.ranges[i], std::min(served, 4095) / 1000.0) << i;
+      }
+    }
+  }
+}
+
 TEST_P(Scip2Device, SurvivesCorruptedGarbledAndTruncatedReplies) {
   sim::Scip2Faults faults;
   faults.corrupt_checksum_every = 3;
