@@ -110,6 +110,7 @@ TEST_P(Scip2Device, ReadsTheGeometryFromPpAndTheRangesServed) {
   EXPECT_EQ(laser.parameters().amin, 44);
   EXPECT_EQ(laser.parameters().afrt, 384);
   EXPECT_EQ(laser.version().at("PROT"), "SCIP 2.0");
+  EXPECT_EQ(laser.state().at("STAT"), "Sensor works well.");
   const LaserGeometry geometry = laser.Geometry();
   EXPECT_EQ(geometry.beams, 682);
   EXPECT_NEAR(geometry.angle_min, (44 - 384) * 2 * M_PI / 1024, 1e-12);
@@ -167,7 +168,7 @@ TEST_P(Scip2Device, SurvivesCorruptedGarbledAndTruncatedReplies) {
 
 TEST_P(Scip2Device, AStallIsATimeoutAndTheCommandIsSentAgain) {
   sim::Scip2Faults faults;
-  faults.stall_on_command = 5;  // SCIP2.0, VV, PP, BM, then the first GD
+  faults.stall_on_command = 6;  // SCIP2.0, VV, II, PP, BM, then the first GD
   faults.stall_s = 0.4;
   Start(faults);
   Scip2Options options;

@@ -214,7 +214,7 @@ scip2::Reply Scip2Laser::Exchange(const std::string& command, bool key_value_lin
   throw DeviceError("laser " + spec_ + ": " + problem);
 }
 
-void Scip2Laser::Initialise() {
+void Scip2Laser::Initialise() {  // SCIP2.0, VV, II, PP, BM
   // SCIP2.0: a device in SCIP 1.1 answers with a bare status; one already in 2.0 with
   // "0Ee" or similar. Either way the next commands are SCIP 2.0; the reply is not checked.
   Send("SCIP2.0");
@@ -224,6 +224,10 @@ void Scip2Laser::Initialise() {
   version_.clear();
   if (!scip2::ParseKeyValues(vv, &version_, &error))
     throw DeviceError("laser " + spec_ + ": VV: " + error);
+  const scip2::Reply ii = Exchange("II", true);
+  state_.clear();
+  if (!scip2::ParseKeyValues(ii, &state_, &error))
+    throw DeviceError("laser " + spec_ + ": II: " + error);
   const scip2::Reply pp = Exchange("PP", true);
   std::map<std::string, std::string> values;
   if (!scip2::ParseKeyValues(pp, &values, &error) ||

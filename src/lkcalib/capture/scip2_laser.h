@@ -1,7 +1,7 @@
 // A Hokuyo URG/UTM/UST laser over SCIP 2.0 (capture/scip2_protocol.h), through a serial
 // device (`serial:PATH[:BAUD]`, a USB-ACM port or a tty) or TCP (`tcp:HOST:PORT`).
 //
-// Opening switches the device to SCIP 2.0 (`SCIP2.0`), reads `VV` and `PP` (steps,
+// Opening switches the device to SCIP 2.0 (`SCIP2.0`), reads `VV`, `II` and `PP` (steps,
 // angles and range limits come from PP, never from a model table) and turns the laser
 // on (`BM`). Scans are single (`GD`, or `GS` for 2-character data) or streamed (`MD`/`MS`
 // with a scan count). Every line's checksum is checked; a corrupted or truncated reply is
@@ -48,6 +48,8 @@ class Scip2Laser {
   const std::string& spec() const { return spec_; }
   const scip2::SensorParameters& parameters() const { return parameters_; }
   const std::map<std::string, std::string>& version() const { return version_; }
+  // II at opening: the device's state (LASR, SCSP, STAT, ...).
+  const std::map<std::string, std::string>& state() const { return state_; }
   // The beams from AMIN to AMAX: angles, increment and range limits from PP.
   LaserGeometry Geometry() const;
 
@@ -65,7 +67,7 @@ class Scip2Laser {
 
  private:
   void Connect();     // open the transport (once)
-  void Initialise();  // SCIP2.0, VV, PP, BM
+  void Initialise();  // SCIP2.0, VV, II, PP, BM
   void Reconnect(const std::string& why);
   void Close();
   void Send(const std::string& command);
@@ -84,7 +86,7 @@ class Scip2Laser {
   int port_ = 0, baud_ = 115200;
   scip2::ReplyReader reader_;
   scip2::SensorParameters parameters_;
-  std::map<std::string, std::string> version_;
+  std::map<std::string, std::string> version_, state_;
   int reconnections_ = 0, dropped_replies_ = 0;
   bool laser_on_ = false;
   std::string last_problem_;  // BM sent since the last QT (GD needs it; MD turns it on itself)
