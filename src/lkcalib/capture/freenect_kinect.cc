@@ -22,7 +22,7 @@ namespace {
 void OnDepth(freenect_device* device, void* data, std::uint32_t timestamp) {
   auto* state = static_cast<FreenectKinect::State*>(freenect_get_user(device));
   const auto* values = static_cast<const std::uint16_t*>(data);
-  state->latest.assign(values, values + 640 * 480);
+  state->latest.assign(values, values + static_cast<std::ptrdiff_t>(640) * 480);
   state->timestamp = timestamp;
   ++state->frames;
 }

@@ -38,9 +38,8 @@ speed_t BaudConstant(int baud) {
     case 230400:
       return B230400;
     case 500000:
+    case 750000:  // not a termios speed; USB-ACM ignores the speed anyway
       return B500000;
-    case 750000:
-      return B500000;  // not a termios speed; USB-ACM ignores it anyway
     default:
       return 0;
   }
@@ -199,9 +198,11 @@ scip2::Reply Scip2Laser::Exchange(const std::string& command, bool key_value_lin
       }
       std::string error;
       if (!scip2::CheckReply(*reply, key_value_lines, &error)) {
-        last_problem_ = command + ": " + error;
+        problem = command;
+        problem += ": ";
+        problem += error;
+        last_problem_ = problem;
         ++dropped_replies_;
-        problem = command + ": " + error;
         continue;
       }
       return *reply;

@@ -185,7 +185,7 @@ std::string StreamCommand(bool three_characters, int start, int end, int cluster
 void ReplyReader::Append(const std::string& bytes) { buffer_ += bytes; }
 
 std::optional<Reply> ReplyReader::NextFor(const std::string& echo_prefix) {
-  const std::string marker = echo_prefix;
+  const std::string& marker = echo_prefix;
   size_t at = buffer_.find(marker);
   if (at == std::string::npos) {
     // Keep only what could still begin the echo.

@@ -52,7 +52,7 @@ bool CorrectPlane(const T measured_normal[3], const T& measured_distance, const 
 // The same on a Plane (canonical: d >= 0); baseline_focal = b fx of the nominal constants.
 inline Plane CorrectPlane(const Plane& measured, const DepthCorrection& correction,
                           double baseline_focal) {
-  const Plane m = measured.Canonical();
+  Plane m = measured.Canonical();
   double normal[3], distance = 0.0;
   const double measured_normal[3] = {m.normal.x(), m.normal.y(), m.normal.z()};
   if (!CorrectPlane(measured_normal, m.distance, correction.scale, correction.disparity_offset_px,
