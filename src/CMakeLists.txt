@@ -48,7 +48,7 @@ lkcalib_stage(lkcalib_correspondences SOURCES lkcalib/correspondences/pose_obser
 lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc PUBLIC lkcalib_common)
 lkcalib_stage(lkcalib_io
   SOURCES lkcalib/io/atomic_file.cc lkcalib/io/yaml_fields.cc lkcalib/io/geometry_yaml.cc
-          lkcalib/io/calibration.cc
+          lkcalib/io/calibration.cc lkcalib/io/calibration_export.cc
           lkcalib/io/correspondences.cc lkcalib/io/dataset.cc lkcalib/io/png.cc
   PUBLIC lkcalib_correspondences lkcalib_sensor yaml-cpp
   PRIVATE PNG::PNG)
@@ -117,6 +117,7 @@ add_executable(lkcalib
   lkcalib/cli/extract_command.cc
   lkcalib/cli/experiment_command.cc
   lkcalib/cli/record_command.cc
+  lkcalib/cli/export_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_sim_synthetic lkcalib_capture

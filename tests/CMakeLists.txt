@@ -27,7 +27,11 @@ lkcalib_test(calib_test
   calib/registry_test.cc)
 lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wallis_test.cc)
 lkcalib_test(extraction_test extraction/extraction_test.cc)
-lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc)
+lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc
+             io/calibration_export_test.cc)
+# The URDF export parsed back by urdfdom, the parser ROS uses (Debian liburdfdom-dev).
+find_package(urdfdom REQUIRED)
+target_link_libraries(io_test PRIVATE urdfdom::urdfdom_model)
 lkcalib_test(cli_test cli/calibrate_command_test.cc)
 lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc)
 # PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is

@@ -55,6 +55,43 @@ TEST_F(CalibrateCommand, RtDepthNeedsTheDepthCameraBlock) {
   EXPECT_EQ(Slurp(Path("old.yaml")), "old\n");
 }
 
+TEST_F(CalibrateCommand, ExportWritesEveryFormatAndRefusesBadInput) {
+  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code,
+            0);
+  ASSERT_EQ(
+      Lkcalib("calibrate --correspondences " + Path("c.yaml") + " --output " + Path("cal.yaml"))
+          .exit_code,
+      0);
+  const CommandRun urdf = Lkcalib("export --calibration " + Path("cal.yaml") +
+                                  " --format urdf --output " + Path("rig.urdf"));
+  ASSERT_EQ(urdf.exit_code, 0) << urdf.err;
+  EXPECT_NE(Slurp(Path("rig.urdf"))
+                .find("<joint name=\"camera_depth_optical_frame_to_laser\" "
+                      "type=\"fixed\">"),
+            std::string::npos);
+  const CommandRun yaml = Lkcalib("export --calibration " + Path("cal.yaml") +
+                                  " --method beam --format yaml --inverse");
+  ASSERT_EQ(yaml.exit_code, 0) << yaml.err;
+  EXPECT_NE(yaml.out.find("parent_frame: laser\nchild_frame: camera_depth_optical_frame"),
+            std::string::npos)
+      << yaml.out;
+  const CommandRun rt_yaml = Lkcalib("export --calibration " + Path("cal.yaml") + " --format yaml");
+  EXPECT_NE(rt_yaml.out.find("covariance_order: [x, y, z, rot_x, rot_y, rot_z]"),
+            std::string::npos);
+  const CommandRun ros2 = Lkcalib("export --calibration " + Path("cal.yaml") + " --format ros2-tf");
+  EXPECT_NE(ros2.out.find("ros2 run tf2_ros static_transform_publisher --x "), std::string::npos);
+  const CommandRun format = Lkcalib("export --calibration " + Path("cal.yaml") + " --format sdf");
+  EXPECT_EQ(format.exit_code, 2);
+  EXPECT_NE(format.err.find("--format: expected urdf, ros1-tf, ros2-tf or yaml"),
+            std::string::npos);
+  const CommandRun method =
+      Lkcalib("export --calibration " + Path("cal.yaml") + " --method rt-depth --format urdf");
+  EXPECT_EQ(method.exit_code, 2);
+  EXPECT_NE(method.err.find("cal.yaml: methods: --method asked for method 'rt-depth'"),
+            std::string::npos)
+      << method.err;
+}
+
 TEST_F(CalibrateCommand, SameInputGivesByteIdenticalOutput) {
   ASSERT_EQ(
       Lkcalib("generate --range-noise 0.01 --bad-poses 2 --poses 12 --output " + Path("c.yaml"))

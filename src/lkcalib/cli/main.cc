@@ -29,6 +29,8 @@ int Run(int argc, char** argv) {
   add("experiment",
       "Run an experiment config: simulate, extract, calibrate, tables (paper Tables 1-3)",
       &lkcalib::AddExperimentCommand);
+  add("export", "Export a calibration as a URDF joint, a ROS 1 or ROS 2 static transform, or YAML",
+      &lkcalib::AddExportCommand);
   add("record", "Record a dataset from a Kinect (libfreenect) and a SCIP 2.0 laser, pose by pose",
       &lkcalib::AddRecordCommand);
 #ifdef LKCALIB_HAVE_EMBREE
