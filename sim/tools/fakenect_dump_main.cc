@@ -6,7 +6,8 @@
 // then the frame as native little-endian 16-bit values, which fakenect copies as they are)
 // and `a-SECONDS-TIMESTAMP.dump` for the 12-byte freenect_raw_tilt_state (accelerometer x,
 // y, z as int16, tilt angle int8, a padding byte, tilt status int32), each before its frame.
-// Frames are `--period` seconds apart; fakenect sleeps to match.
+// Frames are `--period` seconds apart; fakenect sleeps to match. Each PGM ends in one NUL
+// byte past the frame (see below).
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstring>
@@ -61,6 +62,11 @@ int main(int argc, char** argv) {
       pgm << "P5 640 480 65535\n";
       pgm.write(reinterpret_cast<const char*>(raw.values.data()),
                 static_cast<std::streamsize>(raw.values.size() * 2));  // little-endian here
+      // One NUL after the frame (fakenect copies the frame's bytes only, so it is ignored):
+      // fakenect finds the header's end with strchr on the file's bytes, which are not a C
+      // string; without a NUL inside them a strict reader (AddressSanitizer's
+      // strict_string_checks) reads past the buffer.
+      pgm.put('\0');
       index << accel_name << "\n" << depth_name << "\n";
       ++frames;
     }
