@@ -18,7 +18,28 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kParameterNames[8] = {"rx", "ry", "rz", "tx", "ty", "tz", "scale", "offset"};
 
-// One pose: its measured plane and laser points; residuals one a point.
+// The coefficients c = H^T n' - d' e3 (H = [r1 r2 t]) of a pose's residuals under the
+// corrected plane (n', d'): a laser point p~ = (x, y, 1) has the residual
+// n' . (R p + t) - d' = p~ . c. False when the corrected plane is degenerate.
+template <typename T>
+bool ResidualCoefficients(const Eigen::Vector3d& measured_normal, double measured_distance,
+                          double baseline_focal, const T* const rotation_xyzw,
+                          const T* const translation, const T* const unit,
+                          Eigen::Matrix<T, 3, 1>* c) {
+  const T normal[3] = {T(measured_normal.x()), T(measured_normal.y()), T(measured_normal.z())};
+  T n[3], d;
+  if (!CorrectPlane(normal, T(measured_distance), unit[0], unit[1], baseline_focal, n, &d))
+    return false;
+  const Eigen::Map<const Eigen::Quaternion<T>> rotation(rotation_xyzw);
+  const Eigen::Matrix<T, 3, 3> r = rotation.toRotationMatrix();
+  const Eigen::Matrix<T, 3, 1> corrected(n[0], n[1], n[2]);
+  const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(translation);
+  *c = Eigen::Matrix<T, 3, 1>(r.col(0).dot(corrected), r.col(1).dot(corrected),
+                              t.dot(corrected) - d);
+  return true;
+}
+
+// One pose, one residual a laser point (what a robust loss needs).
 struct CorrectedPlaneResidual {
   CorrectedPlaneResidual(const PoseObservation& pose, double baseline_focal)
       : normal(pose.plane_in_depth.normal),
@@ -29,17 +50,12 @@ struct CorrectedPlaneResidual {
   template <typename T>
   bool operator()(const T* const rotation_xyzw, const T* const translation, const T* const unit,
                   T* residuals) const {
-    const T measured_normal[3] = {T(normal.x()), T(normal.y()), T(normal.z())};
-    T n[3], d;
-    if (!CorrectPlane(measured_normal, T(distance), unit[0], unit[1], baseline_focal, n, &d))
+    Eigen::Matrix<T, 3, 1> c;
+    if (!ResidualCoefficients(normal, distance, baseline_focal, rotation_xyzw, translation, unit,
+                              &c))
       return false;
-    const Eigen::Map<const Eigen::Quaternion<T>> rotation(rotation_xyzw);
-    const Eigen::Matrix<T, 3, 3> r = rotation.toRotationMatrix();
-    const Eigen::Matrix<T, 3, 1> normal_t(n[0], n[1], n[2]);
-    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(translation);
     for (size_t i = 0; i < points.size(); ++i) {
-      const Eigen::Matrix<T, 3, 1> p(T(points[i].x()), T(points[i].y()), T(0));
-      residuals[i] = normal_t.dot(r * p + t) - d;
+      residuals[i] = T(points[i].x()) * c(0) + T(points[i].y()) * c(1) + c(2);
     }
     return true;
   }
@@ -50,9 +66,9 @@ struct CorrectedPlaneResidual {
   const double baseline_focal;
 };
 
-// The same cost compressed to three residuals a pose (calib/pose_compression.h): each
-// point's residual is p~_i . c with p~ = (x, y, 1) and c = H^T n' - d' e3, H = [r1 r2 t], so
-// sum_i r_i^2 = |P c|^2 = |R c|^2 with R the pose's QR factor: the same cost and J^T J.
+// The same cost compressed to three residuals a pose (calib/pose_compression.h):
+// sum_i (p~_i . c)^2 = |P c|^2 = |R c|^2 with R the QR factor of the pose's homogeneous
+// points P: the same cost and J^T J.
 struct CompressedCorrectedPlaneResidual {
   CompressedCorrectedPlaneResidual(const PoseObservation& pose, double baseline_focal)
       : r_factor(CompressPose(pose).r_factor),
@@ -63,16 +79,10 @@ struct CompressedCorrectedPlaneResidual {
   template <typename T>
   bool operator()(const T* const rotation_xyzw, const T* const translation, const T* const unit,
                   T* residuals) const {
-    const T measured_normal[3] = {T(normal.x()), T(normal.y()), T(normal.z())};
-    T n[3], d;
-    if (!CorrectPlane(measured_normal, T(distance), unit[0], unit[1], baseline_focal, n, &d))
+    Eigen::Matrix<T, 3, 1> c;
+    if (!ResidualCoefficients(normal, distance, baseline_focal, rotation_xyzw, translation, unit,
+                              &c))
       return false;
-    const Eigen::Map<const Eigen::Quaternion<T>> rotation(rotation_xyzw);
-    const Eigen::Matrix<T, 3, 3> r = rotation.toRotationMatrix();
-    const Eigen::Matrix<T, 3, 1> normal_t(n[0], n[1], n[2]);
-    const Eigen::Map<const Eigen::Matrix<T, 3, 1>> t(translation);
-    const Eigen::Matrix<T, 3, 1> c(r.col(0).dot(normal_t), r.col(1).dot(normal_t),
-                                   t.dot(normal_t) - d);
     const Eigen::Matrix<T, 3, 1> compressed = r_factor.cast<T>() * c;
     for (int k = 0; k < 3; ++k) residuals[k] = compressed(k);
     return true;
