@@ -2,7 +2,7 @@
 // "Capture from real devices"): per pose the per-beam median of K laser scans (one SCIP 2.0
 // stream, capture/scip2_laser.h) and one Kinect depth frame with its raw disparity and
 // accelerometer (capture/freenect_kinect.h); a pose has only what the devices given give.
-// Every pose's files are written, then the manifest is rewritten atomically, so Ctrl-C, a
+// Every pose's files are written atomically (io/atomic_file.h), then the manifest, so Ctrl-C, a
 // device failure or SIGKILL leaves every finished pose and a manifest `extract` reads.
 #include <poll.h>
 #include <unistd.h>
@@ -53,14 +53,6 @@ LaserScanRecord MedianScan(const std::vector<LaserScanRecord>& scans) {
     median.ranges[i] = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
   }
   return median;
-}
-
-// Writes a 16-bit PNG through a temporary file and a rename: never half a file.
-void WritePngAtomically(const std::string& path, int width, int height,
-                        const std::vector<std::uint16_t>& values) {
-  const std::string temporary = path + ".partial";
-  WritePng16(temporary, width, height, values);
-  fs::rename(temporary, path);
 }
 
 std::string LiveLine(Scip2Laser* laser, FreenectKinect* kinect, const DepthIntrinsics& depth) {
@@ -161,9 +153,9 @@ int RunRecord(RecordArgs args) {
         const KinectFrame frame = kinect->Grab();
         pose.depth = "depth/" + stem.str() + ".png";
         pose.depth_raw = "depth/" + stem.str() + "_raw.png";
-        WritePngAtomically(dataset.Path(pose.depth_raw), 640, 480, frame.raw);
+        WritePng16(dataset.Path(pose.depth_raw), 640, 480, frame.raw);
         const std::vector<std::uint16_t> depth = RawToDepth(frame.raw, args.depth);
-        WritePngAtomically(dataset.Path(pose.depth), 640, 480, depth);
+        WritePng16(dataset.Path(pose.depth), 640, 480, depth);
         pose.accelerometer = frame.accelerometer;
         const long valid =
             std::count_if(depth.begin(), depth.end(), [](std::uint16_t v) { return v; });
