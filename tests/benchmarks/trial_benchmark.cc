@@ -1,8 +1,8 @@
 // One Monte-Carlo trial of a sweep (issue "Monte-Carlo sweeps"):
 //   build/tests/trial_benchmark --benchmark_min_time=2
 // BM_SimulatedTrial16Poses: the paper's chessboard capture rendered, extracted in memory
-// and calibrated with every method (the paper's five and rt-depth) on one core; the counters split the time into
-// rendering, extraction and solving (seconds a trial). Goal: <= 0.25 s a trial.
+// and calibrated with every method (the paper's five and rt-depth) on one core; the counters split
+// the time into rendering, extraction and solving (seconds a trial). Goal: <= 0.25 s a trial.
 // BM_AnalyticTrial16Poses: the paper's methods on analytic correspondences (crlb_analytic;
 // they have no depth camera, so no rt-depth).
 #include <benchmark/benchmark.h>
