@@ -45,7 +45,8 @@ lkcalib_stage(lkcalib_geometry SOURCES lkcalib/geometry/rigid_transform.cc
               PUBLIC lkcalib_common Eigen3::Eigen)
 lkcalib_stage(lkcalib_correspondences SOURCES lkcalib/correspondences/pose_observation.cc
               PUBLIC lkcalib_geometry)
-lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc PUBLIC lkcalib_common)
+lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc lkcalib/sensor/laser_scan.cc
+              PUBLIC lkcalib_common)
 lkcalib_stage(lkcalib_io
   SOURCES lkcalib/io/atomic_file.cc lkcalib/io/yaml_fields.cc lkcalib/io/geometry_yaml.cc
           lkcalib/io/calibration.cc lkcalib/io/calibration_export.cc
@@ -110,6 +111,38 @@ lkcalib_stage(lkcalib_capture
   PUBLIC lkcalib_sensor lkcalib_io
   PRIVATE PkgConfig::FREENECT)
 
+# Imports of recordings and files (design.md puts them in io/; they are their own stage so
+# that io, which every stage links, does not pull rosbag_storage, Boost and PCL io).
+# ROS1 bags through Debian's rosbag_storage and sensor_msgs (catkin CMake configs; their
+# .pc files are broken). Catkin's config runs Python: the Debian interpreter, so that an
+# interpreter first on PATH without Debian's python3 modules does not break configuring.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(rosbag_storage REQUIRED)
+find_package(sensor_msgs REQUIRED)
+# rosbag_storage's config leaves out the message (de)serialisation it uses.
+find_package(roscpp_serialization REQUIRED)
+# PCD scans through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C.
+find_package(MPI COMPONENTS C)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(ZLIB REQUIRED)
+lkcalib_stage(lkcalib_import
+  SOURCES lkcalib/import/ros_messages.cc lkcalib/import/pose_split.cc
+          lkcalib/import/imported_dataset.cc lkcalib/import/stream_import.cc
+          lkcalib/import/cdr.cc lkcalib/import/mcap_recording.cc lkcalib/import/ros1_bag.cc
+          lkcalib/import/file_import.cc
+  PUBLIC lkcalib_io
+  PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES}
+          PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
+target_include_directories(lkcalib_import SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS}
+                                                         ${roscpp_serialization_INCLUDE_DIRS}
+                                                         ${sensor_msgs_INCLUDE_DIRS}
+                                                         ${PCL_INCLUDE_DIRS})
+target_compile_definitions(lkcalib_import PRIVATE ${PCL_DEFINITIONS})
+
 add_executable(lkcalib
   lkcalib/cli/main.cc
   lkcalib/cli/calibrate_command.cc
@@ -118,9 +151,11 @@ add_executable(lkcalib
   lkcalib/cli/experiment_command.cc
   lkcalib/cli/record_command.cc
   lkcalib/cli/export_command.cc
+  lkcalib/cli/import_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_sim_synthetic lkcalib_capture
+                                      lkcalib_import
                                       CLI11::CLI11)
 if(LKCALIB_HAVE_EMBREE)
   target_sources(lkcalib PRIVATE lkcalib/cli/simulate_command.cc lkcalib/cli/sweep_command.cc)

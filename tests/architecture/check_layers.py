@@ -20,12 +20,13 @@ ALLOWED = {
     "eval": {"common", "geometry", "correspondences", "calib"},
     "extraction": {"common", "geometry", "correspondences", "sensor"},
     "capture": {"common", "geometry", "correspondences", "sensor", "io"},
+    "import": {"common", "geometry", "correspondences", "sensor", "io"},
     "sim/synthetic": {"common", "geometry", "correspondences"},
     "sim": {"common", "geometry", "correspondences", "sensor", "io", "sim/synthetic"},
     "experiment": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
                    "extraction", "sim", "sim/synthetic"},
     "cli": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-            "extraction", "experiment", "sim", "sim/synthetic", "capture"},
+            "extraction", "experiment", "sim", "sim/synthetic", "capture", "import"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 

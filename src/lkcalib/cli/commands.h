@@ -15,6 +15,7 @@ CommandRunner AddExtractCommand(CLI::App* app);
 CommandRunner AddExperimentCommand(CLI::App* app);
 CommandRunner AddRecordCommand(CLI::App* app);
 CommandRunner AddExportCommand(CLI::App* app);
+CommandRunner AddImportCommand(CLI::App* app);
 #ifdef LKCALIB_HAVE_EMBREE
 CommandRunner AddSimulateCommand(CLI::App* app);
 CommandRunner AddSweepCommand(CLI::App* app);

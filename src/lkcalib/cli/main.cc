@@ -29,6 +29,9 @@ int Run(int argc, char** argv) {
   add("experiment",
       "Run an experiment config: simulate, extract, calibrate, tables (paper Tables 1-3)",
       &lkcalib::AddExperimentCommand);
+  add("import",
+      "Import a ROS1 bag, a ROS 2 MCAP file, TUM RGB-D depth, PCD or laser CSV scans as a dataset",
+      &lkcalib::AddImportCommand);
   add("export", "Export a calibration as a URDF joint, a ROS 1 or ROS 2 static transform, or YAML",
       &lkcalib::AddExportCommand);
   add("record", "Record a dataset from a Kinect (libfreenect) and a SCIP 2.0 laser, pose by pose",

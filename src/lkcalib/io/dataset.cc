@@ -76,34 +76,45 @@ Dataset ReadDataset(const std::string& folder) {
   dataset.folder = folder;
   if (root["source"]) dataset.source = file.String(root["source"], "source");
 
-  const YAML::Node depth = file.Require(root, "", "depth_camera");
+  // depth_camera and laser may be left out when no pose has that device's data (an
+  // import of one device); the poses are checked against that below.
+  dataset.has_depth_camera = static_cast<bool>(root["depth_camera"]);
+  if (dataset.has_depth_camera) {
+    const YAML::Node depth = root["depth_camera"];
+    DepthIntrinsics& d = dataset.depth_camera;
+    d.width = file.Integer(file.Require(depth, "depth_camera", "width"), "depth_camera.width");
+    d.height = file.Integer(file.Require(depth, "depth_camera", "height"), "depth_camera.height");
+    d.fx = file.FiniteDouble(file.Require(depth, "depth_camera", "fx"), "depth_camera.fx");
+    d.fy = file.FiniteDouble(file.Require(depth, "depth_camera", "fy"), "depth_camera.fy");
+    d.cx = file.FiniteDouble(file.Require(depth, "depth_camera", "cx"), "depth_camera.cx");
+    d.cy = file.FiniteDouble(file.Require(depth, "depth_camera", "cy"), "depth_camera.cy");
+    if (depth["baseline"])
+      d.baseline = file.FiniteDouble(depth["baseline"], "depth_camera.baseline");
+    if (depth["raw_offset"])
+      d.raw_offset = file.FiniteDouble(depth["raw_offset"], "depth_camera.raw_offset");
+    d.depth_scale = file.FiniteDouble(file.Require(depth, "depth_camera", "depth_scale"),
+                                      "depth_camera.depth_scale");
+    if (d.width <= 0 || d.height <= 0 || !(d.fx > 0) || !(d.fy > 0) || !(d.depth_scale > 0)) {
+      file.Fail("depth_camera", "expected positive width, height, fx, fy and depth_scale");
+    }
+  }
   DepthIntrinsics& d = dataset.depth_camera;
-  d.width = file.Integer(file.Require(depth, "depth_camera", "width"), "depth_camera.width");
-  d.height = file.Integer(file.Require(depth, "depth_camera", "height"), "depth_camera.height");
-  d.fx = file.FiniteDouble(file.Require(depth, "depth_camera", "fx"), "depth_camera.fx");
-  d.fy = file.FiniteDouble(file.Require(depth, "depth_camera", "fy"), "depth_camera.fy");
-  d.cx = file.FiniteDouble(file.Require(depth, "depth_camera", "cx"), "depth_camera.cx");
-  d.cy = file.FiniteDouble(file.Require(depth, "depth_camera", "cy"), "depth_camera.cy");
-  if (depth["baseline"]) d.baseline = file.FiniteDouble(depth["baseline"], "depth_camera.baseline");
-  if (depth["raw_offset"])
-    d.raw_offset = file.FiniteDouble(depth["raw_offset"], "depth_camera.raw_offset");
-  d.depth_scale = file.FiniteDouble(file.Require(depth, "depth_camera", "depth_scale"),
-                                    "depth_camera.depth_scale");
-  if (d.width <= 0 || d.height <= 0 || !(d.fx > 0) || !(d.fy > 0) || !(d.depth_scale > 0)) {
-    file.Fail("depth_camera", "expected positive width, height, fx, fy and depth_scale");
-  }
 
-  const YAML::Node laser = file.Require(root, "", "laser");
-  LaserGeometry& l = dataset.laser;
-  l.angle_min = file.FiniteDouble(file.Require(laser, "laser", "angle_min"), "laser.angle_min");
-  l.angle_increment =
-      file.FiniteDouble(file.Require(laser, "laser", "angle_increment"), "laser.angle_increment");
-  l.beams = file.Integer(file.Require(laser, "laser", "beams"), "laser.beams");
-  l.range_min = file.FiniteDouble(file.Require(laser, "laser", "range_min"), "laser.range_min");
-  l.range_max = file.FiniteDouble(file.Require(laser, "laser", "range_max"), "laser.range_max");
-  if (l.beams <= 0 || !(l.angle_increment != 0) || !(l.range_max > l.range_min)) {
-    file.Fail("laser", "expected beams > 0, angle_increment != 0, range_max > range_min");
+  dataset.has_laser = static_cast<bool>(root["laser"]);
+  if (dataset.has_laser) {
+    const YAML::Node laser = root["laser"];
+    LaserGeometry& l = dataset.laser;
+    l.angle_min = file.FiniteDouble(file.Require(laser, "laser", "angle_min"), "laser.angle_min");
+    l.angle_increment =
+        file.FiniteDouble(file.Require(laser, "laser", "angle_increment"), "laser.angle_increment");
+    l.beams = file.Integer(file.Require(laser, "laser", "beams"), "laser.beams");
+    l.range_min = file.FiniteDouble(file.Require(laser, "laser", "range_min"), "laser.range_min");
+    l.range_max = file.FiniteDouble(file.Require(laser, "laser", "range_max"), "laser.range_max");
+    if (l.beams <= 0 || !(l.angle_increment != 0) || !(l.range_max > l.range_min)) {
+      file.Fail("laser", "expected beams > 0, angle_increment != 0, range_max > range_min");
+    }
   }
+  LaserGeometry& l = dataset.laser;
 
   if (root["ground_truth"]) {
     const YAML::Node truth = root["ground_truth"];
@@ -127,6 +138,12 @@ Dataset ReadDataset(const std::string& folder) {
     if (node["laser"]) pose.laser = context.String(node["laser"], "laser");
     if (pose.depth.empty() && pose.laser.empty())
       context.Fail("depth", "expected a depth frame, a laser scan or both");
+    if (!pose.depth.empty() && !dataset.has_depth_camera)
+      file.Fail("depth_camera", "expected the depth camera's block: pose " +
+                                    std::to_string(pose.id) + " has depth");
+    if (!pose.laser.empty() && !dataset.has_laser)
+      file.Fail("laser", "expected the laser's block: pose " + std::to_string(pose.id) +
+                             " has a laser scan");
     if (node["accelerometer"]) {
       const std::vector<double> a = context.FiniteVector(node["accelerometer"], "accelerometer", 3);
       pose.accelerometer = std::array<double, 3>{a[0], a[1], a[2]};
@@ -158,16 +175,19 @@ std::string FormatManifest(const Dataset& dataset) {
   const LaserGeometry& l = dataset.laser;
   out << "format: " << kDatasetFormat << "\n";
   if (!dataset.source.empty()) out << "source: \"" << dataset.source << "\"\n";
-  out << "depth_camera: {width: " << d.width << ", height: " << d.height
-      << ", fx: " << RoundTrip(d.fx) << ", fy: " << RoundTrip(d.fy) << ", cx: " << RoundTrip(d.cx)
-      << ", cy: " << RoundTrip(d.cy) << ", baseline: " << RoundTrip(d.baseline)
-      << ", depth_scale: " << RoundTrip(d.depth_scale);
-  if (d.raw_offset > 0) out << ", raw_offset: " << RoundTrip(d.raw_offset);
-  out << "}   # PNG value x depth_scale = m\n";
-  out << "laser: {angle_min: " << RoundTrip(l.angle_min)
-      << ", angle_increment: " << RoundTrip(l.angle_increment) << ", beams: " << l.beams
-      << ", range_min: " << RoundTrip(l.range_min) << ", range_max: " << RoundTrip(l.range_max)
-      << "}   # rad, m\n";
+  if (dataset.has_depth_camera) {
+    out << "depth_camera: {width: " << d.width << ", height: " << d.height
+        << ", fx: " << RoundTrip(d.fx) << ", fy: " << RoundTrip(d.fy) << ", cx: " << RoundTrip(d.cx)
+        << ", cy: " << RoundTrip(d.cy) << ", baseline: " << RoundTrip(d.baseline)
+        << ", depth_scale: " << RoundTrip(d.depth_scale);
+    if (d.raw_offset > 0) out << ", raw_offset: " << RoundTrip(d.raw_offset);
+    out << "}   # PNG value x depth_scale = m\n";
+  }
+  if (dataset.has_laser)
+    out << "laser: {angle_min: " << RoundTrip(l.angle_min)
+        << ", angle_increment: " << RoundTrip(l.angle_increment) << ", beams: " << l.beams
+        << ", range_min: " << RoundTrip(l.range_min) << ", range_max: " << RoundTrip(l.range_max)
+        << "}   # rad, m\n";
   if (dataset.depth_from_laser) {
     out << "ground_truth:\n  depth_from_laser: " << FormatTransform(*dataset.depth_from_laser)
         << "\n";

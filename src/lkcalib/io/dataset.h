@@ -43,6 +43,10 @@ struct DatasetPose {
 struct Dataset {
   std::string folder;  // absolute or relative folder of the manifest
   std::string source;  // simulated / recorded / imported, free text
+  // A dataset of one device (an import of laser scans or of depth only) leaves the other
+  // device's block out; no pose then refers to that device.
+  bool has_depth_camera = true;
+  bool has_laser = true;
   DepthIntrinsics depth_camera;
   LaserGeometry laser;
   std::optional<RigidTransform> depth_from_laser;  // ground truth, simulated data only

@@ -21,4 +21,8 @@ struct LaserScanRecord {
   std::vector<std::optional<double>> intensities;
 };
 
+// The per-beam median of the valid ranges of `scans` (same beam count; empty where no
+// scan has a valid range) with no intensities: a static pose's repeated scans as one.
+LaserScanRecord MedianScan(const std::vector<LaserScanRecord>& scans);
+
 }  // namespace lkcalib

@@ -1,0 +1,391 @@
+#include "lkcalib/import/file_import.h"
+
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "lkcalib/common/error.h"
+#include "lkcalib/io/png.h"
+
+namespace lkcalib {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::stringstream stream(line);
+  while (std::getline(stream, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+// A number as rostopic prints it (Python repr: 1.5, inf, -inf, nan); nullopt otherwise.
+std::optional<double> ParseNumber(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  if (text == "inf" || text == "+inf") return INFINITY;
+  if (text == "-inf") return -INFINITY;
+  if (text == "nan" || text == "-nan") return NAN;
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::string ReadWholeFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open " + what);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+RostopicScans ParseRostopicLaserCsv(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line))
+    throw InputError(path +
+                     ": header: expected the `rostopic echo -p` header line, got an empty file");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::vector<std::string> header = SplitCsv(line);
+  std::map<std::string, size_t> column;
+  for (size_t i = 0; i < header.size(); ++i) column.emplace(header[i], i);
+  auto require = [&](const std::string& name) {
+    const auto it = column.find(name);
+    if (it == column.end())
+      throw InputError(path + ": header: expected a column " + name +
+                       " (a `rostopic echo -p` sensor_msgs/LaserScan CSV)");
+    return it->second;
+  };
+  const size_t time_column = require("%time");
+  const size_t angle_min = require("field.angle_min");
+  const size_t angle_increment = require("field.angle_increment");
+  const size_t range_min = require("field.range_min");
+  const size_t range_max = require("field.range_max");
+  std::vector<size_t> ranges, intensities;
+  for (size_t k = 0;; ++k) {
+    const auto it = column.find("field.ranges" + std::to_string(k));
+    if (it == column.end()) break;
+    ranges.push_back(it->second);
+  }
+  for (size_t k = 0; k < ranges.size(); ++k) {
+    const auto it = column.find("field.intensities" + std::to_string(k));
+    if (it == column.end()) break;
+    intensities.push_back(it->second);
+  }
+  if (ranges.size() < 2)
+    throw InputError(path + ": header: expected columns field.ranges0, field.ranges1, ...");
+  if (intensities.size() != ranges.size()) intensities.clear();
+
+  RostopicScans result;
+  int line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> fields = SplitCsv(line);
+    const std::string where = path + ": line " + std::to_string(line_number);
+    if (fields.size() != header.size())
+      throw InputError(where + ": expected " + std::to_string(header.size()) +
+                       " fields as the header, got " + std::to_string(fields.size()));
+    auto number = [&](size_t index, const std::string& name) {
+      const std::optional<double> value = ParseNumber(fields[index]);
+      if (!value || !std::isfinite(*value))
+        throw InputError(where + ": " + name + ": expected a finite number, got \"" +
+                         EscapeNonPrintable(fields[index]) + "\"");
+      return *value;
+    };
+    LaserGeometry geometry;
+    geometry.angle_min = number(angle_min, "field.angle_min");
+    geometry.angle_increment = number(angle_increment, "field.angle_increment");
+    geometry.range_min = number(range_min, "field.range_min");
+    geometry.range_max = number(range_max, "field.range_max");
+    geometry.beams = static_cast<int>(ranges.size());
+    if (geometry.angle_increment == 0.0 || !(geometry.range_min >= 0.0) ||
+        !(geometry.range_max > geometry.range_min))
+      throw InputError(where +
+                       ": field.angle_increment, field.range_min, field.range_max: "
+                       "expected a non-zero increment and 0 <= range_min < range_max");
+    if (result.scans.empty()) {
+      result.geometry = geometry;
+    } else if (std::abs(geometry.angle_min - result.geometry.angle_min) > 1e-9 ||
+               std::abs(geometry.angle_increment - result.geometry.angle_increment) > 1e-12) {
+      throw InputError(where +
+                       ": field.angle_min, field.angle_increment: expected the first "
+                       "row's geometry");
+    }
+    const double time = number(time_column, "%time") * 1e-9;
+    LaserScanRecord scan;
+    scan.angles.resize(ranges.size());
+    scan.ranges.resize(ranges.size());
+    scan.intensities.resize(ranges.size());
+    for (size_t k = 0; k < ranges.size(); ++k) {
+      scan.angles[k] =
+          result.geometry.angle_min + static_cast<double>(k) * result.geometry.angle_increment;
+      const std::optional<double> r = ParseNumber(fields[ranges[k]]);
+      if (!r)
+        throw InputError(where + ": field.ranges" + std::to_string(k) +
+                         ": expected a number, inf or nan, got \"" +
+                         EscapeNonPrintable(fields[ranges[k]]) + "\"");
+      if (std::isfinite(*r) && *r >= geometry.range_min && *r <= geometry.range_max)
+        scan.ranges[k] = *r;
+      if (!intensities.empty()) {
+        const std::optional<double> i = ParseNumber(fields[intensities[k]]);
+        if (i && std::isfinite(*i)) scan.intensities[k] = *i;
+      }
+    }
+    result.scans.push_back(std::move(scan));
+    result.times.push_back(time);
+  }
+  if (result.scans.empty()) throw InputError(path + ": expected at least one scan row");
+  return result;
+}
+
+RostopicScans ReadRostopicLaserCsv(const std::string& path) {
+  return ParseRostopicLaserCsv(ReadWholeFile(path, "laser CSV"), path);
+}
+
+std::vector<std::array<double, 2>> ReadPcdPoints(const std::string& path) {
+  pcl::PCLPointCloud2 cloud;
+  pcl::PCDReader reader;
+  int status = -1;
+  try {
+    status = reader.read(path, cloud);
+  } catch (const std::exception& error) {
+    throw InputError(path + ": cannot read as PCD: " + error.what());
+  }
+  if (status < 0) throw InputError(path + ": cannot read as PCD (PCL io refused it)");
+  bool has_x = false, has_y = false;
+  for (const pcl::PCLPointField& field : cloud.fields) {
+    has_x = has_x || field.name == "x";
+    has_y = has_y || field.name == "y";
+  }
+  if (!has_x || !has_y) throw InputError(path + ": FIELDS: expected x and y");
+  pcl::PointCloud<pcl::PointXYZ> points;
+  try {
+    pcl::fromPCLPointCloud2(cloud, points);
+  } catch (const std::exception& error) {
+    throw InputError(path + ": points: " + error.what());
+  }
+  std::vector<std::array<double, 2>> returns;
+  for (const pcl::PointXYZ& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    if (p.x == 0.0F && p.y == 0.0F && p.z == 0.0F) continue;
+    if (std::abs(p.z) > 1e-6F)
+      throw InputError(path + ": z: expected a 2-D scan (z = 0), got " + std::to_string(p.z));
+    returns.push_back({p.x, p.y});
+  }
+  return returns;
+}
+
+BinnedScans BinScans(const std::vector<std::vector<std::array<double, 2>>>& scans,
+                     double angle_increment, const std::string& where) {
+  std::vector<double> gaps;
+  double lowest = INFINITY, highest = -INFINITY;
+  for (const auto& scan : scans) {
+    std::vector<double> angles;
+    for (const auto& p : scan) angles.push_back(std::atan2(p[1], p[0]));
+    std::sort(angles.begin(), angles.end());
+    for (size_t i = 1; i < angles.size(); ++i) {
+      if (angles[i] - angles[i - 1] > 1e-6) gaps.push_back(angles[i] - angles[i - 1]);
+    }
+    if (!angles.empty())
+      lowest = std::min(lowest, angles.front()), highest = std::max(highest, angles.back());
+  }
+  if (!std::isfinite(lowest)) throw InputError(where + ": expected at least one return");
+  if (angle_increment <= 0.0) {
+    if (gaps.empty())
+      throw InputError(where +
+                       ": angle increment: expected two returns at "
+                       "different angles to infer it (or give it)");
+    std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+    angle_increment = gaps[gaps.size() / 2];
+  }
+  const double span = (highest - lowest) / angle_increment;
+  if (!(span < 100000.0))
+    throw InputError(where + ": angle increment: " + std::to_string(angle_increment) +
+                     " rad gives more than 100000 beams");
+  BinnedScans binned;
+  binned.geometry.angle_min = lowest;
+  binned.geometry.angle_increment = angle_increment;
+  binned.geometry.beams = static_cast<int>(std::lround(span)) + 1;
+  double range_min = INFINITY, range_max = 0;
+  for (const auto& scan : scans) {
+    LaserScanRecord record;
+    const auto n = static_cast<size_t>(binned.geometry.beams);
+    record.angles.resize(n);
+    record.ranges.resize(n);
+    record.intensities.resize(n);
+    for (size_t k = 0; k < n; ++k)
+      record.angles[k] = lowest + static_cast<double>(k) * angle_increment;
+    for (const auto& p : scan) {
+      const double r = std::hypot(p[0], p[1]);
+      const long k = std::lround((std::atan2(p[1], p[0]) - lowest) / angle_increment);
+      if (k < 0 || k >= binned.geometry.beams) continue;
+      auto& beam = record.ranges[static_cast<size_t>(k)];
+      if (!beam || r < *beam) beam = r;
+      range_min = std::min(range_min, r);
+      range_max = std::max(range_max, r);
+    }
+    binned.scans.push_back(std::move(record));
+  }
+  binned.geometry.range_min = range_min;
+  binned.geometry.range_max = range_max;
+  return binned;
+}
+
+FileImport ImportFiles(const FileImportOptions& options, const std::string& out) {
+  RequireEmptyOutput(out);
+  if (options.tum_folder.empty() && options.laser_csvs.empty() && options.pcd_folder.empty())
+    throw InputError(out + ": input: expected a TUM folder, laser CSV files or a PCD folder");
+  if (!options.laser_csvs.empty() && !options.pcd_folder.empty())
+    throw InputError(options.pcd_folder +
+                     ": input: expected laser CSV files or a PCD folder, "
+                     "not both");
+  // Depth: TUM.
+  std::vector<double> depth_times;
+  std::vector<std::string> depth_files;
+  const std::string where = !options.tum_folder.empty()   ? options.tum_folder
+                            : !options.pcd_folder.empty() ? options.pcd_folder
+                                                          : options.laser_csvs.front();
+  if (!options.tum_folder.empty()) {
+    const std::string list = (fs::path(options.tum_folder) / "depth.txt").string();
+    std::istringstream in(ReadWholeFile(list, "TUM depth list"));
+    std::string line;
+    int line_number = 0;
+    while (std::getline(in, line)) {
+      ++line_number;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream fields(line);
+      std::string stamp, file, extra;
+      fields >> stamp >> file;
+      const std::optional<double> time = ParseNumber(stamp);
+      if (!time || file.empty() || (fields >> extra))
+        throw InputError(list + ": line " + std::to_string(line_number) +
+                         ": expected `timestamp filename`, got \"" + EscapeNonPrintable(line) +
+                         "\"");
+      depth_times.push_back(*time);
+      depth_files.push_back((fs::path(options.tum_folder) / file).string());
+    }
+    if (depth_times.empty()) throw InputError(list + ": expected at least one depth frame");
+  }
+  // Laser: CSV files or PCD files.
+  std::vector<double> scan_times;
+  std::vector<int> scan_groups;
+  std::vector<LaserScanRecord> scans;
+  std::optional<LaserGeometry> geometry;
+  for (size_t f = 0; f < options.laser_csvs.size(); ++f) {
+    RostopicScans file = ReadRostopicLaserCsv(options.laser_csvs[f]);
+    if (!geometry) geometry = file.geometry;
+    if (file.geometry.beams != geometry->beams ||
+        std::abs(file.geometry.angle_min - geometry->angle_min) > 1e-9 ||
+        std::abs(file.geometry.angle_increment - geometry->angle_increment) > 1e-12)
+      throw InputError(options.laser_csvs[f] +
+                       ": field.angle_min, field.angle_increment, "
+                       "field.ranges: expected the geometry of " +
+                       options.laser_csvs.front());
+    for (size_t i = 0; i < file.scans.size(); ++i) {
+      scans.push_back(std::move(file.scans[i]));
+      scan_times.push_back(file.times[i]);
+      scan_groups.push_back(static_cast<int>(f));
+    }
+  }
+  if (!options.pcd_folder.empty()) {
+    std::vector<std::string> files;
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(options.pcd_folder, error)) {
+      if (entry.path().extension() == ".pcd") files.push_back(entry.path().string());
+    }
+    if (error) throw InputError(options.pcd_folder + ": cannot list the PCD folder");
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError(options.pcd_folder + ": expected .pcd files");
+    std::vector<std::vector<std::array<double, 2>>> points;
+    bool stamped = true;
+    for (const std::string& file : files) {
+      points.push_back(ReadPcdPoints(file));
+      const std::string stem = fs::path(file).stem().string();
+      stamped = stamped && !stem.empty() &&
+                std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; });
+    }
+    BinnedScans binned = BinScans(points, options.pcd_angle_increment, options.pcd_folder);
+    geometry = binned.geometry;
+    for (size_t f = 0; f < files.size(); ++f) {
+      scans.push_back(std::move(binned.scans[f]));
+      scan_times.push_back(stamped ? std::stod(fs::path(files[f]).stem().string()) * 1e-9
+                                   : static_cast<double>(f) * 2.0 * options.split.pose_gap);
+      scan_groups.push_back(static_cast<int>(f));
+    }
+  }
+
+  const std::vector<SelectedPose> selected =
+      SplitPoses(depth_times, scan_times, scan_groups, options.split, where);
+  Dataset header;
+  std::vector<ImportedPose> poses;
+  header.has_depth_camera = !depth_times.empty();
+  if (!depth_times.empty()) {
+    DepthIntrinsics intrinsics;
+    intrinsics.fx = 525.0, intrinsics.fy = 525.0, intrinsics.cx = 319.5, intrinsics.cy = 239.5;
+    if (options.intrinsics) intrinsics = *options.intrinsics;
+    intrinsics.depth_scale = 1.0 / 5000.0;
+    intrinsics.raw_offset = 0.0;
+    bool sized = false;
+    for (const SelectedPose& s : selected) {
+      const std::string& file = depth_files[*s.depth];
+      const GrayImage image = ReadGrayPng(file);
+      if (image.bit_depth != 16)
+        throw InputError(file + ": expected a 16-bit TUM depth PNG (5000 per metre), got 8 bits");
+      if (!sized) intrinsics.width = image.width, intrinsics.height = image.height, sized = true;
+      if (image.width != intrinsics.width || image.height != intrinsics.height)
+        throw InputError(file + ": size: expected " + std::to_string(intrinsics.width) + "x" +
+                         std::to_string(intrinsics.height) + " as the first pose's");
+      ImportedPose pose;
+      pose.depth = DepthImage{image.width, image.height, image.values};
+      pose.time = s.time;
+      poses.push_back(std::move(pose));
+    }
+    header.depth_camera = intrinsics;
+  } else {
+    for (const SelectedPose& s : selected)
+      poses.push_back(ImportedPose{std::nullopt, std::nullopt, s.time, 0});
+  }
+  if (geometry) header.laser = *geometry;
+  for (size_t p = 0; p < selected.size(); ++p) {
+    std::vector<LaserScanRecord> inside;
+    for (size_t i : selected[p].scans) inside.push_back(scans[i]);
+    poses[p].scans = static_cast<int>(inside.size());
+    if (!inside.empty()) poses[p].laser = MedianScan(inside);
+  }
+  std::string source = "imported:";
+  if (!options.tum_folder.empty()) source += " TUM " + options.tum_folder;
+  if (!options.laser_csvs.empty())
+    source += " laser CSV " + options.laser_csvs.front() +
+              (options.laser_csvs.size() > 1
+                   ? " and " + std::to_string(options.laser_csvs.size() - 1) + " more"
+                   : "");
+  if (!options.pcd_folder.empty()) source += " PCD " + options.pcd_folder;
+  header.source = source;
+  header.has_laser = geometry.has_value();
+  FileImport result;
+  result.dataset = WriteImportedDataset(out, header, poses);
+  for (ImportedPose& pose : poses) pose.depth.reset(), pose.laser.reset();
+  result.poses = std::move(poses);
+  return result;
+}
+
+}  // namespace lkcalib

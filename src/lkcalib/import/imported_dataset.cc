@@ -1,0 +1,52 @@
+#include "lkcalib/import/imported_dataset.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "lkcalib/common/error.h"
+#include "lkcalib/io/atomic_file.h"
+
+namespace lkcalib {
+
+namespace fs = std::filesystem;
+
+void RequireEmptyOutput(const std::string& out) {
+  std::error_code error;
+  if (fs::exists(out, error) && !(fs::is_directory(out, error) && fs::is_empty(out, error)))
+    throw InputError(out +
+                     ": output folder: expected a new or empty folder (an import never "
+                     "writes over a dataset)");
+}
+
+Dataset WriteImportedDataset(const std::string& out, Dataset header,
+                             const std::vector<ImportedPose>& poses) {
+  RequireEmptyOutput(out);
+  if (poses.empty()) throw InputError(out + ": poses: the input gave no pose to write");
+  header.folder = out;
+  header.poses.clear();
+  fs::create_directories(fs::path(out) / "depth");
+  fs::create_directories(fs::path(out) / "laser");
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const ImportedPose& pose = poses[i];
+    if (!pose.depth && !pose.laser)
+      throw InputError(out + ": pose " + std::to_string(i) + ": expected depth or a laser scan");
+    char name[32];
+    std::snprintf(name, sizeof(name), "%03zu", i);
+    DatasetPose entry;
+    entry.id = static_cast<int>(i);
+    if (pose.depth) {
+      entry.depth = std::string("depth/") + name + ".png";
+      WritePng16(header.Path(entry.depth), pose.depth->width, pose.depth->height,
+                 pose.depth->values);
+    }
+    if (pose.laser) {
+      entry.laser = std::string("laser/") + name + ".csv";
+      WriteFileAtomically(header.Path(entry.laser), FormatLaserCsv(*pose.laser));
+    }
+    header.poses.push_back(entry);
+  }
+  WriteManifest(header);
+  return header;
+}
+
+}  // namespace lkcalib

@@ -1,0 +1,32 @@
+// Writing an imported capture as a `lkcalib-dataset/1` folder (datasets/README.md): every
+// importer (bags, MCAP, TUM, PCD, laser CSV) decodes and checks all of its input first,
+// then hands the poses here, so that bad input never leaves a half-written dataset.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lkcalib/io/dataset.h"
+#include "lkcalib/sensor/depth_image.h"
+#include "lkcalib/sensor/laser_scan.h"
+
+namespace lkcalib {
+
+struct ImportedPose {
+  std::optional<DepthImage> depth;       // millimetres, the dataset's depth_scale 0.001
+  std::optional<LaserScanRecord> laser;  // the dataset's laser geometry
+  double time = 0.0;                     // s from the recording's start, for the summary
+  int scans = 0;                         // laser scans merged into `laser` (per-beam median)
+};
+
+// Refuses (InputError) an `out` folder that exists and is not empty, and a pose with
+// neither device; writes depth/NNN.png, laser/NNN.csv and the manifest last. `header`
+// gives source, depth_camera and laser; its poses are ignored.
+Dataset WriteImportedDataset(const std::string& out, Dataset header,
+                             const std::vector<ImportedPose>& poses);
+
+// The folder must be new or empty: checked before an importer reads anything.
+void RequireEmptyOutput(const std::string& out);
+
+}  // namespace lkcalib

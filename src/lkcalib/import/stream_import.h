@@ -1,0 +1,37 @@
+// A recording (ROS1 bag, ROS2 MCAP) into a dataset: the laser, depth and camera-info
+// topics chosen by name or by type, the stream split into static poses, and per pose the
+// first depth image and the per-beam median of the laser scans within it.
+//
+// Times are recording times (ROS1 bag record time, MCAP log_time); poses are split as
+// pose_split.h says.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lkcalib/import/imported_dataset.h"
+#include "lkcalib/import/recording.h"
+#include "lkcalib/io/dataset.h"
+
+namespace lkcalib {
+
+struct StreamImportOptions {
+  // Empty: the one topic of the type (sensor_msgs/LaserScan, sensor_msgs/Image); the
+  // camera info defaults to the depth topic's sibling `camera_info`, or the one topic.
+  std::string scan_topic, depth_topic, camera_info_topic;
+  double pose_gap = 1.0;         // s
+  std::vector<double> poses_at;  // s from the start; empty: split on gaps
+  // CameraInfo has no stereo baseline; the Kinect's (used only by rt-depth's prior).
+  double baseline = 0.075;
+};
+
+struct StreamImport {
+  Dataset dataset;                  // as written (folder = out)
+  std::vector<ImportedPose> poses;  // times and scan counts, for the summary (no pixels)
+  std::string scan_topic, depth_topic, camera_info_topic;
+};
+
+StreamImport ImportRecording(Recording& recording, const StreamImportOptions& options,
+                             const std::string& out);
+
+}  // namespace lkcalib

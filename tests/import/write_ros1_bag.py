@@ -1,0 +1,106 @@
+#!/usr/bin/python3
+"""Writes a lkcalib dataset as a ROS1 bag with Debian's python3-rosbag and
+python3-sensor-msgs: an independent writer for the importer's tests (the C++ side reads
+it through rosbag_storage).
+
+Pose k is recorded statically from t0 + k * (0.5 + gap): sensor_msgs/CameraInfo and a
+depth sensor_msgs/Image at 30 Hz for 0.5 s, and sensor_msgs/LaserScan at 10 Hz. The scans
+of a pose are the dataset's scan with per-scan offsets (0, -2 mm, +1 mm, -0.3 m, +2 mm),
+so that only a per-beam median gives the dataset's ranges back; invalid beams are written
+as NaN, +inf and range_max + 1 in turn.
+
+Usage: write_ros1_bag.py DATASET OUT.bag [--compression none|bz2|lz4]
+                         [--encoding 16UC1|32FC1] [--gap SECONDS]
+"""
+import argparse
+import math
+import os
+
+import genpy
+import numpy
+import rosbag
+import yaml
+from PIL import Image as PilImage
+from sensor_msgs.msg import CameraInfo, Image, LaserScan
+
+OFFSETS = [0.0, -0.002, 0.001, -0.3, 0.002]
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("dataset")
+    parser.add_argument("out")
+    parser.add_argument("--compression", default="none", choices=["none", "bz2", "lz4"])
+    parser.add_argument("--encoding", default="16UC1", choices=["16UC1", "32FC1"])
+    parser.add_argument("--gap", type=float, default=3.0)
+    args = parser.parse_args()
+    with open(os.path.join(args.dataset, "dataset.yaml")) as f:
+        manifest = yaml.safe_load(f)
+    cam = manifest["depth_camera"]
+    laser = manifest["laser"]
+    t0 = 1700000000.0
+    with rosbag.Bag(args.out, "w", compression=args.compression) as bag:
+        for k, pose in enumerate(manifest["poses"]):
+            start = t0 + k * (0.5 + args.gap)
+            depth = numpy.array(PilImage.open(os.path.join(args.dataset, pose["depth"])),
+                                dtype=numpy.uint16)
+            ranges = []
+            with open(os.path.join(args.dataset, pose["laser"])) as f:
+                next(f)
+                for line in f:
+                    fields = line.rstrip("\n").split(",")
+                    ranges.append(float(fields[2]) if fields[2] else None)
+            for frame in range(15):
+                t = genpy.Time.from_sec(start + frame / 30.0)
+                info = CameraInfo()
+                info.header.stamp = t
+                info.header.frame_id = "camera_depth_optical_frame"
+                info.height, info.width = cam["height"], cam["width"]
+                info.distortion_model = "plumb_bob"
+                info.D = [0.0] * 5
+                info.K = [cam["fx"], 0.0, cam["cx"], 0.0, cam["fy"], cam["cy"], 0.0, 0.0, 1.0]
+                info.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+                info.P = [cam["fx"], 0.0, cam["cx"], 0.0, 0.0, cam["fy"], cam["cy"], 0.0,
+                          0.0, 0.0, 1.0, 0.0]
+                bag.write("/camera/depth/camera_info", info, t)
+                image = Image()
+                image.header = info.header
+                image.height, image.width = depth.shape
+                image.encoding = args.encoding
+                image.is_bigendian = 0
+                if args.encoding == "16UC1":
+                    image.step = 2 * image.width
+                    image.data = depth.astype("<u2").tobytes()
+                else:
+                    metres = depth.astype(numpy.float32) * numpy.float32(cam["depth_scale"])
+                    metres[depth == 0] = numpy.nan
+                    image.step = 4 * image.width
+                    image.data = metres.astype("<f4").tobytes()
+                bag.write("/camera/depth/image_raw", image, t)
+            for s, offset in enumerate(OFFSETS):
+                t = genpy.Time.from_sec(start + 0.05 + s * 0.1)
+                scan = LaserScan()
+                scan.header.stamp = t
+                scan.header.frame_id = "laser"
+                scan.angle_min = laser["angle_min"]
+                scan.angle_increment = laser["angle_increment"]
+                scan.angle_max = laser["angle_min"] + (laser["beams"] - 1) * laser["angle_increment"]
+                scan.time_increment = 0.1 / laser["beams"]
+                scan.scan_time = 0.1
+                scan.range_min = laser["range_min"]
+                scan.range_max = laser["range_max"]
+                invalid = [math.nan, math.inf, laser["range_max"] + 1.0]
+                scan.ranges = [r + offset if r is not None else invalid[i % 3]
+                               for i, r in enumerate(ranges)]
+                scan.intensities = [100.0] * len(ranges)
+                bag.write("/scan", scan, t)
+            # Another image topic a user's bag would have, to be told apart by name.
+            rgb = Image()
+            rgb.header.stamp = genpy.Time.from_sec(start)
+            rgb.height, rgb.width, rgb.encoding, rgb.step = 1, 1, "rgb8", 3
+            rgb.data = b"\x00\x00\x00"
+            bag.write("/camera/rgb/image_raw", rgb, genpy.Time.from_sec(start))
+
+
+if __name__ == "__main__":
+    main()
