@@ -13,6 +13,17 @@ option(LKCALIB_WITH_IPOPT "Build the rt-ipopt solver (coinor-libipopt-dev)" ON)
 option(LKCALIB_WITH_EMBREE "Build the simulator in sim/ (libembree-dev)" ON)
 option(LKCALIB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LKCALIB_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+# libFuzzer targets of every parser (tests/fuzz/, scripts/fuzz): clang only; the whole
+# build is then instrumented for coverage with AddressSanitizer and UBSan.
+option(LKCALIB_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+if(LKCALIB_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "lkcalib: LKCALIB_BUILD_FUZZERS needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fsanitize=fuzzer-no-link
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---- Required dependencies -------------------------------------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -59,6 +70,10 @@ add_subdirectory(sim/synthetic)
 add_subdirectory(src)
 if(LKCALIB_HAVE_EMBREE)
   add_subdirectory(sim)
+endif()
+
+if(LKCALIB_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(LKCALIB_BUILD_TESTS)

@@ -112,7 +112,7 @@ lkcalib_stage(lkcalib_capture
   PRIVATE PkgConfig::FREENECT)
 
 # Imports of recordings and files (design.md puts them in io/; they are their own stage so
-# that io, which every stage links, does not pull rosbag_storage, Boost and PCL io).
+# that io, which every stage links, does not pull rosbag_storage and Boost).
 # ROS1 bags through Debian's rosbag_storage and sensor_msgs (catkin CMake configs; their
 # .pc files are broken). Catkin's config runs Python: the Debian interpreter, so that an
 # interpreter first on PATH without Debian's python3 modules does not break configuring.
@@ -123,25 +123,24 @@ find_package(rosbag_storage REQUIRED)
 find_package(sensor_msgs REQUIRED)
 # rosbag_storage's config leaves out the message (de)serialisation it uses.
 find_package(roscpp_serialization REQUIRED)
-# PCD scans through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C.
-find_package(MPI COMPONENTS C)
-find_package(PCL 1.10 REQUIRED COMPONENTS common io)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(ZLIB REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(roslz4 REQUIRED)
 lkcalib_stage(lkcalib_import
   SOURCES lkcalib/import/ros_messages.cc lkcalib/import/pose_split.cc
           lkcalib/import/imported_dataset.cc lkcalib/import/stream_import.cc
           lkcalib/import/cdr.cc lkcalib/import/mcap_recording.cc lkcalib/import/ros1_bag.cc
-          lkcalib/import/file_import.cc
+          lkcalib/import/ros1_bag_check.cc
+          lkcalib/import/file_import.cc lkcalib/import/pcd_scan.cc
   PUBLIC lkcalib_io
-  PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES}
-          PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB)
+  PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES}
+          ${roslz4_LIBRARIES} PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB BZip2::BZip2)
 target_include_directories(lkcalib_import SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS}
                                                          ${roscpp_serialization_INCLUDE_DIRS}
-                                                         ${sensor_msgs_INCLUDE_DIRS}
-                                                         ${PCL_INCLUDE_DIRS})
-target_compile_definitions(lkcalib_import PRIVATE ${PCL_DEFINITIONS})
+                                                         ${roslz4_INCLUDE_DIRS}
+                                                         ${sensor_msgs_INCLUDE_DIRS})
 
 add_executable(lkcalib
   lkcalib/cli/main.cc

@@ -33,7 +33,9 @@ lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibr
 find_package(urdfdom REQUIRED)
 target_link_libraries(io_test PRIVATE urdfdom::urdfdom_model)
 lkcalib_test(cli_test cli/calibrate_command_test.cc)
-lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc)
+lkcalib_test(import_test import/import_test.cc)
+target_link_libraries(import_test PRIVATE lkcalib_import)
+lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc real_data/pcd_reader_test.cc)
 # PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is
 # found first (a fresh machine fails to configure otherwise, design.md).
 find_package(MPI COMPONENTS C)
@@ -42,6 +44,7 @@ target_link_libraries(real_data_test PRIVATE opencv_calib3d opencv_imgproc openc
                                              ${PCL_COMMON_LIBRARIES}
                                              ${PCL_IO_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
 target_include_directories(real_data_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(real_data_test PRIVATE lkcalib_import)
 
 if(LKCALIB_BUILD_BENCHMARKS)
   find_package(benchmark)
@@ -57,6 +60,8 @@ endif()
 
 if(LKCALIB_HAVE_EMBREE)
   lkcalib_test(pipeline_cli_test cli/extract_experiment_command_test.cc)
+  # Imports compared with the simulated capture the recordings were written from.
+  lkcalib_test(import_cli_test cli/import_command_test.cc)
   # lkcalib record against fakenect and the SCIP 2.0 emulator (tools built with the sim).
   lkcalib_test(record_cli_test cli/record_command_test.cc PROPERTIES RESOURCE_LOCK pty)
   add_dependencies(record_cli_test lkcalib-scip2-emulator lkcalib-fakenect-dump)

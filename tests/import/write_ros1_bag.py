@@ -10,7 +10,7 @@ so that only a per-beam median gives the dataset's ranges back; invalid beams ar
 as NaN, +inf and range_max + 1 in turn.
 
 Usage: write_ros1_bag.py DATASET OUT.bag [--compression none|bz2|lz4]
-                         [--encoding 16UC1|32FC1] [--gap SECONDS]
+                         [--encoding 16UC1|32FC1] [--gap SECONDS] [--frames N] [--scans N]
 """
 import argparse
 import math
@@ -33,6 +33,8 @@ def main():
     parser.add_argument("--compression", default="none", choices=["none", "bz2", "lz4"])
     parser.add_argument("--encoding", default="16UC1", choices=["16UC1", "32FC1"])
     parser.add_argument("--gap", type=float, default=3.0)
+    parser.add_argument("--frames", type=int, default=15, help="depth frames a pose (30 Hz)")
+    parser.add_argument("--scans", type=int, default=5, help="laser scans a pose (10 Hz), at most 5")
     args = parser.parse_args()
     with open(os.path.join(args.dataset, "dataset.yaml")) as f:
         manifest = yaml.safe_load(f)
@@ -50,7 +52,7 @@ def main():
                 for line in f:
                     fields = line.rstrip("\n").split(",")
                     ranges.append(float(fields[2]) if fields[2] else None)
-            for frame in range(15):
+            for frame in range(args.frames):
                 t = genpy.Time.from_sec(start + frame / 30.0)
                 info = CameraInfo()
                 info.header.stamp = t
@@ -77,7 +79,7 @@ def main():
                     image.step = 4 * image.width
                     image.data = metres.astype("<f4").tobytes()
                 bag.write("/camera/depth/image_raw", image, t)
-            for s, offset in enumerate(OFFSETS):
+            for s, offset in enumerate(OFFSETS[:args.scans]):
                 t = genpy.Time.from_sec(start + 0.05 + s * 0.1)
                 scan = LaserScan()
                 scan.header.stamp = t

@@ -1,16 +1,16 @@
 #include "lkcalib/import/file_import.h"
 
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_types.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "lkcalib/common/error.h"
+#include "lkcalib/import/pcd_scan.h"
 #include "lkcalib/io/png.h"
 
 namespace lkcalib {
@@ -158,39 +158,6 @@ RostopicScans ParseRostopicLaserCsv(const std::string& text, const std::string& 
 
 RostopicScans ReadRostopicLaserCsv(const std::string& path) {
   return ParseRostopicLaserCsv(ReadWholeFile(path, "laser CSV"), path);
-}
-
-std::vector<std::array<double, 2>> ReadPcdPoints(const std::string& path) {
-  pcl::PCLPointCloud2 cloud;
-  pcl::PCDReader reader;
-  int status = -1;
-  try {
-    status = reader.read(path, cloud);
-  } catch (const std::exception& error) {
-    throw InputError(path + ": cannot read as PCD: " + error.what());
-  }
-  if (status < 0) throw InputError(path + ": cannot read as PCD (PCL io refused it)");
-  bool has_x = false, has_y = false;
-  for (const pcl::PCLPointField& field : cloud.fields) {
-    has_x = has_x || field.name == "x";
-    has_y = has_y || field.name == "y";
-  }
-  if (!has_x || !has_y) throw InputError(path + ": FIELDS: expected x and y");
-  pcl::PointCloud<pcl::PointXYZ> points;
-  try {
-    pcl::fromPCLPointCloud2(cloud, points);
-  } catch (const std::exception& error) {
-    throw InputError(path + ": points: " + error.what());
-  }
-  std::vector<std::array<double, 2>> returns;
-  for (const pcl::PointXYZ& p : points) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    if (p.x == 0.0F && p.y == 0.0F && p.z == 0.0F) continue;
-    if (std::abs(p.z) > 1e-6F)
-      throw InputError(path + ": z: expected a 2-D scan (z = 0), got " + std::to_string(p.z));
-    returns.push_back({p.x, p.y});
-  }
-  return returns;
 }
 
 BinnedScans BinScans(const std::vector<std::vector<std::array<double, 2>>>& scans,

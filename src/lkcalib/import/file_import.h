@@ -7,7 +7,7 @@
 //    the columns (`%time` in ns, `field.angle_min` ... `field.ranges0..N-1`,
 //    `field.intensities0..N-1`), one row a message; `inf`, `nan` and ranges outside
 //    [range_min, range_max] are invalid beams (REP-117).
-//  - 2-D scans as PCD files (PCL io: ascii, binary, binary_compressed), one file one scan,
+//  - 2-D scans as PCD files (pcd_scan.h: ascii, binary, binary_compressed), one file one scan,
 //    taken in name order; points (x, y) in the laser frame, (0, 0, 0) a missing return.
 //    PCD has no beam geometry: each point's beam is its angle atan2(y, x) on a grid whose
 //    increment is the median gap between the sorted angles (or given), from the smallest
@@ -54,9 +54,6 @@ struct RostopicScans {
 RostopicScans ReadRostopicLaserCsv(const std::string& path);
 RostopicScans ParseRostopicLaserCsv(const std::string& text, const std::string& path);
 
-// The returns of a 2-D scan in a PCD file: (x, y) of every point that is finite and not
-// (0, 0, 0). InputError naming the file when PCL cannot read it or it has no x, y fields.
-std::vector<std::array<double, 2>> ReadPcdPoints(const std::string& path);
 // Scans of points (one vector a scan) on one beam grid, as described above.
 struct BinnedScans {
   LaserGeometry geometry;

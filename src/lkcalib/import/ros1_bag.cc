@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "lkcalib/common/error.h"
+#include "lkcalib/import/ros1_bag_check.h"
 
 namespace lkcalib {
 
@@ -89,6 +90,7 @@ class BagMessage : public RecordedMessage {
 }  // namespace
 
 Ros1Bag::Ros1Bag(const std::string& path) : path_(path), state_(std::make_unique<State>()) {
+  CheckRos1BagStructure(path);
   try {
     state_->bag.open(path, rosbag::bagmode::Read);
   } catch (const std::exception& error) {

@@ -2,7 +2,8 @@
 // (rosbag::Bag, rosbag::View) and sensor_msgs' generated deserialisers. Recording times
 // are the bag's record times. rosbag's own exceptions (a truncated bag, an unknown
 // compression, a message that does not deserialise) become InputErrors naming the file
-// and the message.
+// and the message. rosbag_storage trusts the file's lengths, so the bag's structure is
+// checked first (ros1_bag_check.h).
 #pragma once
 
 #include <memory>

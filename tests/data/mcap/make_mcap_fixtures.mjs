@@ -123,7 +123,7 @@ async function writeFixture(out, manifest, folder, poseCount, frames, options) {
   };
   const { camera, laser } = manifest;
   const t0 = 1700000000.0;
-  for (let k = 0; k < poseCount; ++k) {
+  for (let k = 0; k < Math.min(poseCount, manifest.poses.length); ++k) {
     const pose = manifest.poses[k];
     const start = t0 + k * 3.5;
     const png = pngjs.PNG.sync.read(fs.readFileSync(path.join(folder, pose.depth)), { skipRescale: true });

@@ -1,0 +1,343 @@
+// `lkcalib import` as a user runs it, on recordings written by independent writers: ROS1
+// bags written here by Debian's python3-rosbag (tests/import/write_ros1_bag.py) from a
+// simulated capture, the committed MCAP fixtures written by the MCAP project's writer
+// from the same capture (tests/data/mcap/), a TUM RGB-D folder with a rostopic laser CSV,
+// and the real captures in ../shared/data/real/ (skipped when absent). Each import is
+// compared with the source; bad input exits 2 and leaves what was there.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+#include "cli/cli_test_fixture.h"
+#include "lkcalib/io/dataset.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using lkcalib::CommandRun;
+using lkcalib::Dataset;
+
+const std::string kSource = LKCALIB_SOURCE_DIR;
+const std::string kReal = kSource + "/../shared/data/real/";
+
+bool HavePythonRosbag() {
+  return std::system("/usr/bin/python3 -c 'import rosbag, sensor_msgs.msg, PIL' 2>/dev/null") == 0;
+}
+
+// The imported dataset holds the source's first `poses` poses: depth exactly, every range
+// within float precision (the messages carry float32), the same valid beams.
+void ExpectSameCapture(const std::string& source_folder, const std::string& imported_folder,
+                       const std::vector<int>& source_poses) {
+  const Dataset source = lkcalib::ReadDataset(source_folder);
+  const Dataset imported = lkcalib::ReadDataset(imported_folder);
+  ASSERT_EQ(imported.poses.size(), source_poses.size());
+  EXPECT_EQ(imported.depth_camera.width, source.depth_camera.width);
+  EXPECT_DOUBLE_EQ(imported.depth_camera.fx, source.depth_camera.fx);
+  EXPECT_DOUBLE_EQ(imported.depth_camera.cy, source.depth_camera.cy);
+  EXPECT_EQ(imported.laser.beams, source.laser.beams);
+  EXPECT_NEAR(imported.laser.angle_increment, source.laser.angle_increment, 1e-9);
+  for (size_t k = 0; k < source_poses.size(); ++k) {
+    SCOPED_TRACE("pose " + std::to_string(k));
+    const lkcalib::DatasetPose& from = source.poses[source_poses[k]];
+    const lkcalib::DatasetPose& to = imported.poses[k];
+    const auto a = lkcalib::ReadDepthPng(source.Path(from.depth), source.depth_camera);
+    const auto b = lkcalib::ReadDepthPng(imported.Path(to.depth), imported.depth_camera);
+    EXPECT_TRUE(a.values == b.values) << "depth differs";
+    const auto la = lkcalib::ReadLaserCsv(source.Path(from.laser), source.laser);
+    const auto lb = lkcalib::ReadLaserCsv(imported.Path(to.laser), imported.laser);
+    ASSERT_EQ(la.ranges.size(), lb.ranges.size());
+    int valid = 0;
+    for (size_t i = 0; i < la.ranges.size(); ++i) {
+      ASSERT_EQ(la.ranges[i].has_value(), lb.ranges[i].has_value()) << "beam " << i;
+      if (!la.ranges[i]) continue;
+      ++valid;
+      EXPECT_NEAR(*lb.ranges[i], *la.ranges[i], 6e-8 * *la.ranges[i] + 1e-12) << "beam " << i;
+    }
+    EXPECT_GT(valid, 100);
+  }
+}
+
+class ImportCommand : public lkcalib::CliTest {
+ protected:
+  static void SetUpTestSuite() {
+    // The capture the MCAP fixtures were made from (the simulator is deterministic).
+    source_ = (fs::temp_directory_path() / ("lkcalib_import_source_" + std::to_string(getpid())))
+                  .string();
+    fs::remove_all(source_);
+    const std::string command = std::string(LKCALIB_BINARY) + " simulate --config " + kSource +
+                                "/tests/data/mcap/sim.yaml --out " + source_ + " > /dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(source_); }
+
+  std::string WriteBag(const std::string& name, const std::string& options) {
+    const std::string bag = Path(name);
+    const std::string command = "/usr/bin/python3 " + kSource + "/tests/import/write_ros1_bag.py " +
+                                source_ + " " + bag + " " + options;
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    return bag;
+  }
+
+  static std::string source_;
+};
+std::string ImportCommand::source_;
+
+TEST_F(ImportCommand, Python3RosbagBagsImportAsTheSimulatedCapture) {
+  if (!HavePythonRosbag()) GTEST_SKIP() << "python3-rosbag / python3-sensor-msgs absent";
+  for (const std::string compression : {"none", "bz2", "lz4"}) {
+    SCOPED_TRACE(compression);
+    const std::string bag = WriteBag(compression + ".bag", "--compression " + compression);
+    const CommandRun run =
+        Lkcalib("import --bag " + bag + " --depth-topic /camera/depth/image_raw --out " +
+                Path(compression));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("5 poses, 5 with both devices"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("laser 5 scans"), std::string::npos) << run.out;
+    ExpectSameCapture(source_, Path(compression), {0, 1, 2, 3, 4});
+  }
+  // 32FC1 depth in metres comes back to the same millimetres.
+  const std::string bag = WriteBag("metres.bag", "--encoding 32FC1 --gap 1.5");
+  const CommandRun run =
+      Lkcalib("import --bag " + bag + " --depth-topic /camera/depth/image_raw --out " + Path("m"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ExpectSameCapture(source_, Path("m"), {0, 1, 2, 3, 4});
+  // And the dataset is one `extract` takes, whole-image plane search and all.
+  const CommandRun extract = Lkcalib("extract --dataset " + Path("m") + " --out " + Path("c.yaml"));
+  EXPECT_EQ(extract.exit_code, 0) << extract.err;
+  EXPECT_NE(extract.out.find("(5 of 5 poses)"), std::string::npos) << extract.out;
+}
+
+TEST_F(ImportCommand, PosesAtPicksTheNearestFrameAndTheScansAroundIt) {
+  if (!HavePythonRosbag()) GTEST_SKIP() << "python3-rosbag / python3-sensor-msgs absent";
+  const std::string bag = WriteBag("a.bag", "--frames 4 --scans 3");
+  // Poses 1 and 3 start at 3.5 s and 10.5 s from the first message.
+  const CommandRun run = Lkcalib("import --bag " + bag +
+                                 " --depth-topic /camera/depth/image_raw --poses-at 3.6,10.55"
+                                 " --out " +
+                                 Path("d"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("laser 3 scans"), std::string::npos) << run.out;
+  ExpectSameCapture(source_, Path("d"), {1, 3});
+  const CommandRun missing = Lkcalib("import --bag " + bag +
+                                     " --depth-topic /camera/depth/image_raw --poses-at 30"
+                                     " --out " +
+                                     Path("e"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("poses_at[0] = 30"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(Path("e")));
+}
+
+TEST_F(ImportCommand, McapFixturesImportAsTheSimulatedCapture) {
+  struct Case {
+    const char* file;
+    std::vector<int> poses;
+  };
+  for (const Case& c :
+       {Case{"capture_zstd.mcap", {0, 1, 2, 3, 4}}, Case{"capture_lz4.mcap", {0, 1}},
+        Case{"capture_chunks_unindexed.mcap", {0, 1}}, Case{"capture_unchunked.mcap", {0, 1}}}) {
+    SCOPED_TRACE(c.file);
+    const std::string out = Path(c.file + std::string(".ds"));
+    const CommandRun run = Lkcalib("import --mcap " + kSource + "/tests/data/mcap/" + c.file +
+                                   " --depth-topic /camera/depth/image_raw --out " + out);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    ExpectSameCapture(source_, out, c.poses);
+  }
+}
+
+TEST_F(ImportCommand, TopicsAreChosenByTypeOrNamedAndAWrongNameListsThem) {
+  const std::string mcap = kSource + "/tests/data/mcap/capture_lz4.mcap";
+  // Two Image topics: the depth one must be named.
+  CommandRun run = Lkcalib("import --mcap " + mcap + " --out " + Path("a"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("depth topic: expected one sensor_msgs/Image topic, found 2"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("/camera/rgb/image_raw (sensor_msgs/Image)"), std::string::npos);
+  run = Lkcalib("import --mcap " + mcap +
+                " --depth-topic /camera/depth/image_raw --scan-topic "
+                "/base_scan --out " +
+                Path("a"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("scan topic /base_scan: no such topic; the recording has /scan"),
+            std::string::npos)
+      << run.err;
+  // The colour image is not depth: named as depth, it is refused by its encoding.
+  run =
+      Lkcalib("import --mcap " + mcap + " --depth-topic /camera/rgb/image_raw --out " + Path("a"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(
+      run.err.find("encoding: expected 16UC1 (mm) or 32FC1 (m) depth (REP-118), got \"rgb8\""),
+      std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(Path("a")));
+}
+
+TEST_F(ImportCommand, BadInputExitsTwoOnOneLineAndLeavesWhatWasThere) {
+  // An output folder that holds something is never written into.
+  fs::create_directories(Path("taken"));
+  std::ofstream(Path("taken/dataset.yaml")) << "mine\n";
+  const std::string mcap = kSource + "/tests/data/mcap/capture_lz4.mcap";
+  CommandRun run = Lkcalib("import --mcap " + mcap +
+                           " --depth-topic /camera/depth/image_raw"
+                           " --out " +
+                           Path("taken"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("expected a new or empty folder"), std::string::npos) << run.err;
+  EXPECT_EQ(lkcalib::Slurp(Path("taken/dataset.yaml")), "mine\n");
+  // A truncated MCAP and a truncated bag: the file and the byte.
+  std::ifstream in(mcap, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(Path("cut.mcap"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  run = Lkcalib("import --mcap " + Path("cut.mcap") +
+                " --depth-topic /camera/depth/image_raw"
+                " --out " +
+                Path("b"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(Path("cut.mcap") + ": "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("byte"), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  if (HavePythonRosbag()) {
+    const std::string bag = WriteBag("whole.bag", "--frames 1 --scans 1");
+    std::ifstream bag_in(bag, std::ios::binary);
+    std::string bag_bytes((std::istreambuf_iterator<char>(bag_in)), {});
+    for (size_t cut : {size_t{20}, bag_bytes.size() / 2, bag_bytes.size() - 10}) {
+      std::ofstream(Path("cut.bag"), std::ios::binary) << bag_bytes.substr(0, cut);
+      run = Lkcalib("import --bag " + Path("cut.bag") + " --out " + Path("b"));
+      EXPECT_EQ(run.exit_code, 2) << cut;
+      EXPECT_EQ(run.err.rfind("lkcalib: " + Path("cut.bag") + ": byte ", 0), 0u) << run.err;
+      EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    }
+  }
+  EXPECT_FALSE(fs::exists(Path("b")));
+  run = Lkcalib("import --mcap " + mcap + " --bag x.bag --out " + Path("b"));
+  EXPECT_EQ(run.exit_code, 2);
+}
+
+// A TUM RGB-D folder (depth at 5000 per metre) and a `rostopic echo -p` laser CSV of the
+// same clock, made from the simulated capture: paired by time, every value kept.
+TEST_F(ImportCommand, TumDepthAndARostopicLaserCsvPairByTime) {
+  const Dataset source = lkcalib::ReadDataset(source_);
+  fs::create_directories(Path("tum/depth"));
+  std::ofstream list(Path("tum/depth.txt"));
+  list << "# depth maps\n# file: 'lkcalib test'\n# timestamp filename\n";
+  std::ofstream csv(Path("scan.csv"));
+  csv << "%time,field.header.seq,field.header.stamp,field.header.frame_id,field.angle_min,"
+         "field.angle_max,field.angle_increment,field.time_increment,field.scan_time,"
+         "field.range_min,field.range_max";
+  for (int i = 0; i < source.laser.beams; ++i) csv << ",field.ranges" << i;
+  csv << "\n";
+  for (size_t k = 0; k < source.poses.size(); ++k) {
+    const auto depth =
+        lkcalib::ReadDepthPng(source.Path(source.poses[k].depth), source.depth_camera);
+    std::vector<std::uint16_t> tum(depth.values.size());
+    for (size_t i = 0; i < tum.size(); ++i)
+      tum[i] = static_cast<std::uint16_t>(std::min(65535, depth.values[i] * 5));
+    const double t = 1305031102.0 + 4.0 * static_cast<double>(k);
+    for (int frame = 0; frame < 2; ++frame) {
+      char name[64];
+      std::snprintf(name, sizeof(name), "depth/%.6f.png", t + frame / 30.0);
+      lkcalib::WritePng16(Path("tum/") + name, depth.width, depth.height, tum);
+      list << std::fixed << std::setprecision(6) << t + frame / 30.0 << " " << name << "\n";
+    }
+    const auto scan = lkcalib::ReadLaserCsv(source.Path(source.poses[k].laser), source.laser);
+    const long long ns = static_cast<long long>(std::llround((t + 0.02) * 1e9));
+    csv << ns << "," << k << "," << ns << ",laser," << std::setprecision(17)
+        << source.laser.angle_min << ",0," << source.laser.angle_increment << ",0,0.1,"
+        << source.laser.range_min << "," << source.laser.range_max;
+    for (const auto& r : scan.ranges) {
+      csv << ",";
+      if (r)
+        csv << *r;
+      else
+        csv << "inf";
+    }
+    csv << "\n";
+  }
+  list.close();
+  csv.close();
+  const CommandRun run =
+      Lkcalib("import --tum " + Path("tum") + " --laser-csv " + Path("scan.csv") +
+              " --intrinsics 575.8157,575.8157,314.5,235.5 --out " + Path("d"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Dataset imported = lkcalib::ReadDataset(Path("d"));
+  ASSERT_EQ(imported.poses.size(), 5u);
+  EXPECT_DOUBLE_EQ(imported.depth_camera.depth_scale, 0.0002);
+  for (size_t k = 0; k < 5; ++k) {
+    const auto a = lkcalib::ReadDepthPng(source.Path(source.poses[k].depth), source.depth_camera);
+    const auto b =
+        lkcalib::ReadDepthPng(imported.Path(imported.poses[k].depth), imported.depth_camera);
+    for (size_t i = 0; i < a.values.size(); i += 97)
+      ASSERT_EQ(b.values[i], std::min(65535, a.values[i] * 5));
+    const auto la = lkcalib::ReadLaserCsv(source.Path(source.poses[k].laser), source.laser);
+    const auto lb = lkcalib::ReadLaserCsv(imported.Path(imported.poses[k].laser), imported.laser);
+    for (size_t i = 0; i < la.ranges.size(); ++i) {
+      ASSERT_EQ(la.ranges[i].has_value(), lb.ranges[i].has_value());
+      if (la.ranges[i]) ASSERT_NEAR(*la.ranges[i], *lb.ranges[i], 1e-12);
+    }
+  }
+  const CommandRun extract = Lkcalib("extract --dataset " + Path("d") + " --out " + Path("c.yaml"));
+  EXPECT_EQ(extract.exit_code, 0) << extract.err;
+}
+
+TEST_F(ImportCommand, TheSharedSickLaserCsvImports) {
+  const std::string folder = kReal + "sick_tim561_laserscan_csv/";
+  if (!fs::exists(folder + "scan0.txt")) GTEST_SKIP() << folder << " absent";
+  std::string files;
+  for (int k = 0; k < 23; ++k) files += " " + folder + "scan" + std::to_string(k) + ".txt";
+  const CommandRun run = Lkcalib("import --laser-csv" + files + " --out " + Path("d"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Dataset imported = lkcalib::ReadDataset(Path("d"));
+  EXPECT_FALSE(imported.has_depth_camera);
+  ASSERT_EQ(imported.poses.size(), 23u);  // one static pose a file
+  EXPECT_EQ(imported.laser.beams, 542);
+  EXPECT_NEAR(imported.laser.angle_min, -1.5708758831, 1e-9);
+  EXPECT_NEAR(imported.laser.angle_increment, 0.00581718, 1e-7);
+  EXPECT_NE(run.out.find("laser 30 scans"), std::string::npos) << run.out;
+  // The per-beam median of the 30 rows of scan0.txt, beam 100, from the file itself.
+  std::ifstream in(folder + "scan0.txt");
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> beam;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ',')) fields.push_back(field);
+    const double r = std::stod(fields[11 + 100]);
+    if (std::isfinite(r) && r >= 0.05 && r <= 10.0) beam.push_back(r);
+  }
+  std::sort(beam.begin(), beam.end());
+  const double median = beam.size() % 2 ? beam[beam.size() / 2]
+                                        : 0.5 * (beam[beam.size() / 2 - 1] + beam[beam.size() / 2]);
+  const auto scan = lkcalib::ReadLaserCsv(imported.Path(imported.poses[0].laser), imported.laser);
+  ASSERT_TRUE(scan.ranges[100]);
+  EXPECT_NEAR(*scan.ranges[100], median, 1e-12);
+  // Laser only: extract says there is nothing to pair rather than crash.
+  const CommandRun extract = Lkcalib("extract --dataset " + Path("d") + " --out " + Path("c.yaml"));
+  EXPECT_EQ(extract.exit_code, 2) << extract.err;
+}
+
+TEST_F(ImportCommand, TheSharedAcfrPcdScansImport) {
+  const std::string folder = kReal + "acfr_2d_lidar_camera/lasers";
+  if (!fs::exists(folder)) GTEST_SKIP() << folder << " absent";
+  const CommandRun run = Lkcalib("import --pcd " + folder + " --out " + Path("d"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Dataset imported = lkcalib::ReadDataset(Path("d"));
+  ASSERT_EQ(imported.poses.size(), 5u);
+  // About 0.71 degrees a step, the full circle (README of the data).
+  EXPECT_NEAR(imported.laser.angle_increment * 180.0 / M_PI, 0.71, 0.01);
+  EXPECT_NEAR(imported.laser.beams * imported.laser.angle_increment, 2.0 * M_PI, 0.05);
+  for (const auto& pose : imported.poses) {
+    const auto scan = lkcalib::ReadLaserCsv(imported.Path(pose.laser), imported.laser);
+    int valid = 0;
+    for (const auto& r : scan.ranges) valid += r.has_value();
+    EXPECT_GT(valid, 300);  // about 506 points a scan, about 140 of them missing
+    EXPECT_LT(valid, 420);
+  }
+}
+
+}  // namespace

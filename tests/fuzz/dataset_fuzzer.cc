@@ -1,0 +1,9 @@
+// libFuzzer target: the lkcalib-dataset/1 manifest reader (io/dataset.h).
+#include "fuzz_common.h"
+#include "lkcalib/io/dataset.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
+  lkcalib_fuzz::WriteInput("dataset.yaml", data, size);
+  const std::string folder = lkcalib_fuzz::ScratchFolder();
+  return lkcalib_fuzz::ExpectParsedOrInputError(folder, [&] { lkcalib::ReadDataset(folder); });
+}
