@@ -249,7 +249,7 @@ class BagChecker {
           if (std::uint64_t{count} * 12 != r.data_len)
             Fail(at, "", "count: expected data_len = 12 x count");
           for (std::uint32_t k = 0; k < count; ++k) {
-            const std::uint32_t offset = U32(r.data + 12 * k + 8);
+            const std::uint32_t offset = U32(r.data + size_t{12} * k + 8);
             const auto message = chunk_message_conn.find(offset);
             if (message == chunk_message_conn.end() || message->second != conn)
               Fail(at, "",
