@@ -101,6 +101,9 @@ if(LKCALIB_HAVE_EMBREE)
   target_link_libraries(lkcalib_experiment PRIVATE lkcalib_sim embree SQLite::SQLite3)
 endif()
 
+# Fusion of depth into the laser scan (the paper's Section 4).
+lkcalib_stage(lkcalib_fusion SOURCES lkcalib/fusion/fuse_scan.cc PUBLIC lkcalib_geometry lkcalib_sensor)
+
 # Capture from devices: SCIP 2.0 lasers (POSIX serial and TCP).
 # Kinect v1 through libfreenect (Debian libfreenect-dev; linked dynamically, so that
 # Debian's fakenect can replay a dump through the same calls).

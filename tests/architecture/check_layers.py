@@ -21,6 +21,7 @@ ALLOWED = {
     "extraction": {"common", "geometry", "correspondences", "sensor"},
     "capture": {"common", "geometry", "correspondences", "sensor", "io"},
     "import": {"common", "geometry", "correspondences", "sensor", "io"},
+    "fusion": {"common", "geometry", "sensor"},
     "sim/synthetic": {"common", "geometry", "correspondences"},
     "sim": {"common", "geometry", "correspondences", "sensor", "io", "sim/synthetic"},
     "experiment": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
