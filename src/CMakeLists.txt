@@ -154,10 +154,11 @@ add_executable(lkcalib
   lkcalib/cli/record_command.cc
   lkcalib/cli/export_command.cc
   lkcalib/cli/import_command.cc
+  lkcalib/cli/fuse_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_sim_synthetic lkcalib_capture
-                                      lkcalib_import
+                                      lkcalib_import lkcalib_fusion
                                       CLI11::CLI11)
 if(LKCALIB_HAVE_EMBREE)
   target_sources(lkcalib PRIVATE lkcalib/cli/simulate_command.cc lkcalib/cli/sweep_command.cc)

@@ -66,6 +66,7 @@ if(LKCALIB_HAVE_EMBREE)
   lkcalib_test(pipeline_cli_test cli/extract_experiment_command_test.cc)
   # Imports compared with the simulated capture the recordings were written from.
   lkcalib_test(import_cli_test cli/import_command_test.cc)
+  lkcalib_test(fuse_cli_test cli/fuse_command_test.cc)
   # lkcalib record against fakenect and the SCIP 2.0 emulator (tools built with the sim).
   lkcalib_test(record_cli_test cli/record_command_test.cc PROPERTIES RESOURCE_LOCK pty)
   add_dependencies(record_cli_test lkcalib-scip2-emulator lkcalib-fakenect-dump)

@@ -27,7 +27,7 @@ ALLOWED = {
     "experiment": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
                    "extraction", "sim", "sim/synthetic"},
     "cli": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-            "extraction", "experiment", "sim", "sim/synthetic", "capture", "import"},
+            "extraction", "experiment", "sim", "sim/synthetic", "capture", "import", "fusion"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 

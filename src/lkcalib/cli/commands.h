@@ -16,6 +16,7 @@ CommandRunner AddExperimentCommand(CLI::App* app);
 CommandRunner AddRecordCommand(CLI::App* app);
 CommandRunner AddExportCommand(CLI::App* app);
 CommandRunner AddImportCommand(CLI::App* app);
+CommandRunner AddFuseCommand(CLI::App* app);
 #ifdef LKCALIB_HAVE_EMBREE
 CommandRunner AddSimulateCommand(CLI::App* app);
 CommandRunner AddSweepCommand(CLI::App* app);

@@ -32,6 +32,9 @@ int Run(int argc, char** argv) {
   add("import",
       "Import a ROS1 bag, a ROS 2 MCAP file, TUM RGB-D depth, PCD or laser CSV scans as a dataset",
       &lkcalib::AddImportCommand);
+  add("fuse",
+      "Fuse each pose's depth frame into its laser scan with a calibration (paper Section 4)",
+      &lkcalib::AddFuseCommand);
   add("export", "Export a calibration as a URDF joint, a ROS 1 or ROS 2 static transform, or YAML",
       &lkcalib::AddExportCommand);
   add("record", "Record a dataset from a Kinect (libfreenect) and a SCIP 2.0 laser, pose by pose",

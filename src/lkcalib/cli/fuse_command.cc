@@ -1,0 +1,110 @@
+// `lkcalib fuse --dataset DIR --calibration FILE [--method rt] --out DIR`: every pose with
+// both devices fused (fusion/fuse_scan.h) into OUT/fused/NNN.csv, one row a laser beam:
+// index, angle (rad), range (m; empty when neither sensor has a return) and source
+// (laser, depth, or empty). rt-depth's unit correction is applied when the method has one
+// that is determined.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "lkcalib/cli/commands.h"
+#include "lkcalib/common/error.h"
+#include "lkcalib/common/format.h"
+#include "lkcalib/fusion/fuse_scan.h"
+#include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/calibration.h"
+#include "lkcalib/io/dataset.h"
+
+namespace lkcalib {
+
+CommandRunner AddFuseCommand(CLI::App* app) {
+  struct Args {
+    std::string dataset, calibration, method = "rt", out;
+    FusionOptions options;
+  };
+  auto args = std::make_shared<Args>();
+  app->add_option("--dataset", args->dataset, "Dataset folder (with dataset.yaml)")->required();
+  app->add_option("--calibration", args->calibration, "lkcalib-calibration/1 file")->required();
+  app->add_option("--method", args->method, "Which method of the file")->capture_default_str();
+  app->add_option("--out", args->out, "Folder to write fused/NNN.csv in (new or empty)")
+      ->required();
+  app->add_option("--min-height", args->options.min_height,
+                  "Lowest depth point kept, m above the scan plane (laser z up); a few cm "
+                  "above the floor")
+      ->capture_default_str();
+  app->add_option("--max-height", args->options.max_height,
+                  "Highest depth point kept, m (the robot's height)")
+      ->capture_default_str();
+  app->add_option("--range-min", args->options.range_min, "m, in the scan plane")
+      ->capture_default_str();
+  app->add_option("--range-max", args->options.range_max, "m, in the scan plane")
+      ->capture_default_str();
+  return [args] {
+    const FusionOptions& o = args->options;
+    if (!(o.max_height > o.min_height) || !(o.range_max > o.range_min) || !(o.range_min >= 0))
+      throw InputError(
+          "--min-height, --max-height, --range-min, --range-max: expected "
+          "min_height < max_height and 0 <= range_min < range_max");
+    std::error_code error;
+    if (std::filesystem::exists(args->out, error) && !std::filesystem::is_empty(args->out, error))
+      throw InputError(args->out + ": output folder: expected a new or empty folder");
+    const Dataset dataset = ReadDataset(args->dataset);
+    if (!dataset.has_depth_camera || !dataset.has_laser)
+      throw InputError(args->dataset + "/dataset.yaml: expected a depth camera and a laser");
+    const CalibrationFile file = ReadCalibration(args->calibration);
+    const CalibratedMethod& method = file.Method(args->method, "--method");
+    std::optional<DepthUnitCorrection> unit;
+    if (method.depth_correction && method.depth_correction_determined) {
+      unit = DepthUnitCorrection{*method.depth_correction, method.baseline_focal};
+    } else if (method.depth_correction) {
+      std::cerr << "note: " << args->calibration << ": " << method.name
+                << "'s depth unit is undetermined; fusing without its correction\n";
+    }
+    // Read every pose first: bad input leaves nothing written.
+    struct Frame {
+      int id;
+      DepthImage depth;
+      LaserScanRecord laser;
+    };
+    std::vector<Frame> frames;
+    for (const DatasetPose& pose : dataset.poses) {
+      if (pose.depth.empty() || pose.laser.empty()) continue;
+      frames.push_back({pose.id, ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera),
+                        ReadLaserCsv(dataset.Path(pose.laser), dataset.laser)});
+    }
+    if (frames.empty())
+      throw InputError(args->dataset + "/dataset.yaml: poses: expected a pose with both devices");
+    std::filesystem::create_directories(std::filesystem::path(args->out) / "fused");
+    for (const Frame& frame : frames) {
+      const FusedScan fused = FuseScan(frame.depth, dataset.depth_camera, method.depth_from_laser,
+                                       dataset.laser, frame.laser, o, unit);
+      std::ostringstream csv;
+      csv << "index,angle,range,source\n";
+      int from_depth = 0, from_laser = 0;
+      for (int i = 0; i < dataset.laser.beams; ++i) {
+        const double angle = dataset.laser.angle_min + i * dataset.laser.angle_increment;
+        csv << i << "," << RoundTrip(angle) << ",";
+        if (fused.source[i] != RangeSource::kNone) csv << RoundTrip(fused.ranges[i]);
+        csv << ","
+            << (fused.source[i] == RangeSource::kLaser   ? "laser"
+                : fused.source[i] == RangeSource::kDepth ? "depth"
+                                                         : "")
+            << "\n";
+        from_depth += fused.source[i] == RangeSource::kDepth;
+        from_laser += fused.source[i] == RangeSource::kLaser;
+      }
+      char name[32];
+      std::snprintf(name, sizeof(name), "fused/%03d.csv", frame.id);
+      WriteFileAtomically((std::filesystem::path(args->out) / name).string(), csv.str());
+      std::cout << "pose " << frame.id << ": " << from_laser << " beams from the laser, "
+                << from_depth << " from depth\n";
+    }
+    std::cout << "wrote " << frames.size() << " fused scans to " << args->out << "/fused\n";
+    return 0;
+  };
+}
+
+}  // namespace lkcalib

@@ -1,0 +1,121 @@
+// `lkcalib fuse` on a simulated capture with its true calibration: every fused range is
+// the nearer of the laser's and the depth's, a height band that holds nothing gives the
+// laser's scan back, and bad input exits 2 without writing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli/cli_test_fixture.h"
+#include "lkcalib/common/format.h"
+#include "lkcalib/io/dataset.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using lkcalib::CommandRun;
+
+class FuseCommand : public lkcalib::CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    ASSERT_EQ(Lkcalib("simulate --config " + std::string(LKCALIB_SOURCE_DIR) +
+                      "/tests/data/mcap/sim.yaml --out " + Path("ds"))
+                  .exit_code,
+              0);
+    const lkcalib::Dataset dataset = lkcalib::ReadDataset(Path("ds"));
+    const auto& truth = *dataset.depth_from_laser;
+    std::ofstream calibration(Path("truth.yaml"));
+    calibration << "format: lkcalib-calibration/1\nmethods:\n  rt:\n    R: [";
+    for (int k = 0; k < 9; ++k)
+      calibration << (k ? ", " : "") << lkcalib::RoundTrip(truth.rotation(k / 3, k % 3));
+    calibration << "]\n    t: [" << lkcalib::RoundTrip(truth.translation.x()) << ", "
+                << lkcalib::RoundTrip(truth.translation.y()) << ", "
+                << lkcalib::RoundTrip(truth.translation.z()) << "]\n";
+  }
+
+  // fused/NNN.csv as (range or -1, source) per beam.
+  std::vector<std::pair<double, std::string>> ReadFused(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "index,angle,range,source");
+    std::vector<std::pair<double, std::string>> rows;
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream stream(line);
+      std::string field;
+      while (std::getline(stream, field, ',')) f.push_back(field);
+      if (!line.empty() && line.back() == ',') f.emplace_back();
+      EXPECT_EQ(f.size(), 4u) << line;
+      rows.emplace_back(f[2].empty() ? -1.0 : std::stod(f[2]), f[3]);
+    }
+    return rows;
+  }
+};
+
+TEST_F(FuseCommand, EveryBeamIsTheNearerSensorAndAnEmptyBandGivesTheLaserBack) {
+  CommandRun run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
+                           " --min-height -0.2 --max-height 0.8 --out " + Path("f"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const lkcalib::Dataset dataset = lkcalib::ReadDataset(Path("ds"));
+  int from_depth = 0;
+  for (const auto& pose : dataset.poses) {
+    const auto laser = lkcalib::ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);
+    char name[32];
+    std::snprintf(name, sizeof(name), "f/fused/%03d.csv", pose.id);
+    const auto fused = ReadFused(Path(name));
+    ASSERT_EQ(fused.size(), laser.ranges.size());
+    for (size_t i = 0; i < fused.size(); ++i) {
+      if (laser.ranges[i]) {
+        ASSERT_LE(fused[i].first, *laser.ranges[i] + 1e-12) << i;
+        ASSERT_GE(fused[i].first, 0.0) << i;
+      }
+      if (fused[i].second == "laser") ASSERT_DOUBLE_EQ(fused[i].first, *laser.ranges[i]);
+      from_depth += fused[i].second == "depth";
+    }
+  }
+  EXPECT_GT(from_depth, 50);  // the tilted board above and below the scan plane is nearer
+  // A band 1 cm either side of the scan plane: on the target's beams the board is where
+  // the laser says, within the laser's crenels (about 5 cm).
+  run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
+                " --min-height -0.01 --max-height 0.01 --out " + Path("thin"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const auto& pose : dataset.poses) {
+    const auto laser = lkcalib::ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);
+    char name[32];
+    std::snprintf(name, sizeof(name), "thin/fused/%03d.csv", pose.id);
+    const auto fused = ReadFused(Path(name));
+    const auto [first, last] = pose.ground_truth->laser_beams;
+    for (int i = first + 3; i <= last - 3; ++i) {
+      if (laser.ranges[i]) EXPECT_NEAR(fused[i].first, *laser.ranges[i], 0.08) << i;
+    }
+  }
+  // A band above everything the camera sees: the laser's scan, unchanged.
+  run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
+                " --min-height 20 --max-height 21 --out " + Path("g"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto laser = lkcalib::ReadLaserCsv(dataset.Path(dataset.poses[0].laser), dataset.laser);
+  const auto fused = ReadFused(Path("g/fused/000.csv"));
+  for (size_t i = 0; i < fused.size(); ++i) {
+    ASSERT_EQ(fused[i].second, laser.ranges[i] ? "laser" : "") << i;
+  }
+}
+
+TEST_F(FuseCommand, BadInputExitsTwoAndWritesNothing) {
+  fs::create_directories(Path("taken"));
+  std::ofstream(Path("taken/x")) << "mine";
+  CommandRun run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
+                           " --out " + Path("taken"));
+  EXPECT_EQ(run.exit_code, 2);
+  run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
+                " --method beam --out " + Path("h"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("beam"), std::string::npos) << run.err;
+  run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
+                " --min-height 1 --max-height 0 --out " + Path("h"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_FALSE(fs::exists(Path("h")));
+}
+
+}  // namespace
