@@ -102,12 +102,12 @@ CommandRunner AddImportCommand(CLI::App* app) {
     const std::vector<double> poses_at = ParseTimes(args->poses_at, "--poses-at", 0);
     if (recordings == 1) {
       args->stream.poses_at = poses_at;
+      // Before opening: a bag's structure check reads the whole file.
+      RequireEmptyOutput(args->out);
       std::unique_ptr<Recording> recording;
       if (!args->bag.empty()) {
-        RequireEmptyOutput(args->out);
         recording = std::make_unique<Ros1Bag>(args->bag);
       } else {
-        RequireEmptyOutput(args->out);
         recording = std::make_unique<McapRecording>(args->mcap);
       }
       const StreamImport result = ImportRecording(*recording, args->stream, args->out);
