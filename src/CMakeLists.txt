@@ -103,6 +103,9 @@ endif()
 
 # Fusion of depth into the laser scan (the paper's Section 4).
 lkcalib_stage(lkcalib_fusion SOURCES lkcalib/fusion/fuse_scan.cc PUBLIC lkcalib_geometry lkcalib_sensor)
+# FuseScan's row loop is branch-free selects; GCC turns them into vector blends only when
+# computing both sides may not trap (no FP exceptions are used; values are unchanged).
+set_source_files_properties(lkcalib/fusion/fuse_scan.cc PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 # Capture from devices: SCIP 2.0 lasers (POSIX serial and TCP).
 # Kinect v1 through libfreenect (Debian libfreenect-dev; linked dynamically, so that
