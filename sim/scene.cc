@@ -45,7 +45,7 @@ int Scene::AddRectangle(const Rectangle& rectangle) {
 }
 
 void Scene::AddBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double albedo,
-                   const std::string& name, const RigidTransform& world_from_box) {
+                   const std::string& name, const RigidTransform& world_from_box, int furniture) {
   const Eigen::Vector3d size = hi - lo;
   // Each face: origin, s axis, t axis (right-handed so the normal points outwards).
   struct Face {
@@ -72,6 +72,7 @@ void Scene::AddBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double 
     rectangle.height = face.height;
     rectangle.uniform_albedo = albedo;
     rectangle.name = name;
+    rectangle.furniture = furniture;
     AddRectangle(rectangle);
   }
 }

@@ -31,6 +31,7 @@ struct Rectangle {
   double uniform_albedo = 0.5;
   std::string name;
   bool is_target = false;
+  int furniture = -1;  // index of the piece of SceneConfig::furniture it belongs to, or -1
 };
 
 struct Hit {
@@ -55,7 +56,8 @@ class Scene {
   // A box (six rectangles) of uniform albedo, e.g. a table leg: axis-aligned in its own
   // frame between min_corner and max_corner, placed by world_from_box.
   void AddBox(const Eigen::Vector3d& min_corner, const Eigen::Vector3d& max_corner, double albedo,
-              const std::string& name, const RigidTransform& world_from_box = RigidTransform());
+              const std::string& name, const RigidTransform& world_from_box = RigidTransform(),
+              int furniture = -1);
   void Commit();
 
   // Nearest hit along origin + t * direction (direction unit), t in [t_min, t_max].

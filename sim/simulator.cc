@@ -220,7 +220,7 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   SceneConfig& c = config.scene;
   const Section scene(top.Child("scene"), context, "scene",
                       {"floor", "floor_albedo", "back_wall_distance", "side_wall_distance",
-                       "wall_albedo", "furniture"},
+                       "wall_albedo", "furniture", "robot_height"},
                       resolved["scene"]);
   if (scene.Has("furniture")) {
     const YAML::Node list = scene.Child("furniture");
@@ -237,6 +237,10 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
         piece.width = piece.depth = 0.45;
         piece.height = 0.45;
         piece.leg = 0.03;
+      } else if (piece.kind == "wall") {
+        piece.width = 1.0;
+        piece.depth = 0.05;
+        piece.height = 1.2;
       }
       item.Get("x", &piece.x);
       item.Get("y", &piece.y);
@@ -246,11 +250,16 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
       item.Get("height", &piece.height);
       item.Get("leg", &piece.leg);
       item.Get("albedo", &piece.albedo);
-      if (piece.kind != "table" && piece.kind != "chair") {
-        context.Fail(name + ".kind", "expected 'table' or 'chair', got '" + piece.kind + "'");
+      if (piece.kind != "table" && piece.kind != "chair" && piece.kind != "wall") {
+        context.Fail(name + ".kind",
+                     "expected 'table', 'chair' or 'wall', got '" + piece.kind + "'");
       }
-      if (!(piece.width > 2 * piece.leg && piece.depth > 2 * piece.leg && piece.height > 0.05 &&
-            piece.leg > 0)) {
+      if (piece.kind == "wall") {
+        if (!(piece.width > 0 && piece.depth > 0 && piece.height > 0.05)) {
+          context.Fail(name, "expected width > 0, depth (thickness) > 0, height > 5 cm");
+        }
+      } else if (!(piece.width > 2 * piece.leg && piece.depth > 2 * piece.leg &&
+                   piece.height > 0.05 && piece.leg > 0)) {
         context.Fail(name, "expected width and depth > 2 legs, height > 5 cm, leg > 0");
       }
       config.scene.furniture.push_back(piece);
@@ -262,6 +271,11 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   scene.Get("back_wall_distance", &c.back_wall_distance);
   scene.Get("side_wall_distance", &c.side_wall_distance);
   scene.Get("wall_albedo", &c.wall_albedo);
+  if (scene.Has("robot_height")) {  // recorded only when given: older runs stay as they were
+    scene.Get("robot_height", &c.robot_height);
+    if (!(c.robot_height > 0.01 && c.robot_height <= 5.0))
+      context.Fail("scene.robot_height", "expected 0.01-5 m above the floor");
+  }
 
   std::string error;
   Check(d.Check(&error), error, context);
@@ -315,34 +329,60 @@ void BuildCalibrationScene(const SimulationConfig& config, const RigidTransform&
     wall.name = "side wall";
     scene->AddRectangle(wall);
   }
-  for (const Furniture& piece : config.scene.furniture) AddFurniture(piece, floor_z, scene);
+  for (size_t i = 0; i < config.scene.furniture.size(); ++i)
+    AddFurniture(config.scene.furniture[i], floor_z, static_cast<int>(i), scene);
   scene->Commit();
 }
 
-void AddFurniture(const Furniture& piece, double floor_z, Scene* scene) {
+void AddFurniture(const Furniture& piece, double floor_z, int index, Scene* scene) {
   RigidTransform world_from_piece;
   world_from_piece.rotation =
       Eigen::AngleAxisd(piece.yaw_deg * 3.14159265358979323846 / 180.0, Eigen::Vector3d::UnitZ())
           .toRotationMatrix();
   world_from_piece.translation = Eigen::Vector3d(piece.x, piece.y, floor_z);
   const double hx = piece.depth / 2, hy = piece.width / 2, top = 0.03;
+  if (piece.kind == "wall") {  // a panel standing on the floor
+    scene->AddBox(Eigen::Vector3d(-hx, -hy, 0), Eigen::Vector3d(hx, hy, piece.height), piece.albedo,
+                  "wall panel", world_from_piece, index);
+    return;
+  }
   // The top (table) or seat (chair) as a thin slab on four legs at its corners.
   scene->AddBox(Eigen::Vector3d(-hx, -hy, piece.height - top),
                 Eigen::Vector3d(hx, hy, piece.height), piece.albedo, piece.kind + " top",
-                world_from_piece);
+                world_from_piece, index);
   for (double sx : {-1.0, 1.0}) {
     for (double sy : {-1.0, 1.0}) {
       const Eigen::Vector3d corner(sx * (hx - piece.leg / 2), sy * (hy - piece.leg / 2), 0.0);
       scene->AddBox(corner - Eigen::Vector3d(piece.leg / 2, piece.leg / 2, 0),
                     corner + Eigen::Vector3d(piece.leg / 2, piece.leg / 2, piece.height - top),
-                    piece.albedo, piece.kind + " leg", world_from_piece);
+                    piece.albedo, piece.kind + " leg", world_from_piece, index);
     }
   }
   if (piece.kind == "chair") {  // a backrest at the far side (+x of the chair)
     scene->AddBox(Eigen::Vector3d(hx - piece.leg, -hy, piece.height),
                   Eigen::Vector3d(hx, hy, piece.height + 0.45), piece.albedo, "chair back",
-                  world_from_piece);
+                  world_from_piece, index);
   }
+}
+
+std::vector<std::optional<double>> TrueObstacleRanges(const Scene& scene, const LaserConfig& laser,
+                                                      double floor_z, double robot_height,
+                                                      std::vector<int>* furniture) {
+  std::vector<std::optional<double>> ranges(static_cast<size_t>(laser.beams));
+  if (furniture != nullptr) furniture->assign(ranges.size(), -1);
+  const int heights = static_cast<int>(std::floor(robot_height / 0.01 + 1e-9));
+  for (int beam = 0; beam < laser.beams; ++beam) {
+    const double angle = laser.angle_min + beam * laser.angle_increment;
+    const Eigen::Vector3d direction(std::cos(angle), std::sin(angle), 0.0);
+    for (int k = 1; k <= heights; ++k) {
+      const Eigen::Vector3d origin(0.0, 0.0, floor_z + 0.01 * k);
+      const Hit hit = scene.Intersect(origin, direction, 0.0, 1e3);
+      if (!hit.valid || (ranges[beam] && *ranges[beam] <= hit.distance)) continue;
+      ranges[beam] = hit.distance;
+      if (furniture != nullptr) (*furniture)[beam] = scene.rectangles()[hit.surface].furniture;
+    }
+  }
+  return ranges;
 }
 
 std::vector<RigidTransform> SampleCaptureTargets(const SimulationConfig& config) {
@@ -415,6 +455,13 @@ void SimulatePose(const SimulationConfig& config, int j, const RigidTransform& w
   const Eigen::Vector3d origin_in_depth = depth_from_laser * world_from_target.translation;
   pose->plane_in_depth = Plane{normal_in_depth, normal_in_depth.dot(origin_in_depth)}.Canonical();
   pose->laser_beams = {std::max(first, 0), std::max(last, 0)};
+  pose->obstacle_ranges.clear();
+  pose->obstacle_furniture.clear();
+  if (config.scene.robot_height > 0) {
+    pose->obstacle_ranges =
+        TrueObstacleRanges(scene, config.laser, -config.rig.laser_height, config.scene.robot_height,
+                           &pose->obstacle_furniture);
+  }
 }
 
 DepthIntrinsics DatasetIntrinsics(const DepthCameraConfig& camera) {
@@ -428,6 +475,7 @@ void Simulate(const SimulationConfig& config, const std::string& folder) {
   fs::create_directories(fs::path(folder) / "depth", ec);
   fs::create_directories(fs::path(folder) / "laser", ec);
   fs::create_directories(fs::path(folder) / "masks", ec);
+  if (config.scene.robot_height > 0) fs::create_directories(fs::path(folder) / "obstacles", ec);
   if (ec) throw InputError(folder + ": cannot create the dataset folder: " + ec.message());
 
   const std::vector<RigidTransform> targets = SampleCaptureTargets(config);
@@ -466,6 +514,13 @@ void Simulate(const SimulationConfig& config, const std::string& folder) {
     truth.mask = "masks/" + stem.str() + ".png";
     truth.laser_beams = simulated.laser_beams;
     WritePng8(dataset.Path(truth.mask), frame.width, frame.height, frame.target_mask);
+    if (!simulated.obstacle_ranges.empty()) {
+      truth.obstacle_ranges = "obstacles/" + stem.str() + ".csv";
+      LaserScanRecord obstacles;
+      obstacles.angles = simulated.scan.angles;
+      obstacles.ranges = simulated.obstacle_ranges;
+      WriteFileAtomically(dataset.Path(truth.obstacle_ranges), FormatRangesCsv(obstacles));
+    }
     pose.ground_truth = truth;
     pose.roi = simulated.roi;
     dataset.poses.push_back(pose);

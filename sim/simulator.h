@@ -19,15 +19,17 @@
 #include "sim/kinect_model.h"
 #include "sim/laser_model.h"
 #include "sim/pose_sampler.h"
+#include "sim/scene.h"
 #include "sim/targets.h"
 
 namespace lkcalib::sim {
 
-// A piece of furniture for the fusion scenarios (the paper's Figure 8: a table the laser
-// sees only by its legs). Position of its centre on the floor, world frame (x forward,
-// y left), and its yaw; sizes in metres.
+// A piece of furniture for the fusion scenarios: a table the laser sees only by its legs
+// (the paper's Figure 8), a chair, or a wall-like panel both sensors see (Figure 7).
+// Position of its centre on the floor, world frame (x forward, y left), and its yaw;
+// sizes in metres (a wall: `depth` is its thickness and it has no legs).
 struct Furniture {
-  std::string kind = "table";  // "table" or "chair"
+  std::string kind = "table";  // "table", "chair" or "wall"
   double x = 2.0, y = 0.0, yaw_deg = 0.0;
   double width = 1.2, depth = 0.8, height = 0.75;  // table top / chair seat size and height
   double leg = 0.05;                               // square leg section
@@ -36,6 +38,9 @@ struct Furniture {
 
 struct SceneConfig {
   std::vector<Furniture> furniture;  // none in the calibration captures
+  // The robot's height above the floor (m). When > 0, each pose's ground truth has the
+  // obstacle ranges (TrueObstacleRanges) and Simulate writes obstacles/NNN.csv.
+  double robot_height = 0.0;
   bool floor = true;
   double floor_albedo = 0.3;
   double back_wall_distance = 4.5;  // m ahead of the laser
@@ -86,7 +91,20 @@ struct SimulatedPose {
   Plane plane_in_depth;
   std::array<int, 2> laser_beams{};
   std::optional<RegionOfInterest> roi;
+  // When scene.robot_height > 0 (TrueObstacleRanges): per beam the true obstacle range
+  // and the piece of furniture it is on (-1: the room, the target, or none).
+  std::vector<std::optional<double>> obstacle_ranges;
+  std::vector<int> obstacle_furniture;
 };
+
+// Per laser beam, the nearest obstacle between the floor and the robot's height: the
+// scene ray-cast along the beam's direction by horizontal rays from the laser's vertical
+// axis (world = laser frame, floor at floor_z) every centimetre of height from 1 cm above
+// the floor to robot_height above it; the range is in the scan plane. nullopt when no
+// ray hits anything; `furniture` receives the hit's piece of furniture (-1 otherwise).
+std::vector<std::optional<double>> TrueObstacleRanges(const Scene& scene, const LaserConfig& laser,
+                                                      double floor_z, double robot_height,
+                                                      std::vector<int>* furniture);
 
 // The capture's target poses (the sampler, seeded by config.seed).
 std::vector<RigidTransform> SampleCaptureTargets(const SimulationConfig& config);
@@ -100,8 +118,9 @@ void SimulatePose(const SimulationConfig& config, int j, const RigidTransform& w
 // The intrinsics a simulated dataset's manifest records (the nominal ones, mm depth).
 DepthIntrinsics DatasetIntrinsics(const DepthCameraConfig& camera);
 
-// A table or chair standing on the floor at z = floor_z.
-void AddFurniture(const Furniture& piece, double floor_z, Scene* scene);
+// A table, chair or wall standing on the floor at z = floor_z; its surfaces are tagged
+// with `index` (Rectangle::furniture).
+void AddFurniture(const Furniture& piece, double floor_z, int index, Scene* scene);
 
 // The calibration scene with the target at world_from_target.
 void BuildCalibrationScene(const SimulationConfig& config, const RigidTransform& world_from_target,

@@ -95,14 +95,20 @@ if(LKCALIB_HAVE_EMBREE)
   # The simulator lives in sim/ (added after src/): experiments can simulate their targets.
   target_compile_definitions(lkcalib_experiment PRIVATE LKCALIB_HAVE_EMBREE)
   target_sources(lkcalib_experiment PRIVATE lkcalib/experiment/sensor_report.cc
-                                            lkcalib/experiment/trial.cc lkcalib/experiment/sweep.cc)
+                                            lkcalib/experiment/trial.cc lkcalib/experiment/sweep.cc
+                                            lkcalib/experiment/fusion_experiment.cc)
+  target_link_libraries(lkcalib_experiment PUBLIC lkcalib_fusion)
   # Sweeps commit every trial to SQLite (Debian libsqlite3-dev).
   find_package(SQLite3 REQUIRED)
   target_link_libraries(lkcalib_experiment PRIVATE lkcalib_sim embree SQLite::SQLite3)
 endif()
 
 # Fusion of depth into the laser scan (the paper's Section 4).
-lkcalib_stage(lkcalib_fusion SOURCES lkcalib/fusion/fuse_scan.cc PUBLIC lkcalib_geometry lkcalib_sensor)
+lkcalib_stage(lkcalib_fusion
+  SOURCES lkcalib/fusion/fuse_scan.cc lkcalib/fusion/fusion_metrics.cc
+          lkcalib/fusion/fusion_figures.cc lkcalib/fusion/fused_pose.cc
+  PUBLIC lkcalib_geometry lkcalib_sensor
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 # FuseScan's row loop is branch-free selects; GCC turns them into vector blends only when
 # computing both sides may not trap (no FP exceptions are used; values are unchanged).
 set_source_files_properties(lkcalib/fusion/fuse_scan.cc PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -25,7 +25,7 @@ ALLOWED = {
     "sim/synthetic": {"common", "geometry", "correspondences"},
     "sim": {"common", "geometry", "correspondences", "sensor", "io", "sim/synthetic"},
     "experiment": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-                   "extraction", "sim", "sim/synthetic"},
+                   "extraction", "sim", "sim/synthetic", "fusion"},
     "cli": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
             "extraction", "experiment", "sim", "sim/synthetic", "capture", "import", "fusion"},
 }

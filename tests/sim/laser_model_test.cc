@@ -125,7 +125,7 @@ TEST(Furniture, TheLaserSeesATablesLegsButNotItsTop) {
   // The paper's Figure 8: a scan plane below the table top crosses only the legs.
   Scene scene;
   Furniture table;  // 1.2 x 0.8 m, 0.75 m high, 2 m ahead
-  AddFurniture(table, /*floor_z=*/-0.30, &scene);
+  AddFurniture(table, /*floor_z=*/-0.30, /*index=*/0, &scene);
   scene.Commit();
   LaserConfig laser;
   SilenceLaser(&laser);

@@ -183,13 +183,18 @@ TEST(ReadSimulationConfig, UnknownKeysAndBadValuesNameTheField) {
 namespace lkcalib::sim {
 namespace {
 
-TEST(ReadSimulationConfig, TableSceneHasItsFurniture) {
-  const SimulationConfig config =
-      ReadSimulationConfig(SourcePath("experiments/sim/table_scene.yaml"));
-  ASSERT_EQ(config.scene.furniture.size(), 2u);
-  EXPECT_EQ(config.scene.furniture[0].kind, "table");
-  EXPECT_EQ(config.scene.furniture[1].kind, "chair");
-  EXPECT_DOUBLE_EQ(config.scene.furniture[1].height, 0.45);  // the chair's defaults
+TEST(ReadSimulationConfig, FusionScenariosHaveTheirFurniture) {
+  const SimulationConfig table = ReadSimulationConfig(SourcePath("experiments/fusion/table.yaml"));
+  ASSERT_EQ(table.scene.furniture.size(), 1u);
+  EXPECT_EQ(table.scene.furniture[0].kind, "table");
+  EXPECT_DOUBLE_EQ(table.scene.robot_height, 1.0);
+  EXPECT_DOUBLE_EQ(table.depth_camera.fx, 575.8157);  // the paper rig, through `base`
+  const SimulationConfig chair = ReadSimulationConfig(SourcePath("experiments/fusion/chair.yaml"));
+  ASSERT_EQ(chair.scene.furniture.size(), 1u);
+  EXPECT_DOUBLE_EQ(chair.scene.furniture[0].width, 0.45);  // the chair's defaults
+  EXPECT_DOUBLE_EQ(chair.scene.furniture[0].height, 0.40);
+  const SimulationConfig wall = ReadSimulationConfig(SourcePath("experiments/fusion/wall.yaml"));
+  EXPECT_EQ(wall.scene.furniture[0].kind, "wall");
 }
 
 }  // namespace

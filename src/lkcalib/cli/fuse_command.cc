@@ -1,8 +1,9 @@
 // `lkcalib fuse --dataset DIR --calibration FILE [--method rt] --out DIR`: every pose with
 // both devices fused (fusion/fuse_scan.h) into OUT/fused/NNN.csv, one row a laser beam:
 // index, angle (rad), range (m; empty when neither sensor has a return) and source
-// (laser, depth, or empty). rt-depth's unit correction is applied when the method has one
-// that is determined.
+// (laser, depth, or empty); OUT/fused/NNN.png, the top-down map, and OUT/overlay/NNN.png,
+// the laser in the depth image (fusion/fusion_figures.h). rt-depth's unit correction is
+// applied when the method has one that is determined.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,7 +14,7 @@
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
-#include "lkcalib/fusion/fuse_scan.h"
+#include "lkcalib/fusion/fused_pose.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/calibration.h"
 #include "lkcalib/io/dataset.h"
@@ -29,7 +30,8 @@ CommandRunner AddFuseCommand(CLI::App* app) {
   app->add_option("--dataset", args->dataset, "Dataset folder (with dataset.yaml)")->required();
   app->add_option("--calibration", args->calibration, "lkcalib-calibration/1 file")->required();
   app->add_option("--method", args->method, "Which method of the file")->capture_default_str();
-  app->add_option("--out", args->out, "Folder to write fused/NNN.csv in (new or empty)")
+  app->add_option("--out", args->out,
+                  "Folder to write fused/NNN.csv, fused/NNN.png, overlay/NNN.png in (new or empty)")
       ->required();
   app->add_option("--min-height", args->options.min_height,
                   "Lowest depth point kept, m above the scan plane (laser z up); a few cm "
@@ -68,39 +70,39 @@ CommandRunner AddFuseCommand(CLI::App* app) {
       int id;
       DepthImage depth;
       LaserScanRecord laser;
+      std::optional<std::vector<std::optional<double>>> truth;  // simulated scenarios
     };
     std::vector<Frame> frames;
     for (const DatasetPose& pose : dataset.poses) {
       if (pose.depth.empty() || pose.laser.empty()) continue;
-      frames.push_back({pose.id, ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera),
-                        ReadLaserCsv(dataset.Path(pose.laser), dataset.laser)});
+      Frame frame{pose.id, ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera),
+                  ReadLaserCsv(dataset.Path(pose.laser), dataset.laser), std::nullopt};
+      if (pose.ground_truth && !pose.ground_truth->obstacle_ranges.empty()) {
+        frame.truth =
+            ReadLaserCsv(dataset.Path(pose.ground_truth->obstacle_ranges), dataset.laser).ranges;
+      }
+      frames.push_back(std::move(frame));
     }
     if (frames.empty())
       throw InputError(args->dataset + "/dataset.yaml: poses: expected a pose with both devices");
-    std::filesystem::create_directories(std::filesystem::path(args->out) / "fused");
+    const std::filesystem::path out(args->out);
+    std::filesystem::create_directories(out / "fused");
+    std::filesystem::create_directories(out / "overlay");
     for (const Frame& frame : frames) {
-      const FusedScan fused = FuseScan(frame.depth, dataset.depth_camera, method.depth_from_laser,
-                                       dataset.laser, frame.laser, o, unit);
-      std::ostringstream csv;
-      csv << "index,angle,range,source\n";
-      int from_depth = 0, from_laser = 0;
-      for (int i = 0; i < dataset.laser.beams; ++i) {
-        const double angle = dataset.laser.angle_min + i * dataset.laser.angle_increment;
-        csv << i << "," << RoundTrip(angle) << ",";
-        if (fused.source[i] != RangeSource::kNone) csv << RoundTrip(fused.ranges[i]);
-        csv << ","
-            << (fused.source[i] == RangeSource::kLaser   ? "laser"
-                : fused.source[i] == RangeSource::kDepth ? "depth"
-                                                         : "")
-            << "\n";
-        from_depth += fused.source[i] == RangeSource::kDepth;
-        from_laser += fused.source[i] == RangeSource::kLaser;
-      }
-      char name[32];
-      std::snprintf(name, sizeof(name), "fused/%03d.csv", frame.id);
-      WriteFileAtomically((std::filesystem::path(args->out) / name).string(), csv.str());
-      std::cout << "pose " << frame.id << ": " << from_laser << " beams from the laser, "
-                << from_depth << " from depth\n";
+      char stem[16];
+      std::snprintf(stem, sizeof(stem), "%03d", frame.id);
+      const FusedPoseOutputs outputs =
+          FusePose(frame.depth, dataset.depth_camera, method.depth_from_laser, dataset.laser,
+                   frame.laser, o, unit, frame.truth ? &*frame.truth : nullptr,
+                   "pose " + std::string(stem) + ", " + method.name);
+      WriteFileAtomically((out / "fused" / (std::string(stem) + ".csv")).string(), outputs.csv);
+      WriteFileAtomically((out / "fused" / (std::string(stem) + ".png")).string(),
+                          std::string(outputs.map_png.begin(), outputs.map_png.end()));
+      WriteFileAtomically((out / "overlay" / (std::string(stem) + ".png")).string(),
+                          std::string(outputs.overlay_png.begin(), outputs.overlay_png.end()));
+      std::cout << "pose " << frame.id << ": " << outputs.from_laser << " beams from the laser, "
+                << outputs.from_depth << " from depth; laser points off the depth surface: median "
+                << Fixed(100.0 * outputs.overlay.median_m, 1) << " cm\n";
     }
     std::cout << "wrote " << frames.size() << " fused scans to " << args->out << "/fused\n";
     return 0;

@@ -12,6 +12,7 @@
 #include "lkcalib/experiment/report.h"
 #include "lkcalib/experiment/runner.h"
 #ifdef LKCALIB_HAVE_EMBREE
+#include "lkcalib/experiment/fusion_experiment.h"
 #include "lkcalib/experiment/sensor_report.h"
 #endif
 #include "lkcalib/io/atomic_file.h"
@@ -80,6 +81,11 @@ ExperimentSummary RunExperiment(const std::string& config_path, const std::strin
     }
     return {failures + std::to_string(held) + " of " + std::to_string(checked) +
             " checked sensor properties within tolerance (sensor_fidelity.csv)\n"};
+  }
+  if (IsFusionExperimentConfig(config_path)) {
+    const FusionExperimentResult fusion = RunFusionExperiment(config_path, out_folder);
+    return {"wrote " + std::to_string(fusion.rows.size()) + " rows to " + out_folder +
+            "/fusion_metrics.csv\n"};
   }
 #endif
   const ExperimentConfig config = ReadExperimentConfig(config_path);

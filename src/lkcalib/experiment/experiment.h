@@ -3,7 +3,8 @@
 // sample and leave-one-pose-out, the data of Figures 1, 2 and 4, a README computed from
 // the numbers (report.h), and run.yaml (the resolved config, seeds, git revision and
 // library versions: the only file that changes from run to run). A config of format
-// lkcalib-sensors/1 runs the sensor report instead (sensor_report.h).
+// lkcalib-sensors/1 runs the sensor report instead (sensor_report.h), one of format
+// lkcalib-fusion/1 the fusion experiment (fusion_experiment.h).
 #pragma once
 
 #include <string>

@@ -158,6 +158,10 @@ Dataset ReadDataset(const std::string& folder) {
       gt.plane_in_depth = ParsePlane(context.Require(truth, "ground_truth", "plane"), context,
                                      "ground_truth.plane");
       if (truth["mask"]) gt.mask = context.String(truth["mask"], "ground_truth.mask");
+      if (truth["obstacle_ranges"]) {
+        gt.obstacle_ranges =
+            context.String(truth["obstacle_ranges"], "ground_truth.obstacle_ranges");
+      }
       if (truth["laser_beams"]) {
         gt.laser_beams =
             ParseBeamInterval(truth["laser_beams"], context, "ground_truth.laser_beams", l.beams);
@@ -222,6 +226,8 @@ std::string FormatManifest(const Dataset& dataset) {
       out << "    ground_truth:\n      plane: " << FormatPlane(gt.plane_in_depth) << "\n";
       if (!gt.mask.empty()) out << "      mask: " << gt.mask << "\n";
       out << "      laser_beams: [" << gt.laser_beams[0] << ", " << gt.laser_beams[1] << "]\n";
+      if (!gt.obstacle_ranges.empty())
+        out << "      obstacle_ranges: " << gt.obstacle_ranges << "\n";
     }
   }
   return out.str();
@@ -298,6 +304,18 @@ std::string FormatLaserCsv(const LaserScanRecord& scan) {
     if (scan.ranges[i]) out << *scan.ranges[i];
     out << ",";
     if (scan.intensities[i]) out << *scan.intensities[i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string FormatRangesCsv(const LaserScanRecord& scan) {
+  std::ostringstream out;
+  out << "index,angle,range\n";
+  out << std::setprecision(std::numeric_limits<double>::max_digits10);
+  for (size_t i = 0; i < scan.angles.size(); ++i) {
+    out << i << "," << scan.angles[i] << ",";
+    if (scan.ranges[i]) out << *scan.ranges[i];
     out << "\n";
   }
   return out.str();

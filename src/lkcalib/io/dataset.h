@@ -23,6 +23,9 @@ struct PoseGroundTruth {
   Plane plane_in_depth;
   std::string mask;                  // relative path of the 8-bit mask PNG
   std::array<int, 2> laser_beams{};  // first and last beam index on the target
+  // Relative path of the true obstacle ranges (index,angle,range; fusion scenarios):
+  // per beam the nearest obstacle between the floor and the robot's height. Optional.
+  std::string obstacle_ranges;
 };
 
 struct DatasetPose {
@@ -62,6 +65,9 @@ void WriteManifest(const Dataset& dataset);
 // empty when invalid).
 LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geometry);
 std::string FormatLaserCsv(const LaserScanRecord& scan);
+// index,angle,range only (range empty when none): a fused scan, the true obstacle ranges.
+// ReadLaserCsv reads it back (intensities then all empty).
+std::string FormatRangesCsv(const LaserScanRecord& scan);
 
 // 16-bit depth PNG (0 = invalid); throws InputError on a bad file.
 DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics);
