@@ -45,7 +45,7 @@ notes:
     scores its hypotheses on 5 000 points of the ROI (an even stride) before taking the
     winner's inliers from every point: the same plane to within the noise, five times faster.
   - >-
-    What moved (in-sample mean orthogonal error, commit 828b3f7 -> now, `scripts/reproduce`):
+    What moved (in-sample mean orthogonal error, commit 828b3f7 -> 1d4e0ec, `scripts/reproduce`):
     chessboard linear 10.38 -> 10.23 cm, t 1.75 -> 1.74, rt 1.54 -> 1.44, beam 1.54 -> 1.45;
     modified linear 8.18 -> 7.84, t 1.58 -> 1.50, rt 1.09 -> 0.99, beam 1.08 -> 0.96. The
     residuals drop little because the unit error of this experiment, not the noise, dominates
@@ -60,10 +60,19 @@ notes:
   - >-
     **`rt-depth` (issue 10).** A method beyond the paper that estimates the unit's focal scale
     and disparity offset with R and t (README, "The depth unit's own error"). On this unit
-    it is 1.74 deg / 7.8 mm from the truth on the chessboard (`rt` 11.05 deg / 325.4 mm) and
+    it is 1.78 deg / 8.0 mm from the truth on the chessboard (`rt` 11.14 deg / 326.9 mm) and
     0.23 deg / 7.8 mm on the modified target (`rt` 7.07 deg / 173.3 mm), where it finds the
-    scale to 0.03 % (1.02436 against 1.02463) and the offset to 0.017 px (0.233 against
-    0.250); on the chessboard the crenels bias its scale by 1.7 % (1.04115). Its mean
-    orthogonal error is 0.41 / 0.12 cm in sample and 0.58 / 0.17 cm leave-one-pose-out
-    (`rt` 2.63 / 1.50 cm). The paper's findings below are checked on the paper's methods
+    scale to 0.02 % (1.02439 against 1.02463) and the offset to 0.017 px (0.233 against
+    0.250); on the chessboard the crenels bias its scale by 1.6 % (1.04117). Its mean
+    orthogonal error is 0.40 / 0.12 cm in sample and 0.58 / 0.17 cm leave-one-pose-out
+    (`rt` 2.62 / 1.50 cm). The paper's findings below are checked on the paper's methods
     only; `ground_truth_errors.csv` has every method against the truth.
+  - >-
+    **Edge pixels (issue 13).** The Kinect's edge mode moved a pixel onto the surface its
+    jittered ray hit by meeting that surface's plane with the pixel's own ray, even when that
+    point was off the surface: seen from below, a table top's underside put points in free
+    space up to 11 cm in front of the table. It now keeps the jittered ray's depth there (the
+    edge moved onto the pixel, at the edge's depth). At the board's borders this moved the
+    last digits (commit 1d4e0ec -> now): chessboard t 1.74 -> 1.73 cm, beam 1.45 -> 1.44,
+    `rt` 11.05 deg / 325.4 mm -> 11.14 deg / 326.9 mm from the truth, `rt-depth` 1.74 deg /
+    7.8 mm -> 1.78 deg / 8.0 mm; the modified target's errors to the truth are unchanged.

@@ -29,7 +29,7 @@ notes:
     25 %, and RANSAC scores its hypotheses on 5 000 points of the ROI before taking the
     winner's inliers from every point.
   - >-
-    What moved (in-sample mean orthogonal error, commit 828b3f7 -> now, `scripts/reproduce`):
+    What moved (in-sample mean orthogonal error, commit 828b3f7 -> 1d4e0ec, `scripts/reproduce`):
     chessboard linear 2.86 -> 1.23 cm, t 0.73 -> 0.52, rt 0.65 -> 0.46, beam 0.65 -> 0.46;
     modified linear 0.65 -> 0.16, t 0.33 -> 0.11, rt 0.29 -> 0.11, beam 0.30 -> 0.11. With an
     ideal unit the depth noise is most of the residual, so it falls by a third or more; `rt`
@@ -41,8 +41,13 @@ notes:
   - >-
     **`rt-depth` (issue 10)** on a unit without error, what its two extra parameters cost: on
     the modified target 0.15 deg / 4.5 mm from the truth against `rt`'s 0.23 deg / 2.4 mm
-    (scale found 1.00072, offset -0.015 px); on the chessboard 1.25 deg / 3.3 mm against
+    (scale found 1.00075, offset -0.016 px); on the chessboard 1.25 deg / 3.4 mm against
     1.00 deg / 25.7 mm, its scale pulled 1.3 % off by the crenels. Leave-one-pose-out it is
     0.63 / 0.16 cm against `rt`'s 0.57 / 0.13 cm: with nothing to correct, the unit's
     estimation noise is added to the held-out poses. `results/sweeps/unit_error/` has the
     same comparison over the spread of real units.
+  - >-
+    **Edge pixels (issue 13).** The Kinect's edge mode no longer puts a pixel on a surface's
+    plane past that surface's edge (experiments/paper.yaml, same note). Here it moved last
+    digits only (commit 1d4e0ec -> now): `rt-depth` on the chessboard 3.3 -> 3.4 mm from
+    the truth, its scales 1.01329 -> 1.01332 (chessboard) and 1.00072 -> 1.00075 (modified).

@@ -176,8 +176,25 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
     level_raw[k] = (raw >= 0 && raw < 2047) ? static_cast<std::uint16_t>(raw) : 2047;
   }
   std::vector<std::uint8_t> is_target;
-  for (unsigned id = 0; scene.IsValidGeometry(id); ++id)
+  // Per geometry, its rectangle in float: where the edge mode's own-ray point may lie.
+  struct Bounds {
+    Eigen::Matrix3f surface_from_world = Eigen::Matrix3f::Identity();
+    Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+    float width = 0.0f, height = 0.0f;
+  };
+  std::vector<Bounds> bounds;
+  for (unsigned id = 0; scene.IsValidGeometry(id); ++id) {
     is_target.push_back(scene.IsTarget(id) ? 255 : 0);
+    Bounds b;
+    if (const Rectangle* rectangle = scene.RectangleOf(id)) {
+      b.surface_from_world = rectangle->world_from_surface.rotation.transpose().cast<float>();
+      b.origin = rectangle->world_from_surface.translation.cast<float>();
+      b.width = static_cast<float>(rectangle->width);
+      b.height = static_cast<float>(rectangle->height);
+    }
+    bounds.push_back(b);
+  }
+  const Bounds* const bounds_of_geometry = bounds.data();
   const double steps = config.subpixel_steps;
 
   // Raw pointers: the output buffers cannot alias the tables, and the compiler cannot
@@ -245,7 +262,10 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
         // The pixel's own ray o + s d0 meets the tangent plane of the surface the jittered
         // ray o + t dj hit (normal n) at s = t (n . dj) / (n . d0); both directions have
         // z = 1 in the depth frame, so s is the depth. At grazing incidence (the ratio far
-        // from 1) the jittered depth is kept.
+        // from 1) the jittered depth is kept; so it is when the own ray's point is off the
+        // surface (past its edge): the pixel then shows the edge the jitter moved onto it,
+        // at the edge's depth, and never a point of the plane's extension in free space
+        // (the underside of a table top seen from below would put points in front of it).
         for (int i = 0; i < 16; ++i) {
           if (!tile.valid[i] || tile.rayhit.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
           const RTCRay16& ray = tile.rayhit.ray;
@@ -257,7 +277,17 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
                                        tile.rayhit.hit.Ng_z[i]);
           const float along_jittered = normal.dot(jittered), along_own = normal.dot(own);
           const float ratio = along_own != 0.0f ? along_jittered / along_own : 0.0f;
-          if (ratio > 0.5f && ratio < 2.0f) tile.rayhit.ray.tfar[i] *= ratio;
+          if (!(ratio > 0.5f && ratio < 2.0f)) continue;
+          const float s = tile.rayhit.ray.tfar[i] * ratio;
+          const Bounds& b = bounds_of_geometry[tile.rayhit.hit.geomID[i]];
+          const Eigen::Vector3f local =
+              b.surface_from_world *
+              (Eigen::Vector3f(ray.org_x[i], ray.org_y[i], ray.org_z[i]) + s * own - b.origin);
+          const float slack = 1e-4f;  // m, float rounding at the rectangle's border
+          if (local.x() >= -slack && local.x() <= b.width + slack && local.y() >= -slack &&
+              local.y() <= b.height + slack) {
+            tile.rayhit.ray.tfar[i] = s;
+          }
         }
       }
       if (axial) {

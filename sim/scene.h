@@ -75,6 +75,12 @@ class Scene {
            rectangles_[surface_of_geometry_[geometry_id]].is_target;
   }
 
+  // The rectangle an Embree geometry belongs to, or nullptr.
+  const Rectangle* RectangleOf(unsigned geometry_id) const {
+    return geometry_id < surface_of_geometry_.size() && surface_of_geometry_[geometry_id] >= 0
+               ? &rectangles_[surface_of_geometry_[geometry_id]]
+               : nullptr;
+  }
   RTCScene handle() const { return scene_; }
   const std::vector<Rectangle>& rectangles() const { return rectangles_; }
 

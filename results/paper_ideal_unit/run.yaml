@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper_ideal_unit.yaml --out results/paper_ideal_unit"
-date: 2026-12-15T01:44:43Z
+date: 2026-12-15T08:06:04Z
 lkcalib_version: 0.1.0
-git_revision: 34b4307b903524eeeecd48484ff584ddf3148c1d   # of the source tree when the build was configured
+git_revision: 659e7ff6b68a7fc26da7aecd3cb14be8a4bf5564   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1
@@ -11,7 +11,7 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
   table3: [chessboard, modified]
   figure_pose: 3
   reference: "experiments/paper/reference.yaml"
-  notes: 4   # paragraphs, in README.md
+  notes: 5   # paragraphs, in README.md
   findings_map: "results/sweeps/findings/"
   targets:
     - name: chessboard

@@ -238,3 +238,36 @@ TEST(KinectModel, APlaneFittedToDepthOfAUnitWithItsOwnErrorIsCorrectedByTheClose
 
 }  // namespace
 }  // namespace lkcalib::sim
+
+namespace lkcalib::sim {
+namespace {
+
+// A table top above the camera seen from below: its underside (y = -0.10, depth frame, y
+// down) is at grazing incidence near its front edge (z = 2 m). A pixel whose own ray
+// passes below the edge but whose jittered ray meets the underside must not be put on the
+// underside's plane in front of the edge (free space): it shows the edge, at its depth.
+TEST(KinectModel, EdgeJitterPutsNoPointInFrontOfAGrazingSurfacesEdge) {
+  Scene scene;
+  scene.AddBox(Eigen::Vector3d(-1.0, -0.13, 2.0), Eigen::Vector3d(1.0, -0.10, 2.8), 0.5, "top");
+  Rectangle wall;  // behind, at z = 3.9 m
+  wall.world_from_surface.translation = Eigen::Vector3d(-10, -10, 3.9);
+  wall.width = 20;
+  wall.height = 20;
+  scene.AddRectangle(wall);
+  scene.Commit();
+  DepthCameraConfig camera;  // edge jitter, the anchored noise
+  const DepthFrame frame = RenderDepthFrame(scene, RigidTransform(), camera, 11, 1, 1);
+  int on_top = 0;
+  double nearest = 10.0;
+  for (std::uint16_t mm : frame.depth_mm) {
+    if (mm == 0 || mm > 3500) continue;  // no depth, or the wall
+    ++on_top;
+    nearest = std::min(nearest, mm / 1000.0);
+  }
+  ASSERT_GT(on_top, 1000);
+  // Quantisation at 2 m is 1.1 cm a step, the noise well under a step: 3 cm is plenty.
+  EXPECT_GT(nearest, 2.0 - 0.03);
+}
+
+}  // namespace
+}  // namespace lkcalib::sim
