@@ -108,7 +108,8 @@ lkcalib_stage(lkcalib_fusion
   SOURCES lkcalib/fusion/fuse_scan.cc lkcalib/fusion/fusion_metrics.cc
           lkcalib/fusion/fusion_figures.cc lkcalib/fusion/fused_pose.cc
   PUBLIC lkcalib_geometry lkcalib_sensor
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  # Drawing only (imgproc); the PNGs are encoded by io/png.h: imgcodecs pulls GDAL.
+  PRIVATE opencv_core opencv_imgproc)
 # FuseScan's row loop is branch-free selects; GCC turns them into vector blends only when
 # computing both sides may not trap (no FP exceptions are used; values are unchanged).
 set_source_files_properties(lkcalib/fusion/fuse_scan.cc PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

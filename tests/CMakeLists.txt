@@ -33,7 +33,7 @@ lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibr
 find_package(urdfdom REQUIRED)
 target_link_libraries(io_test PRIVATE urdfdom::urdfdom_model)
 lkcalib_test(cli_test cli/calibrate_command_test.cc)
-lkcalib_test(fusion_test fusion/fuse_scan_test.cc)
+lkcalib_test(fusion_test fusion/fuse_scan_test.cc fusion/fusion_metrics_test.cc)
 target_link_libraries(fusion_test PRIVATE lkcalib_fusion)
 lkcalib_test(import_test import/import_test.cc)
 target_link_libraries(import_test PRIVATE lkcalib_import)
@@ -73,6 +73,8 @@ if(LKCALIB_HAVE_EMBREE)
   lkcalib_test(sim_test sim/kinect_model_test.cc sim/laser_model_test.cc sim/simulator_test.cc)
   # The sensor report (experiments/sensors.yaml) against its tolerances and results/sensors/.
   lkcalib_test(sensor_report_test experiments/sensor_report_test.cc)
+  # The fusion experiment (experiments/fusion*.yaml) against issue 13 and results/fusion*/.
+  lkcalib_test(fusion_experiment_test experiments/fusion_experiment_test.cc)
   target_link_libraries(sim_test PRIVATE lkcalib_sim)
   if(benchmark_FOUND)
     add_executable(sim_benchmark benchmarks/sim_benchmark.cc)

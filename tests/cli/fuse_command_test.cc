@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "cli/cli_test_fixture.h"
 #include "lkcalib/common/format.h"
@@ -100,6 +101,49 @@ TEST_F(FuseCommand, EveryBeamIsTheNearerSensorAndAnEmptyBandGivesTheLaserBack) {
   for (size_t i = 0; i < fused.size(); ++i) {
     ASSERT_EQ(fused[i].second, laser.ranges[i] ? "laser" : "") << i;
   }
+}
+
+// By hand what the fusion experiment did: simulate the table scenario, fuse it with the
+// committed calibration's rt. The same fused scan as results/fusion/, byte for byte, and
+// both pictures written as RGB PNGs of their size.
+TEST_F(FuseCommand, SimulateThenFuseGivesTheExperimentsFusedScanAndItsPictures) {
+  const std::string source = LKCALIB_SOURCE_DIR;
+  ASSERT_EQ(Lkcalib("simulate --config " + source + "/experiments/fusion/table.yaml --out " +
+                    Path("table"))
+                .exit_code,
+            0);
+  CommandRun run = Lkcalib("fuse --dataset " + Path("table") + " --calibration " + source +
+                           "/results/fusion/calibration.yaml --method rt --min-height -0.40 "
+                           "--max-height 0.55 --range-min 0.2 --range-max 5.6 --out " +
+                           Path("fused"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  EXPECT_EQ(slurp(Path("fused/fused/000.csv")),
+            slurp(source + "/results/fusion/table/rt/fused/000.csv"));
+  for (const char* picture : {"fused/000.png", "overlay/000.png"}) {
+    const std::string png = slurp(Path(std::string("fused/") + picture));
+    ASSERT_GT(png.size(), 33u) << picture;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << picture;
+    // IHDR: width, height (big-endian), bit depth 8, colour type 2 (RGB).
+    auto be32 = [&](size_t at) {
+      return (static_cast<unsigned char>(png[at]) << 24) |
+             (static_cast<unsigned char>(png[at + 1]) << 16) |
+             (static_cast<unsigned char>(png[at + 2]) << 8) |
+             static_cast<unsigned char>(png[at + 3]);
+    };
+    const bool map = std::string(picture) == "fused/000.png";
+    EXPECT_EQ(be32(16), map ? 800u : 640u) << picture;
+    EXPECT_EQ(be32(20), map ? 800u : 480u) << picture;
+    EXPECT_EQ(png[24], 8) << picture;
+    EXPECT_EQ(png[25], 2) << picture;
+  }
+  // The true obstacles are in the dataset, and the laser meets the depth surface.
+  EXPECT_NE(run.out.find("laser points off the depth surface: median"), std::string::npos);
 }
 
 TEST_F(FuseCommand, BadInputExitsTwoAndWritesNothing) {

@@ -199,3 +199,98 @@ TEST(ReadSimulationConfig, FusionScenariosHaveTheirFurniture) {
 
 }  // namespace
 }  // namespace lkcalib::sim
+
+namespace lkcalib::sim {
+namespace {
+
+// The true obstacle ranges against the scene's geometry worked by hand: a table straight
+// ahead, its top's front face at x = 2 - 0.4 (the laser passes under the top at 0.75 m
+// but the 1 cm ray fan up to the robot's height meets it), a panel to the left, nothing
+// behind the laser.
+TEST(TrueObstacleRanges, AreTheNearestFurnitureUpToTheRobotsHeight) {
+  SimulationConfig config;
+  config.rig.laser_height = 0.45;
+  config.scene.robot_height = 1.0;
+  Furniture table;
+  table.x = 2.0;
+  table.y = 0.0;
+  table.width = 1.2;
+  table.depth = 0.8;
+  table.height = 0.75;
+  Furniture panel;
+  panel.kind = "wall";
+  panel.x = 0.0;
+  panel.y = 1.5;
+  panel.yaw_deg = 90;  // its thickness along y: the face at y = 1.5 - 0.025
+  panel.width = 1.0;
+  panel.depth = 0.05;
+  panel.height = 1.2;
+  config.scene.furniture = {table, panel};
+  config.scene.back_wall_distance = 4.5;
+  RigidTransform far_target;
+  far_target.translation = Eigen::Vector3d(4.0, 3.0, 0.0);  // out of the way
+  Scene scene;
+  BuildCalibrationScene(config, far_target, &scene);
+  std::vector<int> furniture;
+  const std::vector<std::optional<double>> ranges = TrueObstacleRanges(
+      scene, config.laser, -config.rig.laser_height, config.scene.robot_height, &furniture);
+  ASSERT_EQ(ranges.size(), static_cast<size_t>(config.laser.beams));
+  auto beam_at = [&](double angle) {
+    return static_cast<int>(
+        std::lround((angle - config.laser.angle_min) / config.laser.angle_increment));
+  };
+  const int ahead = beam_at(0.0);
+  const double angle_ahead = config.laser.angle_min + ahead * config.laser.angle_increment;
+  ASSERT_TRUE(ranges[ahead]);
+  EXPECT_NEAR(*ranges[ahead], 1.6 / std::cos(angle_ahead), 1e-5);  // float rays, 1e-5 m
+  EXPECT_EQ(furniture[ahead], 0);
+  const int left = beam_at(M_PI / 2);
+  const double angle_left = config.laser.angle_min + left * config.laser.angle_increment;
+  ASSERT_TRUE(ranges[left]);
+  EXPECT_NEAR(*ranges[left], 1.475 / std::sin(angle_left), 1e-5);
+  EXPECT_EQ(furniture[left], 1);
+  // 110 deg: past the panel's end (x = -0.5), the side wall at y = 2.5, which starts 1 m
+  // behind the laser (the room: not furniture).
+  const int side = beam_at(110.0 * M_PI / 180.0);
+  const double angle_side = config.laser.angle_min + side * config.laser.angle_increment;
+  ASSERT_TRUE(ranges[side]);
+  EXPECT_NEAR(*ranges[side], 2.5 / std::sin(angle_side), 1e-5);
+  EXPECT_EQ(furniture[side], -1);
+  // The last beams (~119.5 deg) pass behind the side walls' start: nothing.
+  EXPECT_FALSE(ranges.front());
+  EXPECT_FALSE(ranges.back());
+
+  // Without the furniture's top in reach (a robot 70 cm high) the table is its legs.
+  std::vector<int> low_furniture;
+  const std::vector<std::optional<double>> low =
+      TrueObstacleRanges(scene, config.laser, -0.45, 0.70, &low_furniture);
+  EXPECT_GT(*low[ahead], 1.7);  // between the front legs: the back wall or the target
+  EXPECT_NE(low_furniture[ahead], 0);
+}
+
+TEST(Simulate, WritesTheObstacleRangesOfAFusionScenario) {
+  SimulationConfig config = ReadSimulationConfig(SourcePath("experiments/fusion/table.yaml"));
+  config.poses = 1;
+  const std::string folder = FreshFolder("obstacles");
+  Simulate(config, folder);
+  const Dataset dataset = ReadDataset(folder);
+  ASSERT_EQ(dataset.poses.size(), 1u);
+  const PoseGroundTruth& truth = *dataset.poses[0].ground_truth;
+  EXPECT_EQ(truth.obstacle_ranges, "obstacles/000.csv");
+  const LaserScanRecord obstacles =
+      ReadLaserCsv(dataset.Path(truth.obstacle_ranges), dataset.laser);
+  SimulatedPose pose;
+  SimulatePose(config, 0, SampleCaptureTargets(config)[0], DepthOutputs{}, &pose);
+  ASSERT_EQ(obstacles.ranges.size(), pose.obstacle_ranges.size());
+  int on_table = 0;
+  for (size_t i = 0; i < obstacles.ranges.size(); ++i) {
+    EXPECT_EQ(obstacles.ranges[i], pose.obstacle_ranges[i]) << "beam " << i;  // round trip
+    on_table += pose.obstacle_furniture[i] == 0;
+  }
+  EXPECT_GT(on_table, 100);  // the table spans ~44 deg: ~125 beams
+  EXPECT_EQ(Slurp(dataset.Path(truth.obstacle_ranges)).substr(0, 18), "index,angle,range\n");
+  std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace lkcalib::sim

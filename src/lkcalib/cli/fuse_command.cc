@@ -18,6 +18,7 @@
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/calibration.h"
 #include "lkcalib/io/dataset.h"
+#include "lkcalib/io/png.h"
 
 namespace lkcalib {
 
@@ -97,9 +98,11 @@ CommandRunner AddFuseCommand(CLI::App* app) {
                    "pose " + std::string(stem) + ", " + method.name);
       WriteFileAtomically((out / "fused" / (std::string(stem) + ".csv")).string(), outputs.csv);
       WriteFileAtomically((out / "fused" / (std::string(stem) + ".png")).string(),
-                          std::string(outputs.map_png.begin(), outputs.map_png.end()));
-      WriteFileAtomically((out / "overlay" / (std::string(stem) + ".png")).string(),
-                          std::string(outputs.overlay_png.begin(), outputs.overlay_png.end()));
+                          EncodeRgbPng(outputs.map.width, outputs.map.height, outputs.map.rgb));
+      WriteFileAtomically(
+          (out / "overlay" / (std::string(stem) + ".png")).string(),
+          EncodeRgbPng(outputs.overlay_picture.width, outputs.overlay_picture.height,
+                       outputs.overlay_picture.rgb));
       std::cout << "pose " << frame.id << ": " << outputs.from_laser << " beams from the laser, "
                 << outputs.from_depth << " from depth; laser points off the depth surface: median "
                 << Fixed(100.0 * outputs.overlay.median_m, 1) << " cm\n";

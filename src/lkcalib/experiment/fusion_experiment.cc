@@ -17,6 +17,7 @@
 #include "lkcalib/experiment/runner.h"
 #include "lkcalib/fusion/fused_pose.h"
 #include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/png.h"
 #include "lkcalib/io/yaml_fields.h"
 #include "sim/simulator.h"
 
@@ -170,8 +171,8 @@ std::string Stem(int id) {
   return stem;
 }
 
-void WriteBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
-  WriteFileAtomically(path.string(), std::string(bytes.begin(), bytes.end()));
+void WritePicture(const fs::path& path, const Picture& picture) {
+  WriteFileAtomically(path.string(), EncodeRgbPng(picture.width, picture.height, picture.rgb));
 }
 
 std::string Percent(int part, int whole) {
@@ -263,7 +264,9 @@ std::string Readme(const FusionConfig& config, const std::vector<FusionMetricsRo
       << "`lkcalib fuse --dataset table --calibration results/fusion/calibration.yaml "
          "--method rt --min-height "
       << Fixed(config.fusion.min_height, 2) << " --max-height "
-      << Fixed(config.fusion.max_height, 2) << " --out fused`.\n";
+      << Fixed(config.fusion.max_height, 2) << " --range-min " << RoundTrip(config.fusion.range_min)
+      << " --range-max " << RoundTrip(config.fusion.range_max)
+      << " --out fused`\n(its `fused/000.csv` is this folder's `table/rt/fused/000.csv`).\n";
   return out.str();
 }
 
@@ -384,8 +387,8 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
         fs::create_directories(folder / "fused");
         fs::create_directories(folder / "overlay");
         WriteFileAtomically((folder / "fused" / (Stem(j) + ".csv")).string(), files.csv);
-        WriteBytes(folder / "fused" / (Stem(j) + ".png"), files.map_png);
-        WriteBytes(folder / "overlay" / (Stem(j) + ".png"), files.overlay_png);
+        WritePicture(folder / "fused" / (Stem(j) + ".png"), files.map);
+        WritePicture(folder / "overlay" / (Stem(j) + ".png"), files.overlay_picture);
       }
     }
     for (size_t c = 0; c < calibrations.size(); ++c)

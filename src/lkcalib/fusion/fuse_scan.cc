@@ -131,7 +131,8 @@ FusedScan FuseScan(const DepthImage& depth, const DepthIntrinsics& intrinsics,
       const float row[3] = {static_cast<float>(row_d.x()), static_cast<float>(row_d.y()),
                             static_cast<float>(row_d.z())};
       const std::uint16_t* values = depth.values.data() + static_cast<size_t>(v) * depth.width;
-      for (int k = 0; k < columns; ++k) z_of[k] = static_cast<float>(values[k * stride]) * scale;
+      for (int k = 0; k < columns; ++k)
+        z_of[k] = static_cast<float>(values[static_cast<size_t>(k) * stride]) * scale;
       RowBins(columns, z_of.data(), ax.data(), ay.data(), az.data(), row, offset_f, rule, dropped,
               row_bin.data(), row_r2.data());
       // Neighbouring pixels mostly fall in the same beam: four copies of the bins, pixel k

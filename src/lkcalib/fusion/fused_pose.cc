@@ -35,8 +35,8 @@ FusedPoseOutputs FusePose(const DepthImage& depth, const DepthIntrinsics& intrin
     out.from_laser += source == RangeSource::kLaser;
     out.from_depth += source == RangeSource::kDepth;
   }
-  out.map_png = TopDownMap(geometry, laser, out.fused, truth, title);
-  out.overlay_png =
+  out.map = TopDownMap(geometry, laser, out.fused, truth, title);
+  out.overlay_picture =
       LaserOverlay(depth, intrinsics, depth_from_laser, geometry, laser, unit, title, &out.overlay);
   return out;
 }

@@ -16,8 +16,8 @@ namespace lkcalib {
 struct FusedPoseOutputs {
   FusedScan fused;
   std::string csv;
-  std::vector<std::uint8_t> map_png, overlay_png;
-  OverlayStatistics overlay;
+  Picture map, overlay_picture;        // fused/NNN.png, overlay/NNN.png
+  OverlayStatistics overlay;           // of overlay_picture
   int from_laser = 0, from_depth = 0;  // beams whose fused range each sensor gave
 };
 

@@ -4,9 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <stdexcept>
 
 #include "lkcalib/common/format.h"
 
@@ -19,10 +17,14 @@ const cv::Scalar kFused(40, 160, 40);    // green
 const cv::Scalar kTruth(150, 150, 150);  // grey
 const cv::Scalar kInk(30, 30, 30);
 
-std::vector<std::uint8_t> EncodePng(const cv::Mat& image) {
-  std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("OpenCV: cannot encode a PNG");
-  return bytes;
+Picture ToPicture(const cv::Mat& bgr) {
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  Picture picture;
+  picture.width = rgb.cols;
+  picture.height = rgb.rows;
+  picture.rgb.assign(rgb.data, rgb.data + rgb.total() * rgb.elemSize());  // continuous
+  return picture;
 }
 
 void Text(cv::Mat* image, const std::string& text, cv::Point at, const cv::Scalar& colour,
@@ -32,10 +34,9 @@ void Text(cv::Mat* image, const std::string& text, cv::Point at, const cv::Scala
 
 }  // namespace
 
-std::vector<std::uint8_t> TopDownMap(const LaserGeometry& geometry, const LaserScanRecord& laser,
-                                     const FusedScan& fused,
-                                     const std::vector<std::optional<double>>* truth,
-                                     const std::string& title) {
+Picture TopDownMap(const LaserGeometry& geometry, const LaserScanRecord& laser,
+                   const FusedScan& fused, const std::vector<std::optional<double>>* truth,
+                   const std::string& title) {
   const int size = 800;
   const double metres_per_px = 0.0125;  // 10 m across
   cv::Mat image(size, size, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -97,14 +98,13 @@ std::vector<std::uint8_t> TopDownMap(const LaserGeometry& geometry, const LaserS
   }
   Text(&image, "grid: 1 m circles; robot at the centre, x forward up", cv::Point(12, size - 14),
        kInk, 0.45);
-  return EncodePng(image);
+  return ToPicture(image);
 }
 
-std::vector<std::uint8_t> LaserOverlay(const DepthImage& depth, const DepthIntrinsics& intrinsics,
-                                       const RigidTransform& depth_from_laser,
-                                       const LaserGeometry& geometry, const LaserScanRecord& laser,
-                                       const std::optional<DepthUnitCorrection>& unit,
-                                       const std::string& title, OverlayStatistics* statistics) {
+Picture LaserOverlay(const DepthImage& depth, const DepthIntrinsics& intrinsics,
+                     const RigidTransform& depth_from_laser, const LaserGeometry& geometry,
+                     const LaserScanRecord& laser, const std::optional<DepthUnitCorrection>& unit,
+                     const std::string& title, OverlayStatistics* statistics) {
   const int width = depth.width, height = depth.height;
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
   // The pixel's depth (m), corrected by the unit's correction when given.
@@ -177,7 +177,7 @@ std::vector<std::uint8_t> LaserOverlay(const DepthImage& depth, const DepthIntri
            std::to_string(stats.with_depth) + " points)",
        cv::Point(8, 42), white, 0.45);
   if (statistics != nullptr) *statistics = stats;
-  return EncodePng(image);
+  return ToPicture(image);
 }
 
 }  // namespace lkcalib

@@ -1,4 +1,5 @@
-// The two pictures of a fused pose (issue 13), as PNG bytes (OpenCV imgproc + imgcodecs):
+// The two pictures of a fused pose (issue 13), drawn with OpenCV imgproc (8-bit RGB;
+// io/png.h encodes them: OpenCV's imgcodecs would pull GDAL into every start-up):
 //   TopDownMap: the scan plane seen from above, as the paper's Figures 7 and 8: the
 //     laser's returns, the depth camera's returns l_K(theta), the fused scan
 //     d = min(l, l_K), the true obstacles when known, a 4 m circle and the robot as an
@@ -20,10 +21,14 @@
 
 namespace lkcalib {
 
-std::vector<std::uint8_t> TopDownMap(const LaserGeometry& geometry, const LaserScanRecord& laser,
-                                     const FusedScan& fused,
-                                     const std::vector<std::optional<double>>* truth,
-                                     const std::string& title);
+struct Picture {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  // row-major, 3 bytes a pixel
+};
+
+Picture TopDownMap(const LaserGeometry& geometry, const LaserScanRecord& laser,
+                   const FusedScan& fused, const std::vector<std::optional<double>>* truth,
+                   const std::string& title);
 
 struct OverlayStatistics {
   int projected = 0;      // laser points that fall in the image in front of the camera
@@ -31,10 +36,9 @@ struct OverlayStatistics {
   double median_m = 0.0;  // median |z_pixel - z_point| over those (0 when none)
 };
 
-std::vector<std::uint8_t> LaserOverlay(const DepthImage& depth, const DepthIntrinsics& intrinsics,
-                                       const RigidTransform& depth_from_laser,
-                                       const LaserGeometry& geometry, const LaserScanRecord& laser,
-                                       const std::optional<DepthUnitCorrection>& unit,
-                                       const std::string& title, OverlayStatistics* statistics);
+Picture LaserOverlay(const DepthImage& depth, const DepthIntrinsics& intrinsics,
+                     const RigidTransform& depth_from_laser, const LaserGeometry& geometry,
+                     const LaserScanRecord& laser, const std::optional<DepthUnitCorrection>& unit,
+                     const std::string& title, OverlayStatistics* statistics);
 
 }  // namespace lkcalib

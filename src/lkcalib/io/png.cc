@@ -88,7 +88,11 @@ GrayImage ReadGrayPng(const std::string& path) {
   return image;
 }
 
-std::string EncodeGrayPng(const GrayImage& image) {
+namespace {
+
+// The PNG of rows of `row_bytes` bytes (already in the file's sample order).
+std::string EncodePng(int width, int height, int bit_depth, int color_type,
+                      const std::vector<unsigned char>& buffer, size_t row_bytes) {
   std::string bytes;
   std::string error;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, OnError, OnWarning);
@@ -97,6 +101,28 @@ std::string EncodeGrayPng(const GrayImage& image) {
     png_destroy_write_struct(&png, nullptr);
     throw std::runtime_error("libpng: out of memory");
   }
+  std::vector<png_bytep> rows(static_cast<size_t>(height));
+  for (int v = 0; v < height; ++v) {
+    rows[v] = const_cast<png_bytep>(buffer.data()) + static_cast<size_t>(v) * row_bytes;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error("PNG encoding failed: " + error);
+  }
+  png_set_write_fn(png, &bytes, AppendBytes, NoFlush);
+  png_set_IHDR(png, info, width, height, bit_depth, color_type, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 3);  // what OpenCV's imwrite used before: fast, still small
+  png_write_info(png, info);
+  png_write_image(png, rows.data());
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return bytes;
+}
+
+}  // namespace
+
+std::string EncodeGrayPng(const GrayImage& image) {
   const size_t bytes_per_pixel = image.bit_depth == 16 ? 2 : 1;
   std::vector<unsigned char> buffer(image.values.size() * bytes_per_pixel);
   for (size_t i = 0; i < image.values.size(); ++i) {
@@ -107,24 +133,16 @@ std::string EncodeGrayPng(const GrayImage& image) {
       buffer[i] = static_cast<unsigned char>(image.values[i] & 0xFF);
     }
   }
-  std::vector<png_bytep> rows(image.height);
-  for (int v = 0; v < image.height; ++v) {
-    rows[v] = buffer.data() + static_cast<size_t>(v) * image.width * bytes_per_pixel;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("PNG encoding failed: " + error);
-  }
-  png_set_write_fn(png, &bytes, AppendBytes, NoFlush);
-  png_set_IHDR(png, info, image.width, image.height, image.bit_depth == 16 ? 16 : 8,
-               PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 3);  // what OpenCV's imwrite used before: fast, still small
-  png_write_info(png, info);
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return bytes;
+  return EncodePng(image.width, image.height, image.bit_depth == 16 ? 16 : 8, PNG_COLOR_TYPE_GRAY,
+                   buffer, static_cast<size_t>(image.width) * bytes_per_pixel);
+}
+
+std::string EncodeRgbPng(int width, int height, const std::vector<std::uint8_t>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != 3 * static_cast<size_t>(width) * height)
+    throw std::runtime_error("EncodeRgbPng: expected width x height x 3 bytes");
+  return EncodePng(width, height, 8, PNG_COLOR_TYPE_RGB,
+                   std::vector<unsigned char>(rgb.begin(), rgb.end()),
+                   3 * static_cast<size_t>(width));
 }
 
 }  // namespace lkcalib

@@ -1,5 +1,6 @@
 // Grayscale PNG files, 8 and 16 bits a pixel, through libpng: the depth images (16-bit,
-// 0 = invalid), raw disparities and target masks of the dataset format. 16-bit samples
+// 0 = invalid), raw disparities and target masks of the dataset format; and 8-bit RGB
+// pictures (written only). 16-bit samples
 // are big-endian in the file (PNG specification, section 7.2) and host order in memory.
 #pragma once
 
@@ -19,5 +20,7 @@ struct GrayImage {
 GrayImage ReadGrayPng(const std::string& path);
 // The bytes of a PNG of the image (bit_depth 8 keeps the low byte of each value).
 std::string EncodeGrayPng(const GrayImage& image);
+// The bytes of an 8-bit RGB PNG; `rgb` row-major, 3 bytes a pixel (the fusion pictures).
+std::string EncodeRgbPng(int width, int height, const std::vector<std::uint8_t>& rgb);
 
 }  // namespace lkcalib
