@@ -497,25 +497,24 @@ void Simulate(const SimulationConfig& config, const std::string& folder) {
   for (int j = 0; j < config.poses; ++j) {
     SimulatePose(config, j, targets[j], outputs, &simulated);
     const DepthFrame& frame = simulated.frame;
-    std::ostringstream stem;
-    stem << std::setw(3) << std::setfill('0') << j;
+    const std::string stem = PoseStem(j);
     DatasetPose pose;
     pose.id = j;
-    pose.depth = "depth/" + stem.str() + ".png";
-    pose.laser = "laser/" + stem.str() + ".csv";
+    pose.depth = "depth/" + stem + ".png";
+    pose.laser = "laser/" + stem + ".csv";
     WritePng16(dataset.Path(pose.depth), frame.width, frame.height, frame.depth_mm);
     if (config.write_raw_disparity) {
-      pose.depth_raw = "depth/" + stem.str() + "_raw.png";
+      pose.depth_raw = "depth/" + stem + "_raw.png";
       WritePng16(dataset.Path(pose.depth_raw), frame.width, frame.height, frame.raw_disparity);
     }
     WriteFileAtomically(dataset.Path(pose.laser), FormatLaserCsv(simulated.scan));
     PoseGroundTruth truth;
     truth.plane_in_depth = simulated.plane_in_depth;
-    truth.mask = "masks/" + stem.str() + ".png";
+    truth.mask = "masks/" + stem + ".png";
     truth.laser_beams = simulated.laser_beams;
     WritePng8(dataset.Path(truth.mask), frame.width, frame.height, frame.target_mask);
     if (!simulated.obstacle_ranges.empty()) {
-      truth.obstacle_ranges = "obstacles/" + stem.str() + ".csv";
+      truth.obstacle_ranges = "obstacles/" + stem + ".csv";
       LaserScanRecord obstacles;
       obstacles.angles = simulated.scan.angles;
       obstacles.ranges = simulated.obstacle_ranges;

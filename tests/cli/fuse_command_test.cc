@@ -49,7 +49,9 @@ class FuseCommand : public lkcalib::CliTest {
       while (std::getline(stream, field, ',')) f.push_back(field);
       if (!line.empty() && line.back() == ',') f.emplace_back();
       EXPECT_EQ(f.size(), 4u) << line;
-      rows.emplace_back(f[2].empty() ? -1.0 : std::stod(f[2]), f[3]);
+      EXPECT_FALSE(f[2].empty()) << line;  // a number, or inf where nothing returns
+      EXPECT_EQ(f[2] == "inf", f[3].empty()) << line;
+      rows.emplace_back(f[2] == "inf" ? -1.0 : std::stod(f[2]), f[3]);
     }
     return rows;
   }

@@ -1,11 +1,10 @@
 // `lkcalib fuse --dataset DIR --calibration FILE [--method rt] --out DIR`: every pose with
 // both devices fused (fusion/fuse_scan.h) into OUT/fused/NNN.csv, one row a laser beam:
-// index, angle (rad), range (m; empty when neither sensor has a return) and source
+// index, angle (rad), range (m; inf when neither sensor has a return) and source
 // (laser, depth, or empty); OUT/fused/NNN.png, the top-down map, and OUT/overlay/NNN.png,
 // the laser in the depth image (fusion/fusion_figures.h). rt-depth's unit correction is
 // applied when the method has one that is determined.
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -90,17 +89,15 @@ CommandRunner AddFuseCommand(CLI::App* app) {
     std::filesystem::create_directories(out / "fused");
     std::filesystem::create_directories(out / "overlay");
     for (const Frame& frame : frames) {
-      char stem[16];
-      std::snprintf(stem, sizeof(stem), "%03d", frame.id);
-      const FusedPoseOutputs outputs =
-          FusePose(frame.depth, dataset.depth_camera, method.depth_from_laser, dataset.laser,
-                   frame.laser, o, unit, frame.truth ? &*frame.truth : nullptr,
-                   "pose " + std::string(stem) + ", " + method.name);
-      WriteFileAtomically((out / "fused" / (std::string(stem) + ".csv")).string(), outputs.csv);
-      WriteFileAtomically((out / "fused" / (std::string(stem) + ".png")).string(),
+      const std::string stem = PoseStem(frame.id);
+      const FusedPoseOutputs outputs = FusePose(
+          frame.depth, dataset.depth_camera, method.depth_from_laser, dataset.laser, frame.laser, o,
+          unit, frame.truth ? &*frame.truth : nullptr, "pose " + stem + ", " + method.name);
+      WriteFileAtomically((out / "fused" / (stem + ".csv")).string(), outputs.csv);
+      WriteFileAtomically((out / "fused" / (stem + ".png")).string(),
                           EncodeRgbPng(outputs.map.width, outputs.map.height, outputs.map.rgb));
       WriteFileAtomically(
-          (out / "overlay" / (std::string(stem) + ".png")).string(),
+          (out / "overlay" / (stem + ".png")).string(),
           EncodeRgbPng(outputs.overlay_picture.width, outputs.overlay_picture.height,
                        outputs.overlay_picture.rgb));
       std::cout << "pose " << frame.id << ": " << outputs.from_laser << " beams from the laser, "

@@ -21,6 +21,7 @@
 #include "lkcalib/capture/scip2_laser.h"
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
+#include "lkcalib/common/format.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/dataset.h"
 
@@ -117,12 +118,11 @@ int RunRecord(RecordArgs args) {
       }
       DatasetPose pose;
       pose.id = j;
-      std::ostringstream stem;
-      stem << std::setw(3) << std::setfill('0') << j;
+      const std::string stem = PoseStem(j);
       std::string summary;
       if (laser) {
         const LaserScanRecord median = MedianScan(laser->Stream(args.average));
-        pose.laser = "laser/" + stem.str() + ".csv";
+        pose.laser = "laser/" + stem + ".csv";
         WriteFileAtomically(dataset.Path(pose.laser), FormatLaserCsv(median));
         const long valid = std::count_if(median.ranges.begin(), median.ranges.end(),
                                          [](const auto& r) { return r.has_value(); });
@@ -131,8 +131,8 @@ int RunRecord(RecordArgs args) {
       }
       if (kinect) {
         const KinectFrame frame = kinect->Grab();
-        pose.depth = "depth/" + stem.str() + ".png";
-        pose.depth_raw = "depth/" + stem.str() + "_raw.png";
+        pose.depth = "depth/" + stem + ".png";
+        pose.depth_raw = "depth/" + stem + "_raw.png";
         WritePng16(dataset.Path(pose.depth_raw), 640, 480, frame.raw);
         const std::vector<std::uint16_t> depth = RawToDepth(frame.raw, args.depth);
         WritePng16(dataset.Path(pose.depth), 640, 480, depth);

@@ -30,4 +30,11 @@ inline std::string CsvField(const std::string& text) {
   return quoted + "\"";
 }
 
+// A pose's file stem in a dataset or an output folder: its id on three digits ("007").
+inline std::string PoseStem(int id) {
+  std::ostringstream out;
+  out << std::setw(3) << std::setfill('0') << id;
+  return out.str();
+}
+
 }  // namespace lkcalib

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -165,12 +164,6 @@ struct Calibration {
   std::optional<DepthUnitCorrection> unit;
 };
 
-std::string Stem(int id) {
-  char stem[16];
-  std::snprintf(stem, sizeof(stem), "%03d", id);
-  return stem;
-}
-
 void WritePicture(const fs::path& path, const Picture& picture) {
   WriteFileAtomically(path.string(), EncodeRgbPng(picture.width, picture.height, picture.rgb));
 }
@@ -255,10 +248,11 @@ std::string Readme(const FusionConfig& config, const std::vector<FusionMetricsRo
   }
   out << "\nPictures, pose " << config.figure_pose
       << " of each scenario, for the calibrations in `maps`: `SCENARIO/CALIBRATION/fused/"
-      << Stem(config.figure_pose) << ".png` (top-down: laser, depth, fused, the true "
-      << "obstacles, a 4 m circle, the robot as an arrow) and `overlay/" << Stem(config.figure_pose)
+      << PoseStem(config.figure_pose) << ".png` (top-down: laser, depth, fused, the true "
+      << "obstacles, a 4 m circle, the robot as an arrow) and `overlay/"
+      << PoseStem(config.figure_pose)
       << ".png` (the laser in the depth image, coloured by its distance to the depth surface);\n"
-      << "`fused/" << Stem(config.figure_pose)
+      << "`fused/" << PoseStem(config.figure_pose)
       << ".csv` is what `lkcalib fuse` writes for them. To fuse a scenario by hand:\n"
       << "`lkcalib simulate --config experiments/fusion/table.yaml --out table` then\n"
       << "`lkcalib fuse --dataset table --calibration results/fusion/calibration.yaml "
@@ -382,13 +376,13 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
         const FusedPoseOutputs files =
             FusePose(depth, intrinsics, calibration.depth_from_laser, geometry, pose.scan,
                      config.fusion, calibration.unit, &pose.obstacle_ranges,
-                     name + ", pose " + Stem(j) + ", calibration " + calibration.name);
+                     name + ", pose " + PoseStem(j) + ", calibration " + calibration.name);
         const fs::path folder = out / name / calibration.name;
         fs::create_directories(folder / "fused");
         fs::create_directories(folder / "overlay");
-        WriteFileAtomically((folder / "fused" / (Stem(j) + ".csv")).string(), files.csv);
-        WritePicture(folder / "fused" / (Stem(j) + ".png"), files.map);
-        WritePicture(folder / "overlay" / (Stem(j) + ".png"), files.overlay_picture);
+        WriteFileAtomically((folder / "fused" / (PoseStem(j) + ".csv")).string(), files.csv);
+        WritePicture(folder / "fused" / (PoseStem(j) + ".png"), files.map);
+        WritePicture(folder / "overlay" / (PoseStem(j) + ".png"), files.overlay_picture);
       }
     }
     for (size_t c = 0; c < calibrations.size(); ++c)

@@ -12,7 +12,9 @@ std::string FormatFusedCsv(const LaserGeometry& geometry, const FusedScan& fused
   for (int i = 0; i < geometry.beams; ++i) {
     const double angle = geometry.angle_min + i * geometry.angle_increment;
     csv << i << "," << RoundTrip(angle) << ",";
-    if (fused.source[i] != RangeSource::kNone) csv << RoundTrip(fused.ranges[i]);
+    // No return from either sensor: +inf, no obstacle in range (pointcloud_to_laserscan's
+    // use_inf).
+    csv << (fused.source[i] != RangeSource::kNone ? RoundTrip(fused.ranges[i]) : "inf");
     csv << ","
         << (fused.source[i] == RangeSource::kLaser   ? "laser"
             : fused.source[i] == RangeSource::kDepth ? "depth"

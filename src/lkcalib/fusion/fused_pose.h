@@ -21,8 +21,9 @@ struct FusedPoseOutputs {
   int from_laser = 0, from_depth = 0;  // beams whose fused range each sensor gave
 };
 
-// index,angle,range,source: range empty and source empty where neither sensor has a
-// return, source `laser` or `depth` otherwise.
+// index,angle,range,source: range `inf` (no obstacle in range, as pointcloud_to_laserscan
+// with use_inf) and source empty where neither sensor has a return, source `laser` or
+// `depth` otherwise.
 std::string FormatFusedCsv(const LaserGeometry& geometry, const FusedScan& fused);
 
 // FuseScan, then the CSV and both pictures; `truth` (the true obstacle ranges) is drawn
