@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -12,6 +11,7 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/import/pcd_scan.h"
 #include "lkcalib/io/png.h"
+#include "lkcalib/io/read_file.h"
 
 namespace lkcalib {
 
@@ -43,14 +43,6 @@ std::optional<double> ParseNumber(const std::string& text) {
   }
   if (used != text.size() || !std::isfinite(value)) return std::nullopt;
   return value;
-}
-
-std::string ReadWholeFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open " + what);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace

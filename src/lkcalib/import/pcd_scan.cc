@@ -3,13 +3,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 
 #include "lkcalib/common/error.h"
+#include "lkcalib/io/read_file.h"
 
 namespace lkcalib {
 
@@ -249,11 +249,7 @@ std::vector<std::array<double, 2>> ParsePcdPoints(const std::string& text,
 }
 
 std::vector<std::array<double, 2>> ReadPcdPoints(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open PCD file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParsePcdPoints(text.str(), path);
+  return ParsePcdPoints(ReadWholeFile(path, "PCD file"), path);
 }
 
 }  // namespace lkcalib

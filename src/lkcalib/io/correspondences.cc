@@ -1,7 +1,6 @@
 #include "lkcalib/io/correspondences.h"
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <set>
@@ -10,6 +9,7 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/geometry_yaml.h"
+#include "lkcalib/io/read_file.h"
 #include "lkcalib/io/yaml_fields.h"
 
 namespace lkcalib {
@@ -119,11 +119,7 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
 }
 
 CorrespondenceSet ReadCorrespondences(const std::string& path) {
-  std::ifstream probe(path);
-  if (!probe) throw InputError(path + ": cannot open correspondence file");
-  std::stringstream buffer;
-  buffer << probe.rdbuf();
-  return ParseCorrespondences(buffer.str(), path);
+  return ParseCorrespondences(ReadWholeFile(path, "correspondence file"), path);
 }
 
 std::string FormatCorrespondences(const CorrespondenceSet& set) {

@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "lkcalib/common/error.h"
+#include "lkcalib/io/read_file.h"
 
 namespace lkcalib {
 
@@ -133,11 +133,7 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& source) {
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return LoadYamlString(buffer.str(), path);
+  return LoadYamlString(ReadWholeFile(path, "file"), path);
 }
 
 void RequireKnownKeys(const YAML::Node& map, const YamlContext& context, const std::string& field,
