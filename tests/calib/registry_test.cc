@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "lkcalib/common/error.h"
 
 namespace lkcalib {
@@ -49,6 +51,28 @@ TEST(ParseMethodList, UnknownMethodIsAnInputError) {
     EXPECT_NE(std::string(e.what()).find("'foo'"), std::string::npos);
   }
   EXPECT_THROW(ParseMethodList(""), InputError);
+}
+
+// Without a depth camera's intrinsics: "all" drops rt-depth, naming it; asked for by name
+// it is refused and the list is left whole.
+TEST(KeepMethodsWithoutDepthCamera, AllDropsRtDepthANamedOneIsRefused) {
+  std::vector<std::string> all = ParseMethodList("all");
+  ASSERT_NE(std::find(all.begin(), all.end(), "rt-depth"), all.end());
+  const DepthCameraFilter dropped = KeepMethodsWithoutDepthCamera(true, &all);
+  EXPECT_EQ(dropped.dropped, (std::vector<std::string>{"rt-depth"}));
+  EXPECT_TRUE(dropped.refused.empty());
+  EXPECT_EQ(std::find(all.begin(), all.end(), "rt-depth"), all.end());
+  EXPECT_NE(std::find(all.begin(), all.end(), "rt"), all.end());
+
+  std::vector<std::string> named = ParseMethodList("rt,rt-depth");
+  const DepthCameraFilter refused = KeepMethodsWithoutDepthCamera(false, &named);
+  EXPECT_EQ(refused.refused, "rt-depth");
+  EXPECT_TRUE(refused.dropped.empty());
+  EXPECT_EQ(named, (std::vector<std::string>{"rt", "rt-depth"}));
+
+  std::vector<std::string> plain = ParseMethodList("linear,rt");
+  EXPECT_TRUE(KeepMethodsWithoutDepthCamera(false, &plain).refused.empty());
+  EXPECT_EQ(plain, (std::vector<std::string>{"linear", "rt"}));
 }
 
 }  // namespace

@@ -55,6 +55,24 @@ std::string MethodNamesText() {
   return names;
 }
 
+DepthCameraFilter KeepMethodsWithoutDepthCamera(bool all_requested,
+                                                std::vector<std::string>* methods) {
+  DepthCameraFilter filter;
+  std::vector<std::string> kept;
+  for (const std::string& method : *methods) {
+    const SolverSpec* spec = FindSolver(method);
+    if (spec == nullptr || !spec->needs_depth_camera) {
+      kept.push_back(method);
+    } else if (all_requested) {
+      filter.dropped.push_back(method);
+    } else if (filter.refused.empty()) {
+      filter.refused = method;
+    }
+  }
+  if (filter.refused.empty()) *methods = kept;
+  return filter;
+}
+
 std::vector<std::string> ParseMethodList(const std::string& list, const std::string& field) {
   if (list == "all") return AvailableMethodNames();
   std::vector<std::string> requested;

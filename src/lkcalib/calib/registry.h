@@ -28,6 +28,17 @@ std::string MethodNamesText();
 std::vector<std::string> ParseMethodList(const std::string& list,
                                          const std::string& field = "methods");
 
+// The methods an input without a depth camera's intrinsics (analytic correspondences, or
+// a file without a depth_camera block) can run: from "all" (`all_requested`) the methods
+// that need one (rt-depth) are left out and returned in `dropped`; asked for by name, the
+// first of them is returned as `refused` and the list is left as it was.
+struct DepthCameraFilter {
+  std::vector<std::string> dropped;
+  std::string refused;
+};
+DepthCameraFilter KeepMethodsWithoutDepthCamera(bool all_requested,
+                                                std::vector<std::string>* methods);
+
 struct MethodsOutcome {
   std::vector<SolverResult> results;  // the requested methods in table order; empty on failure
   std::string failure;                // the first solver that could not solve, and why

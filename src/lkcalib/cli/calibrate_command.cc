@@ -31,18 +31,11 @@ struct CalibrateArgs {
 };
 
 // "all" is every method the input allows: rt-depth only with the depth camera's
-// intrinsics, and dropped with a note (not a failure) when the poses cannot determine the
-// unit; asked for by name, either is an error.
+// intrinsics (calib/registry.h), and dropped with a note (not a failure) when the poses
+// cannot determine the unit; asked for by name, either is an error.
 void DropDepthUnitMethod(std::vector<std::string>* methods, const std::string& why) {
-  for (auto it = methods->begin(); it != methods->end();) {
-    const SolverSpec* spec = FindSolver(*it);
-    if (spec != nullptr && spec->needs_depth_camera) {
-      std::cerr << "note: " << *it << " skipped (--methods all): " << why << "\n";
-      it = methods->erase(it);
-    } else {
-      ++it;
-    }
-  }
+  for (const std::string& method : KeepMethodsWithoutDepthCamera(true, methods).dropped)
+    std::cerr << "note: " << method << " skipped (--methods all): " << why << "\n";
 }
 
 int RunCalibrate(const CalibrateArgs& args) {

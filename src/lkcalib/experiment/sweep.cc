@@ -729,16 +729,12 @@ SweepConfig ReadSweepConfig(const std::string& path) {
     const YAML::Node methods = root["methods"];
     const bool all = !methods.IsDefined() || methods.IsNull() ||
                      (methods.IsScalar() && methods.Scalar() == "all");
-    std::vector<std::string> kept;
-    for (const std::string& m : config.methods) {
-      if (!FindSolver(m)->needs_depth_camera) {
-        kept.push_back(m);
-      } else if (!all) {
-        context.Fail("methods", m + " needs a depth camera's intrinsics: expected a simulated base "
-                                    "(base.simulate), not base.generate");
-      }
+    const DepthCameraFilter filter = KeepMethodsWithoutDepthCamera(all, &config.methods);
+    if (!filter.refused.empty()) {
+      context.Fail("methods", filter.refused +
+                                  " needs a depth camera's intrinsics: expected a simulated base "
+                                  "(base.simulate), not base.generate");
     }
-    config.methods = kept;
   }
 
   // Every setting must parse: a bad value is found now, not in a trial half-way.
