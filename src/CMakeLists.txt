@@ -78,7 +78,7 @@ lkcalib_stage(lkcalib_eval
 # Only the PCL libraries RANSAC needs: no VTK, no PCL io (start-up time, README).
 lkcalib_stage(lkcalib_extraction
   SOURCES lkcalib/extraction/depth_plane.cc lkcalib/extraction/laser_line.cc
-          lkcalib/extraction/extract.cc
+          lkcalib/extraction/extract.cc lkcalib/extraction/floor_plane.cc
   PUBLIC lkcalib_correspondences lkcalib_sensor
   PRIVATE pcl_common pcl_sample_consensus)
 target_include_directories(lkcalib_extraction SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

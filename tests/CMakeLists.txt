@@ -26,7 +26,7 @@ lkcalib_test(calib_test
   calib/pose_rejection_test.cc
   calib/registry_test.cc)
 lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wallis_test.cc)
-lkcalib_test(extraction_test extraction/extraction_test.cc)
+lkcalib_test(extraction_test extraction/extraction_test.cc extraction/floor_plane_test.cc)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc
              io/calibration_export_test.cc)
 # The URDF export parsed back by urdfdom, the parser ROS uses (Debian liburdfdom-dev).

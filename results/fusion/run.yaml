@@ -1,6 +1,6 @@
 # How this folder was made; the only file that changes from run to run.
 command: lkcalib experiment experiments/fusion.yaml --out results/fusion
-lkcalib: lkcalib 0.1.0 (git a45edb85762290918ce655972658e199373211a4)
+lkcalib: lkcalib 0.1.0 (git 7bdf14650a5d821e96244bd8295aff6894fd9516)
 libraries: Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5
 config:
   format: lkcalib-fusion/1

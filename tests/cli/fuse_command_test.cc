@@ -146,6 +146,15 @@ TEST_F(FuseCommand, SimulateThenFuseGivesTheExperimentsFusedScanAndItsPictures) 
   }
   // The true obstacles are in the dataset, and the laser meets the depth surface.
   EXPECT_NE(run.out.find("laser points off the depth surface: median"), std::string::npos);
+  // With the floor's RANSAC plane: found 45 cm below the laser, level; the table still there.
+  run = Lkcalib("fuse --dataset " + Path("table") + " --calibration " + source +
+                "/results/fusion/calibration.yaml --method rt --floor ransac --min-height -1 "
+                "--max-height 0.55 --range-min 0.2 --range-max 5.6 --out " +
+                Path("fused_floor"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("pose 0: floor 0.4"), std::string::npos) << run.out;
+  EXPECT_EQ(slurp(Path("fused_floor/fused/000.csv")),
+            slurp(source + "/results/fusion_floor/table/rt/fused/000.csv"));
 }
 
 TEST_F(FuseCommand, BadInputExitsTwoAndWritesNothing) {
@@ -160,6 +169,13 @@ TEST_F(FuseCommand, BadInputExitsTwoAndWritesNothing) {
   EXPECT_NE(run.err.find("beam"), std::string::npos) << run.err;
   run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
                 " --min-height 1 --max-height 0 --out " + Path("h"));
+  EXPECT_EQ(run.exit_code, 2);
+  run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
+                " --floor magic --out " + Path("h"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--floor"), std::string::npos) << run.err;
+  run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
+                " --floor ransac --floor-clearance -1 --out " + Path("h"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_FALSE(fs::exists(Path("h")));
 }

@@ -115,6 +115,18 @@ TEST(FusionExperiment, RealUnitConfigMatchesTheCommittedResults) {
   fs::remove_all(out);
 }
 
+TEST(FusionExperiment, AFloorPlaneKeepsTheTableFoundUnderAPitchedCalibration) {
+  const fs::path out = FreshFolder("floor");
+  const FusionExperimentResult result =
+      RunFusionExperiment(kSource + "/experiments/fusion_floor.yaml", out.string());
+  // 3 deg of pitch: the height band lets the floor in (results/fusion/), its plane does not.
+  ExpectTheTableIsFound(Row(result, "table", "truth+pitch_3deg").metrics, "floor plane, pitch 3");
+  ExpectTheTableIsFound(Row(result, "table", "truth+z_-5cm").metrics, "floor plane, z -5 cm");
+  ExpectTheTableIsFound(Row(result, "table", "rt").metrics, "floor plane, rt");
+  ExpectSameFiles(kSource + "/results/fusion_floor", out);
+  fs::remove_all(out);
+}
+
 // Another table (smaller, lower, further, to the right, turned the other way) fused with
 // the methods' estimates of the shipped calibration capture; the scenario on one thread and
 // on two gives the same metrics.

@@ -80,6 +80,31 @@ TEST(FuseScan, ADepthUnitCorrectionIsAppliedToEveryPoint) {
   EXPECT_NEAR(corrected / plain, 1.02, 1e-3);
 }
 
+// A band that holds the floor (from 1 m below the laser) fills the beams ahead with floor
+// returns; the floor's plane given, they are dropped and the apron and the wall remain.
+TEST(FuseScan, AFloorPlaneDropsTheFloorWhateverTheBand) {
+  const DepthIntrinsics k;
+  const DepthImage depth = RenderScene(k);
+  const LaserGeometry geometry;
+  LaserScanRecord laser;
+  laser.ranges.assign(geometry.beams, std::nullopt);
+  FusionOptions options;
+  options.min_height = -1.0;
+  options.max_height = 1.0;
+  const int centre = static_cast<int>(std::lround(-geometry.angle_min / geometry.angle_increment));
+  const FusedScan with_floor = FuseScan(depth, k, DepthFromLaser(), geometry, laser, options);
+  // Straight ahead the nearest return is the floor, well before the apron at 2 m.
+  EXPECT_LT(with_floor.depth_ranges[centre], 1.5);
+  options.floor_in_laser = Plane{Eigen::Vector3d::UnitZ(), -0.3};
+  options.floor_clearance = 0.05;
+  const FusedScan without = FuseScan(depth, k, DepthFromLaser(), geometry, laser, options);
+  EXPECT_NEAR(without.depth_ranges[centre], 2.0, 0.01);  // the apron
+  // Beside the apron (|y| > 0.5 at x = 2, inside the view): the wall at 3 m.
+  const int side =
+      centre + static_cast<int>(std::lround(std::atan(0.8 / 3.0) / geometry.angle_increment));
+  EXPECT_NEAR(without.depth_ranges[side], 3.0 / std::cos(std::atan(0.8 / 3.0)), 0.02);
+}
+
 // FuseScan (float, vectorised, a polynomial atan2) against the definition computed here in
 // double with std::atan2, on random depth and a random calibration: for every beam the
 // fused depth range lies between the nearest point that may fall in the beam (within

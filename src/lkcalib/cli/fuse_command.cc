@@ -13,6 +13,7 @@
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
+#include "lkcalib/extraction/floor_plane.h"
 #include "lkcalib/fusion/fused_pose.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/calibration.h"
@@ -23,7 +24,7 @@ namespace lkcalib {
 
 CommandRunner AddFuseCommand(CLI::App* app) {
   struct Args {
-    std::string dataset, calibration, method = "rt", out;
+    std::string dataset, calibration, method = "rt", out, floor = "band";
     FusionOptions options;
   };
   auto args = std::make_shared<Args>();
@@ -44,12 +45,22 @@ CommandRunner AddFuseCommand(CLI::App* app) {
       ->capture_default_str();
   app->add_option("--range-max", args->options.range_max, "m, in the scan plane")
       ->capture_default_str();
+  app->add_option("--floor", args->floor,
+                  "band: the floor is dropped by --min-height only; ransac: also by its own "
+                  "plane, found by RANSAC in each frame (for a laser not parallel to the floor)")
+      ->check(CLI::IsMember({"band", "ransac"}))
+      ->capture_default_str();
+  app->add_option("--floor-clearance", args->options.floor_clearance,
+                  "With --floor ransac: points less than this above the floor plane are dropped, m")
+      ->capture_default_str();
   return [args] {
     const FusionOptions& o = args->options;
     if (!(o.max_height > o.min_height) || !(o.range_max > o.range_min) || !(o.range_min >= 0))
       throw InputError(
           "--min-height, --max-height, --range-min, --range-max: expected "
           "min_height < max_height and 0 <= range_min < range_max");
+    if (!(o.floor_clearance >= 0 && o.floor_clearance < 2))
+      throw InputError("--floor-clearance: expected 0-2 m, got " + RoundTrip(o.floor_clearance));
     std::error_code error;
     if (std::filesystem::exists(args->out, error) && !std::filesystem::is_empty(args->out, error))
       throw InputError(args->out + ": output folder: expected a new or empty folder");
@@ -90,9 +101,26 @@ CommandRunner AddFuseCommand(CLI::App* app) {
     std::filesystem::create_directories(out / "overlay");
     for (const Frame& frame : frames) {
       const std::string stem = PoseStem(frame.id);
-      const FusedPoseOutputs outputs = FusePose(
-          frame.depth, dataset.depth_camera, method.depth_from_laser, dataset.laser, frame.laser, o,
-          unit, frame.truth ? &*frame.truth : nullptr, "pose " + stem + ", " + method.name);
+      FusionOptions frame_options = o;
+      if (args->floor == "ransac") {
+        const std::optional<FloorFit> floor = FitFloorPlane(
+            frame.depth, dataset.depth_camera, method.depth_from_laser, FloorOptions(),
+            unit ? std::optional<DepthCorrection>(unit->correction) : std::nullopt,
+            unit ? unit->baseline_focal : 0.0);
+        if (floor) {
+          frame_options.floor_in_laser = floor->plane_in_laser;
+          std::cout << "pose " << frame.id << ": floor "
+                    << Fixed(-floor->plane_in_laser.distance, 3) << " m below the laser, tilted "
+                    << Fixed(floor->tilt_deg, 2) << " deg, " << floor->num_inliers << " points\n";
+        } else {
+          std::cerr << "note: pose " << frame.id
+                    << ": no floor plane found below the laser; the height band alone\n";
+        }
+      }
+      const FusedPoseOutputs outputs =
+          FusePose(frame.depth, dataset.depth_camera, method.depth_from_laser, dataset.laser,
+                   frame.laser, frame_options, unit, frame.truth ? &*frame.truth : nullptr,
+                   "pose " + stem + ", " + method.name);
       WriteFileAtomically((out / "fused" / (stem + ".csv")).string(), outputs.csv);
       WriteFileAtomically((out / "fused" / (stem + ".png")).string(),
                           EncodeRgbPng(outputs.map.width, outputs.map.height, outputs.map.rgb));

@@ -14,6 +14,7 @@
 #include "lkcalib/experiment/config.h"
 #include "lkcalib/experiment/provenance.h"
 #include "lkcalib/experiment/runner.h"
+#include "lkcalib/extraction/floor_plane.h"
 #include "lkcalib/fusion/fused_pose.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/png.h"
@@ -32,6 +33,9 @@ struct FusionConfig {
   std::vector<std::string> methods;
   ExtractionOptions extraction;
   FusionOptions fusion;
+  // The floor dropped by its RANSAC plane in every frame too (extraction/floor_plane.h),
+  // found with each calibration; otherwise by the height band alone.
+  bool ransac_floor = false;
   double tolerance = 0.10;        // m: a beam is detected within this of the truth
   std::vector<std::string> maps;  // calibrations whose pictures are written
   int figure_pose = 0;            // the pose drawn
@@ -97,7 +101,8 @@ FusionConfig ReadFusionConfig(const std::string& path) {
   if (root["fusion"]) {
     const YAML::Node f = root["fusion"];
     RequireKnownKeys(f, context, "fusion",
-                     {"min_height", "max_height", "range_min", "range_max", "pixel_stride"});
+                     {"min_height", "max_height", "range_min", "range_max", "pixel_stride", "floor",
+                      "floor_clearance"});
     FusionOptions& o = config.fusion;
     if (f["min_height"]) o.min_height = context.FiniteDouble(f["min_height"], "fusion.min_height");
     if (f["max_height"]) o.max_height = context.FiniteDouble(f["max_height"], "fusion.max_height");
@@ -111,6 +116,17 @@ FusionConfig ReadFusionConfig(const std::string& path) {
       context.Fail("fusion.range_max", "expected 0 <= range_min < range_max");
     if (o.pixel_stride < 1 || o.pixel_stride > 16)
       context.Fail("fusion.pixel_stride", "expected 1..16");
+    if (f["floor"]) {
+      const std::string floor = context.String(f["floor"], "fusion.floor");
+      if (floor != "band" && floor != "ransac")
+        context.Fail("fusion.floor", "expected 'band' or 'ransac', got '" + floor + "'");
+      config.ransac_floor = floor == "ransac";
+    }
+    if (f["floor_clearance"]) {
+      o.floor_clearance = context.FiniteDouble(f["floor_clearance"], "fusion.floor_clearance");
+      if (!(o.floor_clearance >= 0 && o.floor_clearance < 2))
+        context.Fail("fusion.floor_clearance", "expected 0-2 m");
+    }
   }
   if (root["detection_tolerance"]) {
     config.tolerance = context.FiniteDouble(root["detection_tolerance"], "detection_tolerance");
@@ -203,7 +219,16 @@ std::string Readme(const FusionConfig& config, const std::vector<FusionMetricsRo
       << Fixed(config.fusion.max_height + laser_height, 2)
       << " m above it) are taken from the depth frame into the\n"
       << "laser frame with a calibration, binned on the laser's beams, and the fused range is\n"
-      << "d = min(l, l_K). Each scenario (`experiments/fusion/`) is simulated with the true\n"
+      << "d = min(l, l_K). "
+      << (config.ransac_floor
+              ? "The floor is dropped by its own plane too: PCL's RANSAC finds it among the depth\n"
+                "points below the scan plane in every frame, with each calibration, and points "
+                "less\n"
+                "than " +
+                    Fixed(100 * config.fusion.floor_clearance, 0) +
+                    " cm above it are dropped (`extraction/floor_plane.h`). "
+              : "")
+      << "Each scenario (`experiments/fusion/`) is simulated with the true\n"
       << "obstacle range of every beam (the nearest obstacle between the floor and\n"
       << "`scene.robot_height`, ray cast in the 3-D scene). A beam is detected when a range is\n"
       << "within " << Fixed(100 * config.tolerance, 0)
@@ -260,6 +285,9 @@ std::string Readme(const FusionConfig& config, const std::vector<FusionMetricsRo
       << Fixed(config.fusion.min_height, 2) << " --max-height "
       << Fixed(config.fusion.max_height, 2) << " --range-min " << RoundTrip(config.fusion.range_min)
       << " --range-max " << RoundTrip(config.fusion.range_max)
+      << (config.ransac_floor
+              ? " --floor ransac --floor-clearance " + RoundTrip(config.fusion.floor_clearance)
+              : "")
       << " --out fused`\n(its `fused/000.csv` is this folder's `table/rt/fused/000.csv`).\n";
   return out.str();
 }
@@ -365,8 +393,17 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
       for (size_t i = 0; i < counted.size(); ++i) counted[i] = pose.obstacle_furniture[i] >= 0;
       for (size_t c = 0; c < calibrations.size(); ++c) {
         const Calibration& calibration = calibrations[c];
+        FusionOptions options = config.fusion;
+        if (config.ransac_floor) {
+          const std::optional<FloorFit> floor = FitFloorPlane(
+              depth, intrinsics, calibration.depth_from_laser, FloorOptions(),
+              calibration.unit ? std::optional<DepthCorrection>(calibration.unit->correction)
+                               : std::nullopt,
+              calibration.unit ? calibration.unit->baseline_focal : 0.0);
+          if (floor) options.floor_in_laser = floor->plane_in_laser;
+        }
         const FusedScan fused = FuseScan(depth, intrinsics, calibration.depth_from_laser, geometry,
-                                         pose.scan, config.fusion, calibration.unit);
+                                         pose.scan, options, calibration.unit);
         metrics[c].Add(
             MeasureDetection(pose.obstacle_ranges, counted, pose.scan, fused, config.tolerance));
         if (j != config.figure_pose || std::find(config.maps.begin(), config.maps.end(),
@@ -374,8 +411,8 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
           continue;
         }
         const FusedPoseOutputs files =
-            FusePose(depth, intrinsics, calibration.depth_from_laser, geometry, pose.scan,
-                     config.fusion, calibration.unit, &pose.obstacle_ranges,
+            FusePose(depth, intrinsics, calibration.depth_from_laser, geometry, pose.scan, options,
+                     calibration.unit, &pose.obstacle_ranges,
                      name + ", pose " + PoseStem(j) + ", calibration " + calibration.name);
         const fs::path folder = out / name / calibration.name;
         fs::create_directories(folder / "fused");

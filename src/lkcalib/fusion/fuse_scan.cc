@@ -30,13 +30,18 @@ inline __attribute__((always_inline)) float FastAtan2(float y, float x) {
 
 // Which beam a point in the laser frame falls in: the nearest beam centre,
 // floor(x + 1/2), or -1 when the point is outside the height band or the ranges.
+// With a floor plane, also when it is less than the clearance above the floor (without
+// one the floor test always passes: a zero normal and a floor far below).
 struct BinRule {
   float min_z, max_z, min_r2, max_r2, first, inverse_step, bins;
+  float floor_x, floor_y, floor_z, floor_d, clearance;
   float Bin(float qx, float qy, float qz, float r2) const {
     const float bin = (FastAtan2(qy, qx) - first) * inverse_step + 0.5F;
+    const float above_floor = floor_x * qx + floor_y * qy + floor_z * qz - floor_d;
     // Bitwise, not short-circuit: no branch in the row loop.
-    const bool kept = static_cast<bool>((qz >= min_z) & (qz <= max_z) & (r2 >= min_r2) &
-                                        (r2 <= max_r2) & (bin >= 0.0F) & (bin < bins));
+    const bool kept =
+        static_cast<bool>((qz >= min_z) & (qz <= max_z) & (r2 >= min_r2) & (r2 <= max_r2) &
+                          (bin >= 0.0F) & (bin < bins) & (above_floor >= clearance));
     return kept ? bin : -1.0F;
   }
 };
@@ -78,13 +83,26 @@ FusedScan FuseScan(const DepthImage& depth, const DepthIntrinsics& intrinsics,
   const Eigen::Matrix3d rotation = depth_from_laser.rotation.transpose();
   const Eigen::Vector3d offset = -(rotation * depth_from_laser.translation);
   const int stride = std::max(1, options.pixel_stride);
-  const BinRule rule{static_cast<float>(options.min_height),
-                     static_cast<float>(options.max_height),
-                     static_cast<float>(options.range_min * options.range_min),
-                     static_cast<float>(options.range_max * options.range_max),
-                     static_cast<float>(geometry.angle_min),
-                     static_cast<float>(1.0 / geometry.angle_increment),
-                     static_cast<float>(beams)};
+  BinRule rule{static_cast<float>(options.min_height),
+               static_cast<float>(options.max_height),
+               static_cast<float>(options.range_min * options.range_min),
+               static_cast<float>(options.range_max * options.range_max),
+               static_cast<float>(geometry.angle_min),
+               static_cast<float>(1.0 / geometry.angle_increment),
+               static_cast<float>(beams),
+               0.0F,
+               0.0F,
+               0.0F,
+               -1e30F,
+               0.0F};
+  if (options.floor_in_laser) {
+    const Plane& plane = *options.floor_in_laser;
+    rule.floor_x = static_cast<float>(plane.normal.x());
+    rule.floor_y = static_cast<float>(plane.normal.y());
+    rule.floor_z = static_cast<float>(plane.normal.z());
+    rule.floor_d = static_cast<float>(plane.distance);
+    rule.clearance = static_cast<float>(options.floor_clearance);
+  }
   auto keep = [&](float bin, float r2) {
     if (bin < 0.0F) return;
     float& best = squared[static_cast<size_t>(bin)];  // truncation: bin >= 0

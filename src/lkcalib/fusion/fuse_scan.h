@@ -11,7 +11,8 @@
 // angle theta_K = atan2(q_y, q_x) and its range in the plane hypot(q_x, q_y).
 //
 // Options and their meaning follow ROS's pointcloud_to_laserscan: points with q_z outside
-// [min_height, max_height] (m, laser frame) are dropped (the floor, the ceiling), so are
+// [min_height, max_height] (m, laser frame) are dropped (the floor, the ceiling; or the
+// floor by its own plane, FusionOptions::floor_in_laser), so are
 // ranges outside [range_min, range_max]; the angle grid is the laser's (angle_min,
 // angle_increment, beams); a point's bin is floor((theta - angle_min) / increment + 1/2),
 // the beam whose centre is nearest; a bin no point reaches is +inf (no return).
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "lkcalib/geometry/depth_correction.h"
+#include "lkcalib/geometry/plane.h"
 #include "lkcalib/geometry/rigid_transform.h"
 #include "lkcalib/sensor/depth_image.h"
 #include "lkcalib/sensor/laser_scan.h"
@@ -34,6 +36,12 @@ struct FusionOptions {
   double max_height = 1.0;
   double range_min = 0.2, range_max = 8.0;  // m, in the scan plane
   int pixel_stride = 1;                     // every n-th pixel in u and v
+  // The floor as a plane in the laser frame (n . q = d, n up; extraction/floor_plane.h
+  // finds it by RANSAC): when given, points less than floor_clearance above it (the floor,
+  // and anything below it) are dropped too, so a laser not parallel to the floor does not
+  // see the floor rise into the band. min_height can then sit below the floor.
+  std::optional<Plane> floor_in_laser;
+  double floor_clearance = 0.05;  // m
 };
 
 enum class RangeSource { kNone, kLaser, kDepth };
