@@ -9,7 +9,6 @@
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
-#include "lkcalib/common/version.h"
 #include "lkcalib/eval/calibration_report.h"
 #include "lkcalib/experiment/config.h"
 #include "lkcalib/experiment/provenance.h"
@@ -402,24 +401,30 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
               calibration.unit ? calibration.unit->baseline_focal : 0.0);
           if (floor) options.floor_in_laser = floor->plane_in_laser;
         }
-        const FusedScan fused = FuseScan(depth, intrinsics, calibration.depth_from_laser, geometry,
-                                         pose.scan, options, calibration.unit);
-        metrics[c].Add(
-            MeasureDetection(pose.obstacle_ranges, counted, pose.scan, fused, config.tolerance));
-        if (j != config.figure_pose || std::find(config.maps.begin(), config.maps.end(),
-                                                 calibration.name) == config.maps.end()) {
+        const bool drawn = j == config.figure_pose &&
+                           std::find(config.maps.begin(), config.maps.end(), calibration.name) !=
+                               config.maps.end();
+        if (!drawn) {
+          const FusedScan fused = FuseScan(depth, intrinsics, calibration.depth_from_laser,
+                                           geometry, pose.scan, options, calibration.unit);
+          metrics[c].Add(
+              MeasureDetection(pose.obstacle_ranges, counted, pose.scan, fused, config.tolerance));
           continue;
         }
+        // The drawn pose: FusePose fuses it once, for the files and the metrics.
+        const std::string stem = PoseStem(j);
         const FusedPoseOutputs files =
             FusePose(depth, intrinsics, calibration.depth_from_laser, geometry, pose.scan, options,
                      calibration.unit, &pose.obstacle_ranges,
-                     name + ", pose " + PoseStem(j) + ", calibration " + calibration.name);
+                     name + ", pose " + stem + ", calibration " + calibration.name);
+        metrics[c].Add(MeasureDetection(pose.obstacle_ranges, counted, pose.scan, files.fused,
+                                        config.tolerance));
         const fs::path folder = out / name / calibration.name;
         fs::create_directories(folder / "fused");
         fs::create_directories(folder / "overlay");
-        WriteFileAtomically((folder / "fused" / (PoseStem(j) + ".csv")).string(), files.csv);
-        WritePicture(folder / "fused" / (PoseStem(j) + ".png"), files.map);
-        WritePicture(folder / "overlay" / (PoseStem(j) + ".png"), files.overlay_picture);
+        WriteFileAtomically((folder / "fused" / (stem + ".csv")).string(), files.csv);
+        WritePicture(folder / "fused" / (stem + ".png"), files.map);
+        WritePicture(folder / "overlay" / (stem + ".png"), files.overlay_picture);
       }
     }
     for (size_t c = 0; c < calibrations.size(); ++c)
@@ -430,18 +435,8 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
   WriteFileAtomically(
       (out / "README.md").string(),
       Readme(config, result.rows, run, scenarios.front().rig.laser_height, command));
-  YAML::Node provenance(YAML::NodeType::Map);
-  provenance["command"] = command;
-  provenance["lkcalib"] = VersionLine();
-  provenance["libraries"] = LibraryVersions();
-  provenance["config"] = LoadYamlFile(config_path);
-  provenance["resolved_sim_configs"] = resolved;
-  YAML::Emitter emitter;
-  emitter << provenance;
-  WriteFileAtomically(
-      (out / "run.yaml").string(),
-      std::string("# How this folder was made; the only file that changes from run to run.\n") +
-          emitter.c_str() + "\n");
+  WriteFileAtomically((out / "run.yaml").string(),
+                      FormatReportRunYaml(command, config_path, "resolved_sim_configs", resolved));
   return result;
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "lkcalib/common/version.h"
+#include "lkcalib/io/yaml_fields.h"
 #ifdef LKCALIB_HAVE_EMBREE
 #include <embree3/rtcore_config.h>
 #endif
@@ -37,6 +38,20 @@ std::string LibraryVersions() {
   out << ", Embree " << RTC_VERSION_STRING;
 #endif
   return out.str();
+}
+
+std::string FormatReportRunYaml(const std::string& command, const std::string& config_path,
+                                const std::string& resolved_key, const YAML::Node& resolved) {
+  YAML::Node run(YAML::NodeType::Map);
+  run["command"] = command;
+  run["lkcalib"] = VersionLine();
+  run["libraries"] = LibraryVersions();
+  run["config"] = LoadYamlFile(config_path);
+  run[resolved_key] = resolved;
+  YAML::Emitter emitter;
+  emitter << run;
+  return std::string("# How this folder was made; the only file that changes from run to run.\n") +
+         emitter.c_str() + "\n";
 }
 
 std::string FormatRunYaml(const ExperimentConfig& config, const std::string& command,

@@ -16,6 +16,12 @@ namespace lkcalib {
 std::string FormatRunYaml(const ExperimentConfig& config, const std::string& command,
                           const std::vector<YAML::Node>& resolved_sim_configs);
 
+// `run.yaml` of a report whose config is written back as read (the sensor report, the
+// fusion experiment): the command, lkcalib's version line, the libraries, the config file
+// and `resolved` under the key `resolved_key`.
+std::string FormatReportRunYaml(const std::string& command, const std::string& config_path,
+                                const std::string& resolved_key, const YAML::Node& resolved);
+
 // One line a library: "Ceres 2.1.0, Eigen 3.4.0, ...".
 std::string LibraryVersions();
 

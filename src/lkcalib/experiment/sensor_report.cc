@@ -10,7 +10,6 @@
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
-#include "lkcalib/common/version.h"
 #include "lkcalib/eval/summary.h"
 #include "lkcalib/experiment/config.h"
 #include "lkcalib/experiment/provenance.h"
@@ -648,17 +647,7 @@ SensorReport BuildSensorReport(const std::string& config_path, const std::string
   report.crenel_csv = crenel_curve.str();
   report.dropout_csv = dropout_curve.str();
   report.readme = Readme(config, report.rows);
-  YAML::Node run(YAML::NodeType::Map);
-  run["command"] = command;
-  run["lkcalib"] = VersionLine();
-  run["libraries"] = LibraryVersions();
-  run["config"] = LoadYamlFile(config_path);
-  run["resolved_sensors"] = resolved;
-  YAML::Emitter emitter;
-  emitter << run;
-  report.run_yaml =
-      std::string("# How this folder was made; the only file that changes from run to run.\n") +
-      emitter.c_str() + "\n";
+  report.run_yaml = FormatReportRunYaml(command, config_path, "resolved_sensors", resolved);
   return report;
 }
 
