@@ -104,9 +104,7 @@ CommandRunner AddFuseCommand(CLI::App* app) {
       FusionOptions frame_options = o;
       if (args->floor == "ransac") {
         const std::optional<FloorFit> floor = FitFloorPlane(
-            frame.depth, dataset.depth_camera, method.depth_from_laser, FloorOptions(),
-            unit ? std::optional<DepthCorrection>(unit->correction) : std::nullopt,
-            unit ? unit->baseline_focal : 0.0);
+            frame.depth, dataset.depth_camera, method.depth_from_laser, FloorOptions(), unit);
         if (floor) {
           frame_options.floor_in_laser = floor->plane_in_laser;
           std::cout << "pose " << frame.id << ": floor "

@@ -395,10 +395,7 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
         FusionOptions options = config.fusion;
         if (config.ransac_floor) {
           const std::optional<FloorFit> floor = FitFloorPlane(
-              depth, intrinsics, calibration.depth_from_laser, FloorOptions(),
-              calibration.unit ? std::optional<DepthCorrection>(calibration.unit->correction)
-                               : std::nullopt,
-              calibration.unit ? calibration.unit->baseline_focal : 0.0);
+              depth, intrinsics, calibration.depth_from_laser, FloorOptions(), calibration.unit);
           if (floor) options.floor_in_laser = floor->plane_in_laser;
         }
         const bool drawn = j == config.figure_pose &&

@@ -8,8 +8,7 @@ namespace lkcalib {
 std::optional<FloorFit> FitFloorPlane(const DepthImage& depth, const DepthIntrinsics& k,
                                       const RigidTransform& depth_from_laser,
                                       const FloorOptions& options,
-                                      const std::optional<DepthCorrection>& correction,
-                                      double baseline_focal) {
+                                      const std::optional<DepthUnitCorrection>& unit) {
   const RigidTransform laser_from_depth = depth_from_laser.Inverse();
   const int stride = std::max(1, options.pixel_stride);
   std::vector<Eigen::Vector3d> below;
@@ -19,7 +18,7 @@ std::optional<FloorFit> FitFloorPlane(const DepthImage& depth, const DepthIntrin
       if (value == 0) continue;
       const double z = value * k.depth_scale;
       Eigen::Vector3d p(z * (u - k.cx) / k.fx, z * (v - k.cy) / k.fy, z);
-      if (correction && !CorrectPoint(p, *correction, baseline_focal, &p)) continue;
+      if (unit && !CorrectPoint(p, unit->correction, unit->baseline_focal, &p)) continue;
       const Eigen::Vector3d q = laser_from_depth * p;
       if (q.z() < 0.0) below.push_back(q);
     }

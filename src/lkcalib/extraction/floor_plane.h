@@ -33,11 +33,10 @@ struct FloorFit {
 // The largest of up to three planes RANSAC finds one after the other among the points
 // below the scan plane (q_z < 0) whose normal is within max_tilt_deg of the laser's z and
 // which lies below the laser; empty when there is none (no floor in view).
-// `correction` (rt-depth's unit correction, with the nominal b f) is applied to every point
-// first, as the fusion does.
+// `unit` (rt-depth's unit correction) is applied to every point first, as the fusion does.
 std::optional<FloorFit> FitFloorPlane(
     const DepthImage& depth, const DepthIntrinsics& intrinsics,
     const RigidTransform& depth_from_laser, const FloorOptions& options = FloorOptions(),
-    const std::optional<DepthCorrection>& correction = std::nullopt, double baseline_focal = 0.0);
+    const std::optional<DepthUnitCorrection>& unit = std::nullopt);
 
 }  // namespace lkcalib

@@ -34,7 +34,7 @@ inline __attribute__((always_inline)) float FastAtan2(float y, float x) {
 // one the floor test always passes: a zero normal and a floor far below).
 struct BinRule {
   float min_z, max_z, min_r2, max_r2, first, inverse_step, bins;
-  float floor_x, floor_y, floor_z, floor_d, clearance;
+  float floor_x = 0.0F, floor_y = 0.0F, floor_z = 0.0F, floor_d = -1e30F, clearance = 0.0F;
   float Bin(float qx, float qy, float qz, float r2) const {
     const float bin = (FastAtan2(qy, qx) - first) * inverse_step + 0.5F;
     const float above_floor = floor_x * qx + floor_y * qy + floor_z * qz - floor_d;
@@ -89,12 +89,7 @@ FusedScan FuseScan(const DepthImage& depth, const DepthIntrinsics& intrinsics,
                static_cast<float>(options.range_max * options.range_max),
                static_cast<float>(geometry.angle_min),
                static_cast<float>(1.0 / geometry.angle_increment),
-               static_cast<float>(beams),
-               0.0F,
-               0.0F,
-               0.0F,
-               -1e30F,
-               0.0F};
+               static_cast<float>(beams)};
   if (options.floor_in_laser) {
     const Plane& plane = *options.floor_in_laser;
     rule.floor_x = static_cast<float>(plane.normal.x());

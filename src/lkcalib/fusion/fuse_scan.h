@@ -52,11 +52,6 @@ struct FusedScan {
   std::vector<RangeSource> source;   // which of the two gave d(theta)
 };
 
-struct DepthUnitCorrection {
-  DepthCorrection correction;
-  double baseline_focal = 0.0;  // b f of the nominal constants (m px)
-};
-
 // `laser` may be empty of returns (all nullopt); its size must be geometry.beams.
 // `unit`: rt-depth's correction of the depth unit, applied to every point first.
 FusedScan FuseScan(const DepthImage& depth, const DepthIntrinsics& intrinsics,

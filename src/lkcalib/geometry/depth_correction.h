@@ -88,4 +88,11 @@ inline Plane MeasuredPlane(const Plane& truth, const DepthCorrection& unit, doub
   return Plane{a / a.norm(), 1.0 / a.norm()}.Canonical();
 }
 
+// A correction with the nominal b f it applies to: what the fusion and the floor fit take
+// to correct every depth point (CorrectPoint) before using it.
+struct DepthUnitCorrection {
+  DepthCorrection correction;
+  double baseline_focal = 0.0;  // b f of the nominal constants (m px)
+};
+
 }  // namespace lkcalib
