@@ -295,31 +295,30 @@ LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geome
   return scan;
 }
 
-std::string FormatLaserCsv(const LaserScanRecord& scan) {
+namespace {
+
+// index,angle,range[,intensity] rows, exact decimals, empty fields for missing values.
+std::string FormatScanCsv(const LaserScanRecord& scan, bool intensities) {
   std::ostringstream out;
-  out << "index,angle,range,intensity\n";
+  out << (intensities ? "index,angle,range,intensity\n" : "index,angle,range\n");
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
   for (size_t i = 0; i < scan.angles.size(); ++i) {
     out << i << "," << scan.angles[i] << ",";
     if (scan.ranges[i]) out << *scan.ranges[i];
-    out << ",";
-    if (scan.intensities[i]) out << *scan.intensities[i];
+    if (intensities) {
+      out << ",";
+      if (scan.intensities[i]) out << *scan.intensities[i];
+    }
     out << "\n";
   }
   return out.str();
 }
 
-std::string FormatRangesCsv(const LaserScanRecord& scan) {
-  std::ostringstream out;
-  out << "index,angle,range\n";
-  out << std::setprecision(std::numeric_limits<double>::max_digits10);
-  for (size_t i = 0; i < scan.angles.size(); ++i) {
-    out << i << "," << scan.angles[i] << ",";
-    if (scan.ranges[i]) out << *scan.ranges[i];
-    out << "\n";
-  }
-  return out.str();
-}
+}  // namespace
+
+std::string FormatLaserCsv(const LaserScanRecord& scan) { return FormatScanCsv(scan, true); }
+
+std::string FormatRangesCsv(const LaserScanRecord& scan) { return FormatScanCsv(scan, false); }
 
 DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics) {
   GrayImage image = ReadGrayPng(path);

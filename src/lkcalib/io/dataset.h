@@ -65,8 +65,8 @@ void WriteManifest(const Dataset& dataset);
 // empty when invalid).
 LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geometry);
 std::string FormatLaserCsv(const LaserScanRecord& scan);
-// index,angle,range only (range empty when none): a fused scan, the true obstacle ranges.
-// ReadLaserCsv reads it back (intensities then all empty).
+// index,angle,range only (range empty when none): the true obstacle ranges of a
+// simulated pose. ReadLaserCsv reads it back (intensities then all empty).
 std::string FormatRangesCsv(const LaserScanRecord& scan);
 
 // 16-bit depth PNG (0 = invalid); throws InputError on a bad file.

@@ -140,9 +140,7 @@ std::string EncodeGrayPng(const GrayImage& image) {
 std::string EncodeRgbPng(int width, int height, const std::vector<std::uint8_t>& rgb) {
   if (width <= 0 || height <= 0 || rgb.size() != 3 * static_cast<size_t>(width) * height)
     throw std::runtime_error("EncodeRgbPng: expected width x height x 3 bytes");
-  return EncodePng(width, height, 8, PNG_COLOR_TYPE_RGB,
-                   std::vector<unsigned char>(rgb.begin(), rgb.end()),
-                   3 * static_cast<size_t>(width));
+  return EncodePng(width, height, 8, PNG_COLOR_TYPE_RGB, rgb, 3 * static_cast<size_t>(width));
 }
 
 }  // namespace lkcalib
