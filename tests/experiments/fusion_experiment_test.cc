@@ -86,10 +86,19 @@ void ExpectSameFiles(const fs::path& committed, const fs::path& fresh) {
   }
 }
 
+// experiments/NAME.yaml run into a fresh folder, every file checked against the
+// committed results/NAME/; the result, for the test's own checks.
+FusionExperimentResult RunShippedAndCompare(const std::string& name) {
+  const fs::path out = FreshFolder(name);
+  FusionExperimentResult result =
+      RunFusionExperiment(kSource + "/experiments/" + name + ".yaml", out.string());
+  ExpectSameFiles(kSource + "/results/" + name, out);
+  fs::remove_all(out);
+  return result;
+}
+
 TEST(FusionExperiment, ShippedConfigFindsTheTableAndMatchesTheCommittedResults) {
-  const fs::path out = FreshFolder("shipped");
-  const FusionExperimentResult result =
-      RunFusionExperiment(kSource + "/experiments/fusion.yaml", out.string());
+  const FusionExperimentResult result = RunShippedAndCompare("fusion");
   ExpectTheTableIsFound(Row(result, "table", "rt").metrics, "table, rt");
   ExpectTheTableIsFound(Row(result, "table", "truth").metrics, "table, truth");
   // A calibration error shows: 3 deg of pitch lifts the floor into the band.
@@ -99,32 +108,22 @@ TEST(FusionExperiment, ShippedConfigFindsTheTableAndMatchesTheCommittedResults) 
   EXPECT_EQ(Row(result, "chair", "rt").metrics.detected_laser, 0);
   EXPECT_GE(Row(result, "chair", "rt").metrics.detected_fused,
             0.95 * Row(result, "chair", "rt").metrics.beams_with_obstacle);
-  ExpectSameFiles(kSource + "/results/fusion", out);
-  fs::remove_all(out);
 }
 
 TEST(FusionExperiment, RealUnitConfigMatchesTheCommittedResults) {
-  const fs::path out = FreshFolder("real_unit");
-  const FusionExperimentResult result =
-      RunFusionExperiment(kSource + "/experiments/fusion_real_unit.yaml", out.string());
+  const FusionExperimentResult result = RunShippedAndCompare("fusion_real_unit");
   // rt-depth corrects the unit the other methods cannot see.
   ExpectTheTableIsFound(Row(result, "table", "rt-depth").metrics, "real unit, rt-depth");
   EXPECT_LT(Row(result, "table", "rt").metrics.detected_fused,
             0.8 * Row(result, "table", "rt").metrics.beams_with_obstacle);
-  ExpectSameFiles(kSource + "/results/fusion_real_unit", out);
-  fs::remove_all(out);
 }
 
 TEST(FusionExperiment, AFloorPlaneKeepsTheTableFoundUnderAPitchedCalibration) {
-  const fs::path out = FreshFolder("floor");
-  const FusionExperimentResult result =
-      RunFusionExperiment(kSource + "/experiments/fusion_floor.yaml", out.string());
+  const FusionExperimentResult result = RunShippedAndCompare("fusion_floor");
   // 3 deg of pitch: the height band lets the floor in (results/fusion/), its plane does not.
   ExpectTheTableIsFound(Row(result, "table", "truth+pitch_3deg").metrics, "floor plane, pitch 3");
   ExpectTheTableIsFound(Row(result, "table", "truth+z_-5cm").metrics, "floor plane, z -5 cm");
   ExpectTheTableIsFound(Row(result, "table", "rt").metrics, "floor plane, rt");
-  ExpectSameFiles(kSource + "/results/fusion_floor", out);
-  fs::remove_all(out);
 }
 
 // Another table (smaller, lower, further, to the right, turned the other way) fused with
