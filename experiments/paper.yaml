@@ -4,9 +4,9 @@
 # The sim configs model a Kinect that matches its nominal calibration exactly. The
 # paper's was a real unit, converted by a driver with the nominal constants, so the
 # overlay below gives this unit its own (Basalt-style overlay, same for both targets):
-#   unit_fx/unit_fy 590 px   real units have 571-594 px against the nominal 575.8 (anchors.md)
+#   unit_fx/unit_fy 590 px   real units have 571-594 px against the nominal 575.8 (docs/sensors.md)
 #   unit_disparity_offset_px 0.25  puts 4 m off by ~9 cm, the size of the error of the
-#                            common raw-to-metres fit (anchors.md, "off by ~10 cm at 4 m")
+#                            common raw-to-metres fit (docs/sensors.md, "off by ~10 cm at 4 m")
 # Both values are one plausible unit, not measured ones (uncertain). Without them
 # (experiments/paper_ideal_unit.yaml) the nonlinear methods' errors are 5-13 times smaller
 # than the paper's.

@@ -1,5 +1,5 @@
 # The sensor report: every sensor model of the simulator against the measurement that
-# anchors it (anchors.md), on scenes made for it. `scripts/reproduce` runs
+# anchors it (docs/sensors.md), on scenes made for it. `scripts/reproduce` runs
 #   lkcalib experiment experiments/sensors.yaml --out results/sensors
 # and tests/experiments fails when a checked property leaves its tolerance.
 format: lkcalib-sensors/1

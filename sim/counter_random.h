@@ -1,6 +1,6 @@
 // Counter-based random numbers for the sensor models: the draw for (seed, stream, index)
 // is a pure function of those three, so a frame rendered on any number of threads, in
-// any order, gets the same noise (design.md: byte-identical on 1 or 2 threads).
+// any order, gets the same noise (docs/design.md: byte-identical on 1 or 2 threads).
 #pragma once
 
 #include <emmintrin.h>

@@ -1,11 +1,11 @@
-// Kinect v1 depth camera model (anchors.md, "Kinect v1 depth camera"): a pinhole at
+// Kinect v1 depth camera model (docs/sensors.md, "Kinect v1 depth camera"): a pinhole at
 // 640x480 with the OpenNI default intrinsics; depth from disparity z = b f / d with the
 // disparity measured in 1/8 px steps, so every valid depth lies on z = b f / (k / 8) for an
 // integer k; Gaussian disparity noise, lateral pixel jitter and, as an option, the Nguyen
 // et al. axial noise; valid range 0.8-4.0 m, invalid = 0. Rays are cast in 4x4 tiles with
 // rtcIntersect16 (coherent), the noise comes from counter-based draws per pixel.
 //
-// The random error is anchored to measured Kinects (anchors.md; the sensor report
+// The random error is anchored to measured Kinects (docs/sensors.md; the sensor report
 // results/sensors/ checks it): Khoshelham & Oude Elberink (2012) measured sigma_z =
 // 1.425e-3 z^2 about a plane. Since z = b f / d, sigma_z = z^2 sigma_d / (b f), i.e. a total
 // disparity error sigma_d = 1.425e-3 b f = 0.0615 px at the nominal b f. The 1/8 px rounding

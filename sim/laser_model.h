@@ -1,4 +1,4 @@
-// 2-D laser range finder model, URG-04LX class (anchors.md, "Hokuyo URG-04LX"): 682
+// 2-D laser range finder model, URG-04LX class (docs/sensors.md, "Hokuyo URG-04LX"): 682
 // beams of 360/1024 deg, range 0.02-5.6 m, Gaussian range noise from the spec (+-10 mm to
 // 1 m, +-1 % of range beyond, read as 2-sigma bounds), a range bias that grows with the darkness
 // of the surface (albedo at the hit), with incidence and with distance — the paper's
@@ -26,7 +26,7 @@ struct LaserConfig {
   // Bias: bias_black * darkness * (1 + bias_incidence_gain (1/cos(theta) - 1)) *
   // (range / bias_reference_range)^bias_range_exponent, darkness = 1 on the black print and
   // 0 on the white paper. Defaults give a 5.76 cm crenel at 2 m and 30 deg (the paper's
-  // Figure 4); the model's form is uncertain (anchors.md).
+  // Figure 4); the model's form is uncertain (docs/sensors.md).
   double bias_black = 0.0325;
   double bias_incidence_gain = 5.0;
   double bias_reference_range = 2.0;

@@ -1,5 +1,5 @@
-# One library a stage, each linking only to the stages below it (design.md, "one
-# pipeline, one folder per stage"); tests/architecture/ checks that no source includes a
+# One library a stage, each linking only to the stages below it (docs/design.md, "Stages and
+# data flow"); tests/architecture/ checks that no source includes a
 # stage it does not link.
 #
 #   common <- geometry <- correspondences <- calib <- eval
@@ -85,17 +85,31 @@ target_include_directories(lkcalib_extraction SYSTEM PRIVATE ${PCL_INCLUDE_DIRS}
 target_compile_definitions(lkcalib_extraction PRIVATE ${PCL_DEFINITIONS})
 
 lkcalib_stage(lkcalib_experiment
-  SOURCES lkcalib/experiment/dataset_extraction.cc lkcalib/experiment/config.cc
+  SOURCES lkcalib/experiment/config.cc
           lkcalib/experiment/reference.cc lkcalib/experiment/runner.cc
           lkcalib/experiment/report.cc lkcalib/experiment/provenance.cc
           lkcalib/experiment/experiment.cc
-  PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction)
+  PUBLIC lkcalib_pipeline lkcalib_io lkcalib_eval lkcalib_extraction)
 target_include_directories(lkcalib_experiment SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+
+# The dataset-level drivers every command and experiment composes (docs/design.md):
+# extract a dataset, calibrate correspondences, fuse a dataset, the record session.
+lkcalib_stage(lkcalib_pipeline
+  SOURCES lkcalib/pipeline/extract_dataset.cc lkcalib/pipeline/calibrate_correspondences.cc
+          lkcalib/pipeline/fuse_dataset.cc lkcalib/pipeline/record_session.cc
+  PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction lkcalib_fusion lkcalib_capture)
+target_include_directories(lkcalib_pipeline SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 if(LKCALIB_HAVE_EMBREE)
   # The simulator lives in sim/ (added after src/): experiments can simulate their targets.
   target_compile_definitions(lkcalib_experiment PRIVATE LKCALIB_HAVE_EMBREE)
   target_sources(lkcalib_experiment PRIVATE lkcalib/experiment/sensor_report.cc
+                                            lkcalib/experiment/sensor_report_config.cc
+                                            lkcalib/experiment/sensor_measurement.cc
                                             lkcalib/experiment/trial.cc lkcalib/experiment/sweep.cc
+                                            lkcalib/experiment/sweep_config.cc
+                                            lkcalib/experiment/sweep_store.cc
+                                            lkcalib/experiment/sweep_outputs.cc
+                                            lkcalib/experiment/sqlite_database.cc
                                             lkcalib/experiment/fusion_experiment.cc)
   target_link_libraries(lkcalib_experiment PUBLIC lkcalib_fusion)
   # Sweeps commit every trial to SQLite (Debian libsqlite3-dev).
@@ -124,7 +138,7 @@ lkcalib_stage(lkcalib_capture
   PUBLIC lkcalib_sensor lkcalib_io
   PRIVATE PkgConfig::FREENECT)
 
-# Imports of recordings and files (design.md puts them in io/; they are their own stage so
+# Imports of recordings and files: a stage of their own (docs/design.md), so
 # that io, which every stage links, does not pull rosbag_storage and Boost).
 # ROS1 bags through Debian's rosbag_storage and sensor_msgs (catkin CMake configs; their
 # .pc files are broken). Catkin's config runs Python: the Debian interpreter, so that an
@@ -146,7 +160,7 @@ lkcalib_stage(lkcalib_import
           lkcalib/import/imported_dataset.cc lkcalib/import/stream_import.cc
           lkcalib/import/cdr.cc lkcalib/import/mcap_recording.cc lkcalib/import/ros1_bag.cc
           lkcalib/import/ros1_bag_check.cc
-          lkcalib/import/file_import.cc lkcalib/import/pcd_scan.cc
+          lkcalib/import/file_import.cc lkcalib/import/pcd_scan.cc lkcalib/import/import_request.cc
   PUBLIC lkcalib_io
   PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES}
           ${roslz4_LIBRARIES} PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB BZip2::BZip2)
@@ -167,7 +181,7 @@ add_executable(lkcalib
   lkcalib/cli/fuse_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
-target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_sim_synthetic lkcalib_capture
+target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_pipeline lkcalib_sim_synthetic lkcalib_capture
                                       lkcalib_import lkcalib_fusion
                                       CLI11::CLI11)
 if(LKCALIB_HAVE_EMBREE)

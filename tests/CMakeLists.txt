@@ -32,14 +32,14 @@ lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibr
 # The URDF export parsed back by urdfdom, the parser ROS uses (Debian liburdfdom-dev).
 find_package(urdfdom REQUIRED)
 target_link_libraries(io_test PRIVATE urdfdom::urdfdom_model)
-lkcalib_test(cli_test cli/calibrate_command_test.cc)
+lkcalib_test(cli_test cli/calibrate_command_test.cc cli/calibrate_camera_frame_test.cc)
 lkcalib_test(fusion_test fusion/fuse_scan_test.cc fusion/fusion_metrics_test.cc)
 target_link_libraries(fusion_test PRIVATE lkcalib_fusion)
 lkcalib_test(import_test import/import_test.cc)
 target_link_libraries(import_test PRIVATE lkcalib_import)
 lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc real_data/pcd_reader_test.cc)
 # PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is
-# found first (a fresh machine fails to configure otherwise, design.md).
+# found first (a fresh machine fails to configure otherwise: docs/design.md, "Dependencies").
 find_package(MPI COMPONENTS C)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io segmentation)
 target_link_libraries(real_data_test PRIVATE opencv_calib3d opencv_imgproc opencv_imgcodecs

@@ -1,5 +1,5 @@
 # The paper's Table 1 (cm): Devaux, Hadj-Abdelkader & Colle, RFIA 2014
-# (../../../shared/seeds/000_546dfbc7ee7b8d38.txt, Section 3.2; anchors.md). Read by the
+# (hal-00989007, Section 3.2; docs/sensors.md). Read by the
 # experiment README writer, which sets each of our numbers beside these.
 format: lkcalib-reference/1
 # The paper's column each of our methods is compared with (rt-ipopt minimises the same

@@ -2,7 +2,7 @@
 # calibration scene starts from: 16 poses of an 80 x 80 cm board, low-cost 2-D laser
 # below a Kinect on a robot. A target config names this file as its `base` and sets the
 # pattern, the seed and its description (paper_chessboard.yaml, paper_modified.yaml).
-# Sources: anchors.md (A), the paper (P). Values marked uncertain are ours.
+# Sources: docs/sensors.md (A), the paper (P). Values marked uncertain are ours.
 format: lkcalib-sim/1
 threads: 2              # output is identical on any thread count
 poses: 16               # P: 16 poses per target

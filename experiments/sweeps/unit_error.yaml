@@ -1,7 +1,7 @@
 # The Kinect unit's own calibration error against the extrinsic (issue 10): `rt`, blind to
 # the unit, against `rt-depth`, which estimates the focal scale and the disparity offset
 # with R and t. The paper's modified-target capture (16 poses, 1.2-3.0 m, yaw up to 35 deg and pitch
-# up to 25 deg) seen by units over the anchored spread of real ones (anchors.md: focal 571-594 px
+# up to 25 deg) seen by units over the anchored spread of real ones (docs/sensors.md: focal 571-594 px
 # against the nominal 575.8; disparity offsets -0.5 ... +0.5 px), converted by a driver
 # with the nominal constants. The overlay starts the unit at the nominal focal so that
 # `scale` factors move both axes over the spread.

@@ -1,6 +1,6 @@
 # How this folder was made; the only file that changes from run to run.
 command: lkcalib experiment experiments/sensors.yaml --out results/sensors
-lkcalib: lkcalib 0.1.0 (git 659e7ff6b68a7fc26da7aecd3cb14be8a4bf5564)
+lkcalib: lkcalib 0.1.0 (git e05bc76e181e09d3b362c5b0329e83d656ab42ce)
 libraries: Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5
 config:
   format: lkcalib-sensors/1

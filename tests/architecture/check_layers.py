@@ -24,10 +24,13 @@ ALLOWED = {
     "fusion": {"common", "geometry", "sensor"},
     "sim/synthetic": {"common", "geometry", "correspondences"},
     "sim": {"common", "geometry", "correspondences", "sensor", "io", "sim/synthetic"},
+    "pipeline": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
+                 "extraction", "fusion", "capture"},
     "experiment": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-                   "extraction", "sim", "sim/synthetic", "fusion"},
+                   "extraction", "sim", "sim/synthetic", "fusion", "pipeline"},
     "cli": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-            "extraction", "experiment", "sim", "sim/synthetic", "capture", "import", "fusion"},
+            "extraction", "experiment", "sim", "sim/synthetic", "capture", "import", "fusion",
+            "pipeline"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 

@@ -7,7 +7,7 @@
 namespace lkcalib {
 namespace {
 
-// Test vectors from anchors.md (scipy.stats.kruskal and R kruskal.test agree).
+// Test vectors from docs/sensors.md (scipy.stats.kruskal and R kruskal.test agree).
 TEST(KruskalWallis, NoTies) {
   const KruskalWallisResult r = KruskalWallis({{1, 3, 5, 7, 9}, {2, 4, 6, 8, 10}});
   EXPECT_NEAR(r.h, 0.2727272727, 1e-9);

@@ -45,10 +45,32 @@ TEST(ParseCorrespondences, ReadsAValidFileAndCanonicalisesPlanes) {
   EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.normal.x(), -0.6);
 }
 
-TEST(ParseCorrespondences, CameraFramePlanesNeedAndUseCameraFromDepth) {
+// Without camera_from_depth, a colour camera's planes stay in its frame: a camera-laser
+// calibration (camera_from_laser), written back as it was read.
+TEST(ParseCorrespondences, CameraFramePlanesWithoutCameraFromDepthStayInTheCamera) {
   const std::string camera = Replace(kValid, "frame_plane: depth", "frame_plane: camera");
-  EXPECT_NE(ErrorOf(camera).find("c.yaml: camera_from_depth: missing key"), std::string::npos)
-      << ErrorOf(camera);
+  const CorrespondenceSet set = ParseCorrespondences(camera, "c.yaml");
+  EXPECT_EQ(set.camera_frame, "camera");
+  EXPECT_EQ(set.TransformName(), "camera_from_laser");
+  EXPECT_FALSE(set.camera_from_depth.has_value());
+  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.distance, 1.5);  // canonical, not moved
+  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.normal.x(), -0.6);
+  const std::string written = FormatCorrespondences(set);
+  EXPECT_NE(written.find("frame_plane: camera\n"), std::string::npos) << written;
+  const CorrespondenceSet again = ParseCorrespondences(written, "again.yaml");
+  EXPECT_EQ(again.camera_frame, "camera");
+  EXPECT_EQ(again.poses[1].plane_in_depth.normal, set.poses[1].plane_in_depth.normal);
+  // A depth camera's intrinsics describe planes in the depth frame only.
+  const std::string with_depth_block = Replace(
+      camera, "poses:",
+      "depth_camera: {fx: 575.8, fy: 575.8, cx: 314.5, cy: 235.5, baseline: 0.075}\nposes:");
+  EXPECT_NE(ErrorOf(with_depth_block).find("c.yaml: depth_camera: only with planes in the depth"),
+            std::string::npos)
+      << ErrorOf(with_depth_block);
+}
+
+TEST(ParseCorrespondences, CameraFramePlanesWithCameraFromDepthAreMappedIntoDepth) {
+  const std::string camera = Replace(kValid, "frame_plane: depth", "frame_plane: camera");
   // The camera 0.1 m to the right of the depth camera (p_camera = p_depth - [0.1, 0, 0]),
   // turned 90 deg about z: a plane z = 2 in the camera is z = 2 in depth too, a plane
   // x_camera = 1 is y_depth = ... worked through by the map (R^T n, d - n . t).
@@ -57,6 +79,7 @@ TEST(ParseCorrespondences, CameraFramePlanesNeedAndUseCameraFromDepth) {
       "poses:", "camera_from_depth: {R: [0, 1, 0, -1, 0, 0, 0, 0, 1], t: [-0.1, 0, 0]}\nposes:");
   const CorrespondenceSet set = ParseCorrespondences(mapped, "c.yaml");
   EXPECT_EQ(set.frame_plane, "camera");
+  EXPECT_EQ(set.camera_frame, "depth");
   // Pose 0: n_c = (0, 0, 1), d_c = 2 -> n_d = R^T n_c = (0, 0, 1), d_d = 2 - n_c . t = 2.
   EXPECT_TRUE(set.poses[0].plane_in_depth.normal.isApprox(Eigen::Vector3d(0, 0, 1)));
   EXPECT_DOUBLE_EQ(set.poses[0].plane_in_depth.distance, 2.0);

@@ -52,7 +52,7 @@ TEST(KinectModel, DepthStepNear2mIsZSquaredOver8bf) {
   const double next = 8 * bf / (k - 1);  // the next level further away
   const double expected_step = z * z / (8 * bf);
   EXPECT_NEAR((next - z) / expected_step, 1.0, 0.05);
-  EXPECT_NEAR(expected_step, 0.0116, 0.001);  // anchors.md: about 11 mm at 2 m
+  EXPECT_NEAR(expected_step, 0.0116, 0.001);  // docs/sensors.md: about 11 mm at 2 m
 }
 
 TEST(KinectModel, OutOfRangeIsInvalid) {

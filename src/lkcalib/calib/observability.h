@@ -1,5 +1,5 @@
 // Checks that a set of poses determines the full 6-DoF depth_from_laser before any
-// solver runs (anchors.md, "Degeneracies"): normals all nearly parallel leave the
+// solver runs (docs/sensors.md, "Degeneracies"): normals all nearly parallel leave the
 // translation in the target plane and the rotation about n unobservable; normals that
 // do not span 3-D (all perpendicular to some direction a) leave the translation along a
 // (and the tilts that move the scan plane along a) unobservable. Refused input throws

@@ -50,7 +50,7 @@ struct SolverOptions {
     // rt-depth refuses to run.
     double baseline_focal = 0.0;
     // rt-depth marks its unit undetermined when the poses leave the scale's or the
-    // offset's standard deviation above these: about the spread of real units (anchors.md:
+    // offset's standard deviation above these: about the spread of real units (docs/sensors.md:
     // focal 571-594 px, a uniform +-2 % with sd 1.2 %; offsets within +-0.5 px, sd
     // 0.29 px), where the estimate carries no information about the unit.
     double max_scale_sd = 0.0115;

@@ -23,7 +23,8 @@ CommandRunner AddExportCommand(CLI::App* app) {
   app->add_option("--method", args->method, "Which method of the file")->capture_default_str();
   app->add_option("--format", args->format, "urdf, ros1-tf, ros2-tf or yaml")->required();
   app->add_option("--parent-frame", args->options.parent_frame,
-                  "Parent frame (default camera_depth_optical_frame; laser with --inverse)");
+                  "Parent frame (default camera_depth_optical_frame, or camera_color_optical_frame "
+                  "for a camera_from_laser calibration; laser with --inverse)");
   app->add_option("--child-frame", args->options.child_frame,
                   "Child frame (default laser; camera_depth_optical_frame with --inverse)");
   app->add_flag("--inverse", args->options.inverse,
@@ -37,6 +38,7 @@ CommandRunner AddExportCommand(CLI::App* app) {
     args->options.format = *format;
     const CalibrationFile file = ReadCalibration(args->calibration);
     const CalibratedMethod& method = file.Method(args->method, "--method");
+    args->options.camera_frame = file.parent_frame;
     const std::string text = FormatExport(method.depth_from_laser, method.covariance, args->options,
                                           method.name, args->calibration);
     if (args->output.empty()) {

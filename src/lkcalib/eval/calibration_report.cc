@@ -77,6 +77,7 @@ std::string FormatTable(const CalibrationReport& report) {
   if (!report.poses_rejected.empty()) {
     out << " (rejected poses " << IdList(report.poses_rejected) << ")";
   }
+  if (report.camera_frame != "depth") out << "; " << report.camera_frame << "_from_laser";
   out << "\n";
   std::vector<Table1Column> columns;
   for (const MethodReport& method : report.methods) {
@@ -149,8 +150,8 @@ std::string FormatTable(const CalibrationReport& report) {
         << std::sqrt(std::max(0.0, rotation.eigenvalues()(2))) * 180.0 / 3.14159265358979323846
         << " deg, translation up to " << std::setprecision(1)
         << 1e3 * std::sqrt(std::max(0.0, translation.eigenvalues()(2))) << " mm along ["
-        << std::setprecision(2) << axis.x() << ", " << axis.y() << ", " << axis.z()
-        << "] (depth frame)\n";
+        << std::setprecision(2) << axis.x() << ", " << axis.y() << ", " << axis.z() << "] ("
+        << report.camera_frame << " frame)\n";
   }
   if (rt && rt_ipopt) {
     const TransformError apart =
@@ -172,8 +173,15 @@ std::string FormatTable(const CalibrationReport& report) {
 std::string FormatCalibrationYaml(const CalibrationReport& report) {
   std::ostringstream out;
   out << "format: lkcalib-calibration/1\n";
-  out << "convention: p_depth = R * p_laser + t\n";
-  out << "parent_frame: depth   # planes given in another camera's frame are mapped into it\n";
+  if (report.camera_frame == "depth") {
+    out << "convention: p_depth = R * p_laser + t\n";
+    out << "parent_frame: depth   # planes given in another camera's frame are mapped into it\n";
+  } else {
+    out << "convention: p_" << report.camera_frame << " = R * p_laser + t   # "
+        << report.camera_frame << "_from_laser\n";
+    out << "parent_frame: " << report.camera_frame
+        << "   # the colour camera's optical frame, as the planes were given\n";
+  }
   out << "child_frame: laser\n";
   out << "units: {length: m, angle: rad}\n";
   out << "source: \"" << report.source << "\"\n";
@@ -203,7 +211,8 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
     if (r.covariance) {
       const Eigen::Matrix<double, 6, 6, Eigen::RowMajor> covariance = *r.covariance;
       Eigen::Matrix<double, 6, 1> std_dev = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-      out << "    covariance_order: [rx, ry, rz, tx, ty, tz]   # rotation vector, depth frame\n";
+      out << "    covariance_order: [rx, ry, rz, tx, ty, tz]   # rotation vector, "
+          << report.camera_frame << " frame\n";
       out << "    covariance: "
           << List(Eigen::Map<const Eigen::Matrix<double, 36, 1>>(covariance.data())) << "\n";
       out << "    std_dev: " << List(std_dev) << "\n";

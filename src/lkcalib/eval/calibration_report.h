@@ -32,7 +32,10 @@ struct CalibrationReport {
   std::vector<int> poses_rejected;
   std::optional<PoseRejectionResult> rejection;
   std::optional<ObservabilityReport> observability;  // of the poses used
-  std::optional<RigidTransform> ground_truth;        // depth_from_laser, when known
+  std::optional<RigidTransform> ground_truth;        // <camera_frame>_from_laser, when known
+  // The frame of the planes and so of every method's transform: `depth` (depth_from_laser)
+  // or `camera` (a colour camera's camera_from_laser; io/correspondences.h).
+  std::string camera_frame = "depth";
 };
 
 // Evaluates each result on the poses used (`used`) and every pose (`all`, for per-pose RMS).
@@ -44,7 +47,7 @@ CalibrationReport BuildCalibrationReport(const std::vector<PoseObservation>& all
 // by one line a method with convergence, iterations and wall time.
 std::string FormatTable(const CalibrationReport& report);
 
-// `lkcalib-calibration/1` YAML (design.md), deterministic: no wall times or dates.
+// `lkcalib-calibration/1` YAML (docs/design.md), deterministic: no wall times or dates.
 std::string FormatCalibrationYaml(const CalibrationReport& report);
 
 }  // namespace lkcalib

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "lkcalib/experiment/dataset_extraction.h"
+#include "lkcalib/pipeline/extract_dataset.h"
 #include "lkcalib/io/yaml_fields.h"
 
 namespace lkcalib {

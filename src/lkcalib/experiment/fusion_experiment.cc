@@ -16,8 +16,8 @@
 #include "lkcalib/extraction/floor_plane.h"
 #include "lkcalib/fusion/fused_pose.h"
 #include "lkcalib/io/atomic_file.h"
-#include "lkcalib/io/png.h"
 #include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/pipeline/fuse_dataset.h"
 #include "sim/simulator.h"
 
 namespace lkcalib {
@@ -178,10 +178,6 @@ struct Calibration {
   RigidTransform depth_from_laser;
   std::optional<DepthUnitCorrection> unit;
 };
-
-void WritePicture(const fs::path& path, const Picture& picture) {
-  WriteFileAtomically(path.string(), EncodeRgbPng(picture.width, picture.height, picture.rgb));
-}
 
 std::string Percent(int part, int whole) {
   return whole > 0 ? Fixed(100.0 * part / whole, 1) + " %" : "-";
@@ -392,12 +388,10 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
       for (size_t i = 0; i < counted.size(); ++i) counted[i] = pose.obstacle_furniture[i] >= 0;
       for (size_t c = 0; c < calibrations.size(); ++c) {
         const Calibration& calibration = calibrations[c];
-        FusionOptions options = config.fusion;
-        if (config.ransac_floor) {
-          const std::optional<FloorFit> floor = FitFloorPlane(
-              depth, intrinsics, calibration.depth_from_laser, FloorOptions(), calibration.unit);
-          if (floor) options.floor_in_laser = floor->plane_in_laser;
-        }
+        std::optional<FloorFit> floor;
+        const FusionOptions options =
+            FrameFusionOptions(config.fusion, config.ransac_floor, depth, intrinsics,
+                               calibration.depth_from_laser, calibration.unit, &floor);
         const bool drawn = j == config.figure_pose &&
                            std::find(config.maps.begin(), config.maps.end(), calibration.name) !=
                                config.maps.end();
@@ -416,12 +410,7 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
                      name + ", pose " + stem + ", calibration " + calibration.name);
         metrics[c].Add(MeasureDetection(pose.obstacle_ranges, counted, pose.scan, files.fused,
                                         config.tolerance));
-        const fs::path folder = out / name / calibration.name;
-        fs::create_directories(folder / "fused");
-        fs::create_directories(folder / "overlay");
-        WriteFileAtomically((folder / "fused" / (stem + ".csv")).string(), files.csv);
-        WritePicture(folder / "fused" / (stem + ".png"), files.map);
-        WritePicture(folder / "overlay" / (stem + ".png"), files.overlay_picture);
+        WriteFusedPoseFiles(out / name / calibration.name, stem, files);
       }
     }
     for (size_t c = 0; c < calibrations.size(); ++c)

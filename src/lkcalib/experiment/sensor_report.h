@@ -1,5 +1,5 @@
 // `lkcalib experiment experiments/sensors.yaml --out results/sensors`: every sensor model
-// of the simulator set against the measurement that anchors it (anchors.md), on scenes
+// of the simulator set against the measurement that anchors it (docs/sensors.md), on scenes
 // made for it, rendered in memory with the simulator's own code:
 //   Kinect random error: a plain wall and a tilted plane at 0.8-4 m against Khoshelham &
 //     Oude Elberink (2012), sigma_z = 1.425e-3 z^2, and Nguyen, Izadi & Lovell (2012);

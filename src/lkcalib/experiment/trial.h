@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "lkcalib/calib/solver.h"
-#include "lkcalib/experiment/dataset_extraction.h"
+#include "lkcalib/pipeline/extract_dataset.h"
 #include "sim/simulator.h"
 #include "sim/synthetic/synthetic_correspondences.h"
 

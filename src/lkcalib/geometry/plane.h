@@ -1,4 +1,4 @@
-// A plane (n, d) with |n| = 1 and n·p = d, d >= 0 (design.md conventions); the
+// A plane (n, d) with |n| = 1 and n·p = d, d >= 0 (docs/design.md conventions); the
 // target plane of the paper's Eq. (3), expressed in the frame its name says.
 #pragma once
 

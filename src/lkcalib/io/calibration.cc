@@ -24,6 +24,11 @@ CalibrationFile ParseRoot(const YAML::Node& root, const std::string& source) {
   }
   CalibrationFile file;
   file.path = source;
+  if (root["parent_frame"]) {
+    file.parent_frame = context.String(root["parent_frame"], "parent_frame");
+    if (file.parent_frame != "depth" && file.parent_frame != "camera")
+      context.Fail("parent_frame", "expected 'depth' or 'camera', got '" + file.parent_frame + "'");
+  }
   for (const auto& entry : methods) {
     CalibratedMethod method;
     method.name = context.String(entry.first, "methods");
@@ -68,6 +73,12 @@ CalibrationFile ParseRoot(const YAML::Node& root, const std::string& source) {
 }
 
 }  // namespace
+
+void CalibrationFile::RequireDepthFrame(const std::string& use) const {
+  if (parent_frame == "depth") return;
+  throw InputError(path + ": parent_frame: expected depth (depth_from_laser) for " + use +
+                   ", got " + parent_frame + " (" + parent_frame + "_from_laser)");
+}
 
 const CalibratedMethod& CalibrationFile::Method(const std::string& method,
                                                 const std::string& field) const {

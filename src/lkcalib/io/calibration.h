@@ -1,4 +1,4 @@
-// Reading `lkcalib-calibration/1` (design.md; written by `lkcalib calibrate --output`,
+// Reading `lkcalib-calibration/1` (docs/design.md; written by `lkcalib calibrate --output`,
 // eval/calibration_report.h): per method the transform depth_from_laser {R, t}, its 6x6
 // covariance when the solver gave one, and for `rt-depth` the depth camera's own error
 // `depth_correction: {scale, disparity_offset_px, baseline_focal, ...}`. What `extract
@@ -28,6 +28,12 @@ struct CalibratedMethod {
 
 struct CalibrationFile {
   std::string path;
+  // `parent_frame:`, the frame every method's transform maps the laser into: `depth`
+  // (depth_from_laser; the default when absent) or `camera` (camera_from_laser).
+  std::string parent_frame = "depth";
+  // InputError naming the file when the calibration is not depth_from_laser; `use` says
+  // what needs it (e.g. "fuse (depth into the scan)").
+  void RequireDepthFrame(const std::string& use) const;
   std::vector<CalibratedMethod> methods;  // in file order
   // The method named `method`; an InputError naming the file and listing the methods it
   // has when there is none. `field` is the option that asked (e.g. "--method").

@@ -75,7 +75,9 @@ std::string FormatExport(const RigidTransform& depth_from_laser,
                          const std::string& source) {
   RigidTransform transform = depth_from_laser;
   std::optional<Eigen::Matrix<double, 6, 6>> cov = covariance;
-  std::string parent = "camera_depth_optical_frame", child = "laser";
+  std::string parent =
+      options.camera_frame == "depth" ? "camera_depth_optical_frame" : "camera_color_optical_frame";
+  std::string child = "laser";
   if (options.inverse) {
     transform.rotation = depth_from_laser.rotation.transpose();
     transform.translation = -transform.rotation * depth_from_laser.translation;

@@ -22,6 +22,9 @@ struct ExportOptions {
   std::string parent_frame;  // empty: the default of the direction
   std::string child_frame;
   bool inverse = false;
+  // The calibration's camera frame (`parent_frame:` of the file): `depth` exports from
+  // camera_depth_optical_frame, `camera` from camera_color_optical_frame.
+  std::string camera_frame = "depth";
 };
 
 // "urdf", "ros1-tf", "ros2-tf" or "yaml"; empty when it is none of them.

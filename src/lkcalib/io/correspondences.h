@@ -1,9 +1,12 @@
-// The correspondence file `lkcalib-correspondences/1` (design.md): per pose, the target
-// plane in the depth (or camera) frame and the laser points on the target, the input of
-// the paper's Eq. (4). Read strictly: every problem is an InputError naming the file,
-// the pose id and the field. Planes given in another camera's frame (`frame_plane:
-// camera`, e.g. from a chessboard seen by the RGB camera) need that camera's pose,
-// `camera_from_depth: {R, t}`, and are mapped into the depth frame on reading.
+// The correspondence file `lkcalib-correspondences/1` (docs/design.md): per pose, the target
+// plane in a named camera frame and the laser points on the target, the input of the
+// paper's Eq. (4). Read strictly: every problem is an InputError naming the file, the pose
+// id and the field. `frame_plane: depth` (the default) is the depth camera's frame;
+// `frame_plane: camera` a colour camera's (e.g. planes from a chessboard's pose). With
+// `camera_from_depth: {R, t}` such planes are mapped into the depth frame on reading and
+// the calibration is depth_from_laser; without it they stay in the colour camera's frame
+// and the calibration is camera_from_laser (the solvers are the same: Eq. 3 holds in any
+// camera frame).
 #pragma once
 
 #include <optional>
@@ -17,10 +20,15 @@
 namespace lkcalib {
 
 struct CorrespondenceSet {
-  std::vector<PoseObservation> poses;  // planes in the depth frame
-  // What the file said: `depth`, or `camera` with the camera_from_depth used to map them.
+  std::vector<PoseObservation> poses;  // planes in `camera_frame`
+  // What the file said: `depth`, or `camera` (with the camera_from_depth used to map them
+  // into the depth frame, when given).
   std::string frame_plane = "depth";
   std::optional<RigidTransform> camera_from_depth;
+  // The frame the planes of `poses` are in: `depth`, or `camera` when a colour camera's
+  // planes came without camera_from_depth. The calibration is `<camera_frame>_from_laser`.
+  std::string camera_frame = "depth";
+  std::string TransformName() const { return camera_frame + "_from_laser"; }
   // The depth camera's nominal intrinsics the planes' depth was converted with,
   // `depth_camera: {fx, fy, cx, cy, baseline}` (optional; written by `extract`): what
   // `rt-depth` needs to model the camera's own error (geometry/depth_correction.h).
@@ -38,7 +46,7 @@ inline constexpr char kCorrespondenceFormat[] = "lkcalib-correspondences/1";
 CorrespondenceSet ReadCorrespondences(const std::string& path);
 CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source);
 
-// YAML text with every number printed to round-trip exactly; planes in the depth frame.
+// YAML text with every number printed to round-trip exactly; planes in `camera_frame`.
 std::string FormatCorrespondences(const CorrespondenceSet& set);
 void WriteCorrespondences(const std::string& path, const CorrespondenceSet& set);
 

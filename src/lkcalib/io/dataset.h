@@ -1,4 +1,4 @@
-// The dataset format `lkcalib-dataset/1` (datasets/README.md, design.md): one folder with
+// The dataset format `lkcalib-dataset/1` (datasets/README.md, docs/design.md): one folder with
 // a manifest `dataset.yaml`, per pose a 16-bit depth PNG and a laser CSV, and for
 // simulated data the ground truth. The same reader serves simulated, recorded and
 // imported data; every problem is an InputError naming the file and the field.

@@ -58,9 +58,13 @@ std::string FormatPlane(const Plane& plane) {
 }
 
 RigidTransform ReadDepthFromLaser(const std::string& path) {
+  return ReadNamedTransform(path, "depth_from_laser");
+}
+
+RigidTransform ReadNamedTransform(const std::string& path, const std::string& name) {
   const YAML::Node root = LoadYamlFile(path);
   const YamlContext context(path, "");
-  return ParseTransform(context.Require(root, "", "depth_from_laser"), context, "depth_from_laser");
+  return ParseTransform(context.Require(root, "", name), context, name);
 }
 
 }  // namespace lkcalib

@@ -1,5 +1,5 @@
 // The YAML forms of the geometry every lkcalib file shares, read and written in one
-// place: a rigid transform {R: [9 values, row-major], t: [tx, ty, tz]} (design.md; the
+// place: a rigid transform {R: [9 values, row-major], t: [tx, ty, tz]} (docs/design.md; the
 // `depth_from_laser` of ground-truth files and dataset manifests) and a plane
 // {normal: [nx, ny, nz], distance: d} (n . p = d).
 #pragma once
@@ -28,5 +28,7 @@ std::string FormatPlane(const Plane& plane);
 
 // A file whose top level has `depth_from_laser: {R, t}`.
 RigidTransform ReadDepthFromLaser(const std::string& path);
+// A file whose top level has `<name>: {R, t}`, e.g. camera_from_laser.
+RigidTransform ReadNamedTransform(const std::string& path, const std::string& name);
 
 }  // namespace lkcalib

@@ -1,8 +1,13 @@
-#include "lkcalib/experiment/dataset_extraction.h"
+#include "lkcalib/pipeline/extract_dataset.h"
 
+#include <cmath>
+#include <iomanip>
 #include <set>
+#include <sstream>
 
+#include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
+#include "lkcalib/io/calibration.h"
 
 namespace lkcalib {
 
@@ -86,6 +91,82 @@ std::string FormatExtractionOptions(const ExtractionOptions& options) {
          ", project_onto_line: " + (options.line.project_onto_line ? "true" : "false") +
          ", use_ground_truth_beams: " + (options.use_ground_truth_beams ? "true" : "false") +
          ", laser_line_seed: " + std::to_string(options.line.seed) + "}";
+}
+
+std::string ApplyDepthCorrectionFrom(const std::string& calibration_path,
+                                     const std::string& method_name, const Dataset& dataset,
+                                     const std::string& dataset_name, ExtractionOptions* options) {
+  const CalibrationFile calibration = ReadCalibration(calibration_path);
+  calibration.RequireDepthFrame("a depth correction");
+  const CalibratedMethod& method = calibration.Method(method_name, "--depth-correction-method");
+  if (!method.depth_correction) {
+    throw InputError(calibration_path + ": methods." + method.name +
+                     ".depth_correction: missing (only methods that estimate the depth "
+                     "unit, rt-depth, write one)");
+  }
+  if (!method.depth_correction_determined) {
+    throw InputError(calibration_path + ": methods." + method.name +
+                     ".depth_correction.determined: false: the capture did not determine "
+                     "the unit better than the spread of real units; recapture (more "
+                     "distances and tilts) rather than apply it");
+  }
+  // The correction is relative to the nominal constants it was estimated with.
+  const double dataset_bf = dataset.depth_camera.baseline * dataset.depth_camera.fx;
+  if (!(std::abs(method.baseline_focal - dataset_bf) <= 1e-6 * dataset_bf)) {
+    std::ostringstream message;
+    message << calibration_path << ": methods." << method.name
+            << ".depth_correction.baseline_focal: " << method.baseline_focal << " m px, but "
+            << dataset_name << " has depth_camera baseline x fx = " << dataset_bf
+            << ": the correction belongs to other nominal constants";
+    throw InputError(message.str());
+  }
+  options->depth_correction = method.depth_correction;
+  options->depth_correction_baseline_focal = method.baseline_focal;
+  std::ostringstream line;
+  line << "depth correction from " << calibration_path << " (" << method.name << "): scale "
+       << method.depth_correction->scale << ", disparity offset "
+       << method.depth_correction->disparity_offset_px << " px\n";
+  return line.str();
+}
+
+std::string FormatExtractionLines(const ExtractionResult& result) {
+  std::ostringstream out;
+  for (const PoseExtraction& pose : result.poses) {
+    out << "pose " << std::setw(3) << pose.id << ": ";
+    if (!pose.ok) {
+      out << "skipped: " << pose.problem << "\n";
+      continue;
+    }
+    out << std::fixed << std::setprecision(3) << "plane d " << pose.plane.plane_in_depth.distance
+        << " m, inliers " << std::setprecision(2) << 100 * pose.plane.inlier_ratio << " %, rms "
+        << std::setprecision(1) << 1000 * pose.plane.rms << " mm; laser beams "
+        << pose.line.beams[0] << "-" << pose.line.beams[1] << ", " << pose.line.points.size()
+        << " points, line rms " << 1000 * pose.line.rms << " mm\n";
+  }
+  return out.str();
+}
+
+ExtractionResult ExtractDatasetToFile(const std::string& dataset_folder, const std::string& out,
+                                      ExtractionOptions options,
+                                      const std::string& depth_correction_file,
+                                      const std::string& depth_correction_method,
+                                      std::ostream& log) {
+  const Dataset dataset = ReadDataset(dataset_folder);
+  if (!depth_correction_file.empty()) {
+    log << ApplyDepthCorrectionFrom(depth_correction_file, depth_correction_method, dataset,
+                                    dataset_folder, &options);
+  }
+  std::string error;
+  if (!options.Check(&error)) throw InputError("extraction options: " + error);
+  ExtractionResult result = ExtractDataset(dataset, options);
+  log << FormatExtractionLines(result);
+  if (result.correspondences.poses.empty()) {
+    throw InputError(dataset_folder + ": poses: no pose gave both a plane and a laser line");
+  }
+  WriteCorrespondences(out, result.correspondences);
+  log << "wrote " << out << " (" << result.correspondences.poses.size() << " of "
+      << result.poses.size() << " poses)\n";
+  return result;
 }
 
 }  // namespace lkcalib

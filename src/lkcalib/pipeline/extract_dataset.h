@@ -3,6 +3,7 @@
 // correspondence. Also the one reader and writer of the extraction options' names.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -31,5 +32,24 @@ ExtractionOptions ParseExtractionOptions(const YAML::Node& node, const YamlConte
                                          const std::string& field);
 // Every option, resolved, under the same names (flow style).
 std::string FormatExtractionOptions(const ExtractionOptions& options);
+
+// Sets options->depth_correction from the method `method` of the calibration file at
+// `calibration_path` (rt-depth's depth_correction), after checking that it is there, that
+// the capture determined it and that it belongs to the dataset's nominal b fx; InputError
+// naming the file and the field otherwise. Returns a line saying what was applied.
+std::string ApplyDepthCorrectionFrom(const std::string& calibration_path, const std::string& method,
+                                     const Dataset& dataset, const std::string& dataset_name,
+                                     ExtractionOptions* options);
+
+// One line a pose: the plane and line found, or why the pose was skipped.
+std::string FormatExtractionLines(const ExtractionResult& result);
+
+// `lkcalib extract`: the dataset's correspondences into `out` (atomically), the report on
+// `log`. InputError when no pose gave both a plane and a line.
+ExtractionResult ExtractDatasetToFile(const std::string& dataset_folder, const std::string& out,
+                                      ExtractionOptions options,
+                                      const std::string& depth_correction_file,
+                                      const std::string& depth_correction_method,
+                                      std::ostream& log);
 
 }  // namespace lkcalib

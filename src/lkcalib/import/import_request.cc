@@ -1,0 +1,101 @@
+#include "lkcalib/import/import_request.h"
+
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+
+#include "lkcalib/common/error.h"
+#include "lkcalib/import/file_import.h"
+#include "lkcalib/import/mcap_recording.h"
+#include "lkcalib/import/ros1_bag.h"
+
+namespace lkcalib {
+namespace {
+
+std::vector<double> ParseTimes(const std::string& text, const std::string& flag, size_t count) {
+  std::vector<double> values;
+  if (text.empty()) return values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    size_t used = 0;
+    double value = NAN;
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !std::isfinite(value))
+      throw InputError(flag + ": expected comma-separated numbers, got '" + text + "'");
+    values.push_back(value);
+  }
+  if (count > 0 && values.size() != count)
+    throw InputError(flag + ": expected " + std::to_string(count) + " numbers, got " +
+                     std::to_string(values.size()));
+  return values;
+}
+
+void PrintPoses(const Dataset& dataset, const std::vector<ImportedPose>& poses, std::ostream& log) {
+  int both = 0;
+  for (size_t p = 0; p < poses.size(); ++p) {
+    const DatasetPose& entry = dataset.poses[p];
+    both += !entry.depth.empty() && !entry.laser.empty();
+    log << "pose " << std::setw(3) << p << "  t = " << std::fixed << std::setprecision(3)
+        << std::setw(9) << poses[p].time << " s  depth " << (entry.depth.empty() ? "-" : "yes")
+        << "  laser " << (entry.laser.empty() ? "-" : std::to_string(poses[p].scans) + " scans")
+        << "\n";
+  }
+  log << "wrote " << dataset.folder << ": " << poses.size() << " poses, " << both
+      << " with both devices\n";
+  if (both < static_cast<int>(poses.size()))
+    log << "note: extract skips the poses without both devices\n";
+}
+
+}  // namespace
+
+void ImportToDataset(ImportRequest request, std::ostream& log, std::ostream& notes) {
+  const int recordings = !request.bag.empty() + !request.mcap.empty();
+  const bool files = !request.tum.empty() || !request.laser_csv.empty() || !request.pcd.empty();
+  if (recordings + (files ? 1 : 0) != 1)
+    throw InputError(
+        "input: expected one of --bag, --mcap, or files (--tum with --laser-csv "
+        "or --pcd, or one of them)");
+  const std::vector<double> poses_at = ParseTimes(request.poses_at, "--poses-at", 0);
+  if (recordings == 1) {
+    request.stream.poses_at = poses_at;
+    // Before opening: a bag's structure check reads the whole file.
+    RequireEmptyOutput(request.out);
+    std::unique_ptr<Recording> recording;
+    if (!request.bag.empty()) {
+      recording = std::make_unique<Ros1Bag>(request.bag);
+    } else {
+      recording = std::make_unique<McapRecording>(request.mcap);
+    }
+    const StreamImport result = ImportRecording(*recording, request.stream, request.out);
+    log << "scan " << result.scan_topic << ", depth " << result.depth_topic << ", camera info "
+        << result.camera_info_topic << "\n";
+    PrintPoses(result.dataset, result.poses, log);
+    return;
+  }
+  FileImportOptions options;
+  options.tum_folder = request.tum;
+  options.laser_csvs = request.laser_csv;
+  options.pcd_folder = request.pcd;
+  options.pcd_angle_increment = request.pcd_angle_increment;
+  options.split = {request.stream.pose_gap, poses_at};
+  if (!request.intrinsics.empty()) {
+    const std::vector<double> k = ParseTimes(request.intrinsics, "--intrinsics", 4);
+    DepthIntrinsics intrinsics;
+    intrinsics.fx = k[0], intrinsics.fy = k[1], intrinsics.cx = k[2], intrinsics.cy = k[3];
+    if (!(k[0] > 0 && k[1] > 0)) throw InputError("--intrinsics: expected positive fx, fy");
+    options.intrinsics = intrinsics;
+  } else if (!request.tum.empty()) {
+    notes << "note: TUM depth intrinsics: the dataset's documented ROS defaults fx = fy = "
+             "525, cx = 319.5, cy = 239.5 (--intrinsics)\n";
+  }
+  const FileImport result = ImportFiles(options, request.out);
+  PrintPoses(result.dataset, result.poses, log);
+}
+
+}  // namespace lkcalib

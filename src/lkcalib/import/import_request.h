@@ -1,0 +1,31 @@
+// `lkcalib import`: a recording or plain files into a lkcalib-dataset/1 folder. One source
+// of both devices (--bag: ros1_bag.h, --mcap: mcap_recording.h, through stream_import.h), or
+// files of one device each (--tum for depth; --laser-csv or --pcd for the laser), paired by
+// time (file_import.h). The output folder must be new or empty; nothing is written before
+// the input is decoded and checked.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "lkcalib/import/stream_import.h"
+
+namespace lkcalib {
+
+struct ImportRequest {
+  std::string bag, mcap;               // a recording of both devices
+  std::string tum, pcd;                // or files: a TUM RGB-D folder, a folder of PCD scans
+  std::vector<std::string> laser_csv;  // `rostopic echo -p` LaserScan CSV files
+  std::string out;
+  std::string poses_at;    // "T1,T2,...", s from the recording's start; empty: by gaps
+  std::string intrinsics;  // "fx,fy,cx,cy" of the TUM depth camera; empty: TUM's defaults
+  StreamImportOptions stream;
+  double pcd_angle_increment = 0.0;  // 0: from the points
+};
+
+// Imports, one line a pose on `log`, notes on `notes`; InputError naming the flag or the
+// file on bad input.
+void ImportToDataset(ImportRequest request, std::ostream& log, std::ostream& notes);
+
+}  // namespace lkcalib

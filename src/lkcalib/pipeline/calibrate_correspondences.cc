@@ -1,0 +1,102 @@
+#include "lkcalib/pipeline/calibrate_correspondences.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "lkcalib/calib/pose_rejection.h"
+#include "lkcalib/calib/registry.h"
+#include "lkcalib/common/error.h"
+#include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/correspondences.h"
+#include "lkcalib/io/geometry_yaml.h"
+
+namespace lkcalib {
+namespace {
+
+// "all" is every method the input allows: rt-depth only with the depth camera's
+// intrinsics (calib/registry.h), and dropped with a note (not a failure) when the poses
+// cannot determine the unit; asked for by name, either is an error.
+void DropDepthUnitMethod(std::vector<std::string>* methods, const std::string& why,
+                         std::ostream& notes) {
+  for (const std::string& method : KeepMethodsWithoutDepthCamera(true, methods).dropped)
+    notes << "note: " << method << " skipped (--methods all): " << why << "\n";
+}
+
+}  // namespace
+
+CalibrationReport CalibrateCorrespondences(const CalibrateRequest& args, std::ostream& out,
+                                           std::ostream& notes) {
+  std::vector<std::string> methods = ParseMethodList(args.methods, "--methods");
+  const bool all_methods = args.methods == "all";
+  SolverOptions solver_options;
+  std::string error;
+  const std::optional<RobustLoss> loss = RobustLoss::Parse(args.loss, &error);
+  if (!loss) throw InputError("--loss: " + error);
+  solver_options.loss = *loss;
+  solver_options.rt_ipopt.exact_hessian = !args.limited_memory_hessian;
+  const CorrespondenceSet input = ReadCorrespondences(args.correspondences);
+  solver_options.depth_unit.baseline_focal = NominalBaselineFocal(input);
+  if (input.camera_frame != "depth") {
+    const std::string why =
+        "its planes are in a colour camera's frame (frame_plane: camera "
+        "without camera_from_depth), and it models a depth camera's own error";
+    const DepthCameraFilter filter = KeepMethodsWithoutDepthCamera(all_methods, &methods);
+    if (!filter.refused.empty())
+      throw InputError("--methods: " + filter.refused + " cannot calibrate " +
+                       args.correspondences + ": " + why);
+    for (const std::string& method : filter.dropped)
+      notes << "note: " << method << " skipped (--methods all): " << why << "\n";
+  } else if (all_methods && !(solver_options.depth_unit.baseline_focal > 0)) {
+    DropDepthUnitMethod(
+        &methods,
+        args.correspondences + " has no depth_camera block with a baseline (extract writes one)",
+        notes);
+  }
+  std::optional<RigidTransform> ground_truth;
+  if (!args.ground_truth.empty())
+    ground_truth = ReadNamedTransform(args.ground_truth, input.TransformName());
+
+  ObservabilityOptions observability;
+  observability.source = args.correspondences;
+  observability.min_normal_spread_deg = args.min_normal_spread_deg;
+  std::vector<PoseObservation> used = input.poses;
+  std::optional<PoseRejectionResult> rejection;
+  if (args.reject_poses) {
+    CheckObservability(input.poses, observability);
+    RobustEstimationOptions rejection_options;
+    if (args.threshold) rejection_options.threshold = *args.threshold;
+    rejection_options.seed = args.seed;
+    rejection = RejectInconsistentPoses(input.poses, rejection_options, solver_options);
+    used = SelectPoses(input.poses, rejection->inlier_ids);
+  }
+  const ObservabilityReport spread = CheckObservability(used, observability);
+  MethodsOutcome outcome = RunMethods(used, methods, solver_options);
+  if (!outcome.ok() && all_methods) {
+    const SolverSpec* failed = FindSolver(outcome.failed_method);
+    if (failed != nullptr && failed->needs_depth_camera) {
+      DropDepthUnitMethod(&methods, outcome.failure, notes);
+      outcome = RunMethods(used, methods, solver_options);
+    }
+  }
+  if (!outcome.ok()) throw InputError(args.correspondences + ": " + outcome.failure);
+
+  CalibrationReport report = BuildCalibrationReport(input.poses, used, outcome.results);
+  report.source = args.correspondences;
+  report.rejection = rejection;
+  report.observability = spread;
+  report.ground_truth = ground_truth;
+  report.camera_frame = input.camera_frame;
+  for (const SolverResult& result : outcome.results) {
+    if (!result.depth_from_laser.rotation.allFinite() ||
+        !result.depth_from_laser.translation.allFinite()) {
+      throw std::runtime_error("solver " + result.method +
+                               " produced a non-finite transform; nothing written");
+    }
+  }
+  if (!args.output.empty()) WriteFileAtomically(args.output, FormatCalibrationYaml(report));
+  out << FormatTable(report);
+  if (!args.output.empty()) out << "wrote " << args.output << "\n";
+  return report;
+}
+
+}  // namespace lkcalib
