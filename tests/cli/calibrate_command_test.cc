@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "cli/cli_test_fixture.h"
 
@@ -218,12 +220,38 @@ TEST_F(CalibrateCommand, VersionNamesTheGitRevision) {
   EXPECT_NE(run.out.find("(git "), std::string::npos) << run.out;
 }
 
-TEST_F(CalibrateCommand, HelpOnEverySubcommand) {
-  for (const char* sub : {"", "calibrate", "generate"}) {
-    const CommandRun run = Lkcalib(std::string(sub) + " --help");
-    EXPECT_EQ(run.exit_code, 0) << sub;
-    EXPECT_NE(run.out.find("--"), std::string::npos) << sub;
+// The help names every subcommand, and each subcommand's help every option the README
+// documents for it (a renamed or dropped flag fails here, not in a user's script).
+TEST_F(CalibrateCommand, HelpNamesEverySubcommandAndEveryDocumentedOption) {
+  const CommandRun top = Lkcalib("--help");
+  EXPECT_EQ(top.exit_code, 0);
+  for (const char* sub : {"calibrate", "generate", "extract", "experiment", "import", "fuse",
+                          "export", "record", "simulate", "sweep", "sweep-merge"}) {
+    EXPECT_NE(top.out.find("\n  " + std::string(sub) + " "), std::string::npos) << sub;
   }
+  const std::vector<std::pair<std::string, std::vector<std::string>>> documented = {
+      {"calibrate",
+       {"--correspondences", "--methods", "--reject-poses", "--threshold", "--seed",
+        "--min-normal-spread", "--ipopt-limited-memory", "--loss", "--ground-truth", "--output"}},
+      {"generate",
+       {"--poses", "--points", "--range-noise", "--seed", "--output", "--ground-truth"}},
+      {"export",
+       {"--calibration", "--method", "--format", "--parent-frame", "--child-frame", "--inverse",
+        "--output"}},
+      {"fuse",
+       {"--dataset", "--calibration", "--method", "--out", "--min-height", "--max-height",
+        "--floor", "--floor-clearance"}},
+      {"import",
+       {"--bag", "--mcap", "--tum", "--laser-csv", "--pcd", "--out", "--poses-at", "--pose-gap",
+        "--baseline", "--intrinsics"}},
+      {"record", {"--kinect", "--laser", "--poses", "--average", "--trigger", "--out"}}};
+  for (const auto& [sub, options] : documented) {
+    const CommandRun run = Lkcalib(sub + " --help");
+    EXPECT_EQ(run.exit_code, 0) << sub;
+    for (const std::string& option : options)
+      EXPECT_NE(run.out.find("  " + option + " "), std::string::npos) << sub << " " << option;
+  }
+  EXPECT_NE(Lkcalib("calibrate --no-such-flag").exit_code, 0);
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "cli/cli_test_fixture.h"
 #include "lkcalib/geometry/transform_error.h"
@@ -177,11 +179,19 @@ TEST_F(PipelineCommands, BadExperimentConfigExits2) {
       << run.err;
 }
 
-TEST_F(PipelineCommands, HelpOnEveryPipelineSubcommand) {
-  for (const char* sub : {"simulate", "extract", "experiment"}) {
-    const CommandRun run = Lkcalib(std::string(sub) + " --help");
+// Each pipeline subcommand's help names the options the README documents for it.
+TEST_F(PipelineCommands, HelpNamesEveryDocumentedPipelineOption) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> documented = {
+      {"simulate", {"--config", "--out", "--threads"}},
+      {"extract",
+       {"--dataset", "--out", "--plane-threshold", "--ransac-iterations", "--laser-line-threshold",
+        "--project-onto-line", "--depth-correction", "--depth-correction-method"}},
+      {"experiment", {"--out"}}};
+  for (const auto& [sub, options] : documented) {
+    const CommandRun run = Lkcalib(sub + " --help");
     EXPECT_EQ(run.exit_code, 0) << sub;
-    EXPECT_NE(run.out.find("--"), std::string::npos) << sub;
+    for (const std::string& option : options)
+      EXPECT_NE(run.out.find("  " + option + " "), std::string::npos) << sub << " " << option;
   }
 }
 

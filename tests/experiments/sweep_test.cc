@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "lkcalib/common/error.h"
@@ -97,10 +98,23 @@ TEST(Sweep, FisherInformationOfKnownPlanesMatchesFiniteDifferencesOfTheRanges) {
 }
 
 TEST(Sweep, TrialSeedsDependOnSettingAndTrialOnly) {
-  EXPECT_EQ(TrialSeed(1, 2, 3), TrialSeed(1, 2, 3));
-  EXPECT_NE(TrialSeed(1, 2, 3), TrialSeed(1, 3, 2));
+  // Pinned: splitmix64 of (config seed, setting, trial), written out independently (Python,
+  // the constants of Steele et al.'s splitmix64). A change here moves every committed sweep.
+  EXPECT_EQ(TrialSeed(1, 2, 3), 1748607912u);
+  EXPECT_EQ(TrialSeed(2014, 0, 0), 359553500u);
+  EXPECT_EQ(TrialSeed(7, 100, 100000), 1464070360u);
+  EXPECT_NE(TrialSeed(1, 2, 3), TrialSeed(1, 3, 2));  // setting and trial do not commute
   EXPECT_NE(TrialSeed(1, 2, 3), TrialSeed(2, 2, 3));
-  EXPECT_LT(TrialSeed(7, 100, 100000), 1ull << 31);  // fits the configs' seeds
+  // Every trial of a 50 x 200 sweep has its own stream, each fitting the configs' 31 bits.
+  std::set<std::uint64_t> seeds;
+  for (int setting = 0; setting < 50; ++setting) {
+    for (int trial = 0; trial < 200; ++trial) {
+      const std::uint64_t seed = TrialSeed(2014, setting, trial);
+      EXPECT_LT(seed, 1ull << 31);
+      seeds.insert(seed);
+    }
+  }
+  EXPECT_EQ(seeds.size(), 10000u);
 }
 
 std::string WriteConfig(const fs::path& folder, const std::string& text) {
