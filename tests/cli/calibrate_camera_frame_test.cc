@@ -52,7 +52,7 @@ std::string CameraFrameFile(const RigidTransform& camera_from_depth) {
         Plane{normal, pose.plane_in_depth.distance + normal.dot(camera_from_depth.translation)}
             .Canonical();
   }
-  set.camera_frame = "camera";
+  set.frame_plane = "camera";  // and no camera_from_depth: the planes stay in the camera
   return FormatCorrespondences(set);
 }
 

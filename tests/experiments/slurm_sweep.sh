@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ctest: a sweep as a 2-task Slurm array on a one-node cluster started here (Debian
-# slurm-wlm and munge, no systemd: ../shared/docs/slurm-local.md), merged, gives the bytes
+# slurm-wlm and munge, no systemd: docs/design.md, "A one-node Slurm"), merged, gives the bytes
 # of the unsharded run. The daemons are shut down at the end, also on failure. Skips
 # (exit 77) without root or without Slurm. Usage: slurm_sweep.sh LKCALIB SOURCE_DIR CONFIG
 set -euo pipefail

@@ -50,7 +50,7 @@ TEST(ParseCorrespondences, ReadsAValidFileAndCanonicalisesPlanes) {
 TEST(ParseCorrespondences, CameraFramePlanesWithoutCameraFromDepthStayInTheCamera) {
   const std::string camera = Replace(kValid, "frame_plane: depth", "frame_plane: camera");
   const CorrespondenceSet set = ParseCorrespondences(camera, "c.yaml");
-  EXPECT_EQ(set.camera_frame, "camera");
+  EXPECT_EQ(set.CameraFrame(), "camera");
   EXPECT_EQ(set.TransformName(), "camera_from_laser");
   EXPECT_FALSE(set.camera_from_depth.has_value());
   EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.distance, 1.5);  // canonical, not moved
@@ -58,7 +58,7 @@ TEST(ParseCorrespondences, CameraFramePlanesWithoutCameraFromDepthStayInTheCamer
   const std::string written = FormatCorrespondences(set);
   EXPECT_NE(written.find("frame_plane: camera\n"), std::string::npos) << written;
   const CorrespondenceSet again = ParseCorrespondences(written, "again.yaml");
-  EXPECT_EQ(again.camera_frame, "camera");
+  EXPECT_EQ(again.CameraFrame(), "camera");
   EXPECT_EQ(again.poses[1].plane_in_depth.normal, set.poses[1].plane_in_depth.normal);
   // A depth camera's intrinsics describe planes in the depth frame only.
   const std::string with_depth_block = Replace(
@@ -79,7 +79,7 @@ TEST(ParseCorrespondences, CameraFramePlanesWithCameraFromDepthAreMappedIntoDept
       "poses:", "camera_from_depth: {R: [0, 1, 0, -1, 0, 0, 0, 0, 1], t: [-0.1, 0, 0]}\nposes:");
   const CorrespondenceSet set = ParseCorrespondences(mapped, "c.yaml");
   EXPECT_EQ(set.frame_plane, "camera");
-  EXPECT_EQ(set.camera_frame, "depth");
+  EXPECT_EQ(set.CameraFrame(), "depth");
   // Pose 0: n_c = (0, 0, 1), d_c = 2 -> n_d = R^T n_c = (0, 0, 1), d_d = 2 - n_c . t = 2.
   EXPECT_TRUE(set.poses[0].plane_in_depth.normal.isApprox(Eigen::Vector3d(0, 0, 1)));
   EXPECT_DOUBLE_EQ(set.poses[0].plane_in_depth.distance, 2.0);

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "lkcalib/pipeline/extract_dataset.h"
 #include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/pipeline/extract_dataset.h"
 
 namespace lkcalib {
 

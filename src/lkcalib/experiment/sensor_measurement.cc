@@ -24,7 +24,8 @@ constexpr double kDegree = kPi / 180.0;
 constexpr char kKhoshelham[] =
     "Khoshelham & Oude Elberink 2012: sigma_z = 1.425e-3 z^2 (docs/sensors.md)";
 constexpr char kNguyen[] =
-    "Nguyen, Izadi & Lovell 2012: sigma_z = 0.0012 + 0.0019 (z - 0.4)^2, 10-60 deg (docs/sensors.md)";
+    "Nguyen, Izadi & Lovell 2012: sigma_z = 0.0012 + 0.0019 (z - 0.4)^2, 10-60 deg "
+    "(docs/sensors.md)";
 constexpr char kLaserSigma[] =
     "URG-04LX datasheet +-10 mm to 1 m / +-1 % beyond, read as 2 sigma (uncertain: Kneip et "
     "al. 2009 and Okubo et al. 2009 measured it; their tables were not reachable)";

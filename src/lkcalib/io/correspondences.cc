@@ -62,17 +62,15 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
     }
   }
   if (set.frame_plane == "camera") {
-    if (root["camera_from_depth"]) {
+    // Without camera_from_depth, a camera-laser calibration: the planes stay where they are.
+    if (root["camera_from_depth"])
       set.camera_from_depth = ParseTransform(root["camera_from_depth"], file, "camera_from_depth");
-    } else {
-      set.camera_frame = "camera";  // a camera-laser calibration: the planes stay where they are
-    }
   } else if (root["camera_from_depth"]) {
     file.Fail("camera_from_depth", "only meaningful with frame_plane: camera");
   }
   const YAML::Node poses = file.Require(root, "", "poses");
   if (!poses.IsSequence()) file.Fail("poses", "a list of poses", poses);
-  if (root["depth_camera"] && set.camera_frame != "depth") {
+  if (root["depth_camera"] && set.CameraFrame() != "depth") {
     file.Fail("depth_camera",
               "only with planes in the depth frame (frame_plane: depth, or camera with "
               "camera_from_depth): it describes the depth conversion of those planes");
@@ -131,7 +129,7 @@ std::string FormatCorrespondences(const CorrespondenceSet& set) {
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
   out << "format: " << kCorrespondenceFormat << "\n";
   out << "units: m\n";
-  out << "frame_plane: " << set.camera_frame << "\n";
+  out << "frame_plane: " << set.CameraFrame() << "\n";
   if (set.depth_camera) {
     const DepthIntrinsics& k = *set.depth_camera;
     out << "depth_camera: {fx: " << k.fx << ", fy: " << k.fy << ", cx: " << k.cx << ", cy: " << k.cy

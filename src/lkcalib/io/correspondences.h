@@ -20,15 +20,17 @@
 namespace lkcalib {
 
 struct CorrespondenceSet {
-  std::vector<PoseObservation> poses;  // planes in `camera_frame`
+  std::vector<PoseObservation> poses;  // planes in CameraFrame()
   // What the file said: `depth`, or `camera` (with the camera_from_depth used to map them
   // into the depth frame, when given).
   std::string frame_plane = "depth";
   std::optional<RigidTransform> camera_from_depth;
   // The frame the planes of `poses` are in: `depth`, or `camera` when a colour camera's
-  // planes came without camera_from_depth. The calibration is `<camera_frame>_from_laser`.
-  std::string camera_frame = "depth";
-  std::string TransformName() const { return camera_frame + "_from_laser"; }
+  // planes came without camera_from_depth. The calibration is `<CameraFrame()>_from_laser`.
+  std::string CameraFrame() const {
+    return frame_plane == "camera" && !camera_from_depth ? "camera" : "depth";
+  }
+  std::string TransformName() const { return CameraFrame() + "_from_laser"; }
   // The depth camera's nominal intrinsics the planes' depth was converted with,
   // `depth_camera: {fx, fy, cx, cy, baseline}` (optional; written by `extract`): what
   // `rt-depth` needs to model the camera's own error (geometry/depth_correction.h).
@@ -46,7 +48,7 @@ inline constexpr char kCorrespondenceFormat[] = "lkcalib-correspondences/1";
 CorrespondenceSet ReadCorrespondences(const std::string& path);
 CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source);
 
-// YAML text with every number printed to round-trip exactly; planes in `camera_frame`.
+// YAML text with every number printed to round-trip exactly; planes in CameraFrame().
 std::string FormatCorrespondences(const CorrespondenceSet& set);
 void WriteCorrespondences(const std::string& path, const CorrespondenceSet& set);
 

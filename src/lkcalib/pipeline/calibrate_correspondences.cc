@@ -16,10 +16,14 @@ namespace {
 // "all" is every method the input allows: rt-depth only with the depth camera's
 // intrinsics (calib/registry.h), and dropped with a note (not a failure) when the poses
 // cannot determine the unit; asked for by name, either is an error.
+void NoteDropped(const DepthCameraFilter& filter, const std::string& why, std::ostream& notes) {
+  for (const std::string& method : filter.dropped)
+    notes << "note: " << method << " skipped (--methods all): " << why << "\n";
+}
+
 void DropDepthUnitMethod(std::vector<std::string>* methods, const std::string& why,
                          std::ostream& notes) {
-  for (const std::string& method : KeepMethodsWithoutDepthCamera(true, methods).dropped)
-    notes << "note: " << method << " skipped (--methods all): " << why << "\n";
+  NoteDropped(KeepMethodsWithoutDepthCamera(true, methods), why, notes);
 }
 
 }  // namespace
@@ -36,7 +40,7 @@ CalibrationReport CalibrateCorrespondences(const CalibrateRequest& args, std::os
   solver_options.rt_ipopt.exact_hessian = !args.limited_memory_hessian;
   const CorrespondenceSet input = ReadCorrespondences(args.correspondences);
   solver_options.depth_unit.baseline_focal = NominalBaselineFocal(input);
-  if (input.camera_frame != "depth") {
+  if (input.CameraFrame() != "depth") {
     const std::string why =
         "its planes are in a colour camera's frame (frame_plane: camera "
         "without camera_from_depth), and it models a depth camera's own error";
@@ -44,8 +48,7 @@ CalibrationReport CalibrateCorrespondences(const CalibrateRequest& args, std::os
     if (!filter.refused.empty())
       throw InputError("--methods: " + filter.refused + " cannot calibrate " +
                        args.correspondences + ": " + why);
-    for (const std::string& method : filter.dropped)
-      notes << "note: " << method << " skipped (--methods all): " << why << "\n";
+    NoteDropped(filter, why, notes);
   } else if (all_methods && !(solver_options.depth_unit.baseline_focal > 0)) {
     DropDepthUnitMethod(
         &methods,
@@ -85,7 +88,7 @@ CalibrationReport CalibrateCorrespondences(const CalibrateRequest& args, std::os
   report.rejection = rejection;
   report.observability = spread;
   report.ground_truth = ground_truth;
-  report.camera_frame = input.camera_frame;
+  report.camera_frame = input.CameraFrame();
   for (const SolverResult& result : outcome.results) {
     if (!result.depth_from_laser.rotation.allFinite() ||
         !result.depth_from_laser.translation.allFinite()) {
