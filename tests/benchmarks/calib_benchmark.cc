@@ -7,7 +7,6 @@
 
 #include "calib/test_scenes.h"
 #include "lkcalib/calib/registry.h"
-#include "lkcalib/calib/solvers/beam.h"
 #include "lkcalib/calib/solvers/linear.h"
 #include "lkcalib/calib/solvers/rotation_translation.h"
 #include "lkcalib/calib/solvers/rotation_translation_depth.h"
@@ -55,19 +54,19 @@ void BM_Linear(benchmark::State& state) {
     benchmark::DoNotOptimize(Ok(LinearSolver::Solve(scene.observations, {}, {})));
 }
 void BM_TranslationOnly(benchmark::State& state) {
-  RunNonlinear(state, &TranslationOnlySolver::Solve);
+  RunNonlinear(state, TranslationOnlySolverSpec().solve);
 }
 void BM_RotationTranslation(benchmark::State& state) {
-  RunNonlinear(state, &RotationTranslationSolver::Solve);
+  RunNonlinear(state, RotationTranslationSolverSpec().solve);
 }
-void BM_Beam(benchmark::State& state) { RunNonlinear(state, &BeamSolver::Solve); }
+void BM_Beam(benchmark::State& state) { RunNonlinear(state, BeamSolverSpec().solve); }
 // rt's solve, then the 8-parameter refinement, its Jacobian and the 8x8 covariance.
 void BM_RotationTranslationDepth(benchmark::State& state) {
-  RunNonlinear(state, &RotationTranslationDepthSolver::Solve);
+  RunNonlinear(state, RotationTranslationDepthSolverSpec().solve);
 }
 #ifdef LKCALIB_HAVE_IPOPT
 void BM_RotationTranslationIpopt(benchmark::State& state) {
-  RunNonlinear(state, &RotationTranslationIpoptSolver::Solve);
+  RunNonlinear(state, RotationTranslationIpoptSolverSpec().solve);
 }
 #endif
 

@@ -4,7 +4,6 @@
 
 #include "calib/test_scenes.h"
 #include "lkcalib/calib/registry.h"
-#include "lkcalib/calib/solvers/beam.h"
 #include "lkcalib/calib/solvers/linear.h"
 #include "lkcalib/calib/solvers/rotation_translation.h"
 #include "lkcalib/calib/solvers/translation_only.h"
@@ -30,10 +29,11 @@ TEST(NonlinearSolvers, RecoverExactGeometryFromAPerturbedStart) {
   const RigidTransform start = Perturbed(scene.depth_from_laser);
   const SolverOptions options;
   std::vector<SolverResult> results = {
-      Ok(RotationTranslationSolver::Solve(scene.observations, start, options)),
-      Ok(BeamSolver::Solve(scene.observations, start, options))};
+      Ok(RotationTranslationSolverSpec().solve(scene.observations, start, options)),
+      Ok(BeamSolverSpec().solve(scene.observations, start, options))};
 #ifdef LKCALIB_HAVE_IPOPT
-  results.push_back(Ok(RotationTranslationIpoptSolver::Solve(scene.observations, start, options)));
+  results.push_back(
+      Ok(RotationTranslationIpoptSolverSpec().solve(scene.observations, start, options)));
 #endif
   for (const SolverResult& result : results) {
     EXPECT_TRUE(result.converged) << result.method << ": " << result.message;
@@ -49,7 +49,7 @@ TEST(TranslationOnlySolver, RecoversTranslationWithTheTrueRotation) {
   RigidTransform start = scene.depth_from_laser;
   start.translation += Eigen::Vector3d(0.1, 0.1, -0.1);
   const SolverResult result =
-      Ok(TranslationOnlySolver::Solve(scene.observations, start, SolverOptions()));
+      Ok(TranslationOnlySolverSpec().solve(scene.observations, start, SolverOptions()));
   EXPECT_TRUE(result.converged) << result.message;
   EXPECT_LT(TranslationError(result.depth_from_laser, scene.depth_from_laser), 1e-9);
   EXPECT_EQ(result.depth_from_laser.rotation, start.rotation);
@@ -102,9 +102,9 @@ TEST(RotationTranslationIpoptSolver, AgreesWithCeresOnNoisyData) {
     const SyntheticScene scene = GenerateSyntheticCorrespondences(NoisyOptions(seed));
     const SolverResult linear = Ok(LinearSolver::Solve(scene.observations, {}, {}));
     const SolverOptions options;
-    const SolverResult ceres_rt =
-        Ok(RotationTranslationSolver::Solve(scene.observations, linear.depth_from_laser, options));
-    const SolverResult ipopt_rt = Ok(RotationTranslationIpoptSolver::Solve(
+    const SolverResult ceres_rt = Ok(RotationTranslationSolverSpec().solve(
+        scene.observations, linear.depth_from_laser, options));
+    const SolverResult ipopt_rt = Ok(RotationTranslationIpoptSolverSpec().solve(
         scene.observations, linear.depth_from_laser, options));
     EXPECT_TRUE(ipopt_rt.converged) << ipopt_rt.message;
     EXPECT_LT(RotationError(ceres_rt.depth_from_laser, ipopt_rt.depth_from_laser), 1e-6) << seed;
@@ -118,10 +118,10 @@ TEST(RotationTranslationIpoptSolver, LimitedMemoryHessianGetsCloseAndSaysHowFar)
   const SolverResult linear = Ok(LinearSolver::Solve(scene.observations, {}, {}));
   SolverOptions options;
   options.rt_ipopt.exact_hessian = false;
-  const SolverResult ceres_rt =
-      Ok(RotationTranslationSolver::Solve(scene.observations, linear.depth_from_laser, options));
-  const SolverResult ipopt_rt = Ok(
-      RotationTranslationIpoptSolver::Solve(scene.observations, linear.depth_from_laser, options));
+  const SolverResult ceres_rt = Ok(
+      RotationTranslationSolverSpec().solve(scene.observations, linear.depth_from_laser, options));
+  const SolverResult ipopt_rt = Ok(RotationTranslationIpoptSolverSpec().solve(
+      scene.observations, linear.depth_from_laser, options));
   EXPECT_FALSE(ipopt_rt.message.empty());
   EXPECT_LT(RotationError(ceres_rt.depth_from_laser, ipopt_rt.depth_from_laser), 1e-4);
   EXPECT_LT(TranslationError(ceres_rt.depth_from_laser, ipopt_rt.depth_from_laser), 1e-4);

@@ -22,15 +22,15 @@ PoseModelEstimator::PoseModelEstimator(const SolverOptions& options)
 std::vector<RigidTransform> PoseModelEstimator::Estimate(const std::vector<Sample>& poses) const {
   const SolverOutcome linear = LinearSolver::Solve(poses, {}, subset_options_);
   if (!linear.ok()) return {};
-  const SolverOutcome rt =
-      RotationTranslationSolver::Solve(poses, linear.result->depth_from_laser, subset_options_);
+  const SolverOutcome rt = RotationTranslationSolverSpec().solve(
+      poses, linear.result->depth_from_laser, subset_options_);
   if (!rt.ok()) return {};
   return {rt.result->depth_from_laser};
 }
 
 RigidTransform PoseModelEstimator::Refine(const std::vector<Sample>& poses,
                                           const Model& start) const {
-  const SolverOutcome rt = RotationTranslationSolver::Solve(poses, start, refine_options_);
+  const SolverOutcome rt = RotationTranslationSolverSpec().solve(poses, start, refine_options_);
   return rt.ok() ? rt.result->depth_from_laser : start;
 }
 

@@ -1,9 +1,9 @@
 #include "lkcalib/calib/registry.h"
 
 #include <algorithm>
+#include <chrono>
 #include <sstream>
 
-#include "lkcalib/calib/solvers/beam.h"
 #include "lkcalib/calib/solvers/linear.h"
 #include "lkcalib/calib/solvers/rotation_translation.h"
 #include "lkcalib/calib/solvers/rotation_translation_depth.h"
@@ -13,21 +13,21 @@
 
 namespace lkcalib {
 
-// Adding a solver: its file pair in calib/solvers/ (a class with Solve and Spec), one
-// line here, one test in tests/calib/solvers/ (README, "Adding a solver").
+// Adding a solver: its file pair in calib/solvers/ (a Spec function, the solve function
+// file-local), one line here, one test in tests/calib/solvers/ (README, "Adding a solver").
 const std::vector<SolverSpec>& SolverTable() {
   static const std::vector<SolverSpec> table = {
       LinearSolver::Spec(),
-      TranslationOnlySolver::Spec(),
-      RotationTranslationSolver::Spec(),
+      TranslationOnlySolverSpec(),
+      RotationTranslationSolverSpec(),
 #ifdef LKCALIB_HAVE_IPOPT
-      RotationTranslationIpoptSolver::Spec(),
+      RotationTranslationIpoptSolverSpec(),
 #else
-      {"rt-ipopt", "R & t opt. (Ipopt, H)", true, false, nullptr,
+      {"rt-ipopt", "R & t opt. (Ipopt, H)", 3, "", true, false, nullptr,
        "Ipopt not found at configure time"},
 #endif
-      BeamSolver::Spec(),
-      RotationTranslationDepthSolver::Spec(),
+      BeamSolverSpec(),
+      RotationTranslationDepthSolverSpec(),
   };
   return table;
 }
@@ -105,51 +105,97 @@ std::vector<std::string> ParseMethodList(const std::string& list, const std::str
   return ordered;
 }
 
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// `linear`'s solution, solved the first time a method asks for it.
+class LinearStart {
+ public:
+  LinearStart(const std::vector<PoseObservation>& observations, const SolverOptions& options)
+      : observations_(observations), options_(options) {}
+  const SolverOutcome& Get() {
+    if (!outcome_) {
+      const auto start = std::chrono::steady_clock::now();
+      outcome_ = LinearSolver::Solve(observations_, RigidTransform(), options_);
+      seconds_ = SecondsSince(start);
+    }
+    return *outcome_;
+  }
+  double seconds() const { return seconds_; }
+
+ private:
+  const std::vector<PoseObservation>& observations_;
+  const SolverOptions& options_;
+  std::optional<SolverOutcome> outcome_;
+  double seconds_ = 0.0;
+};
+
+MethodRun RunMethod(const std::vector<PoseObservation>& observations, const std::string& method,
+                    const SolverOptions& options, LinearStart* linear) {
+  MethodRun run;
+  run.method = method;
+  const SolverSpec* spec = FindSolver(method);
+  if (spec == nullptr || !spec->available()) {
+    run.failure = "method '" + method + "' is unknown or was not built";
+    return run;
+  }
+  if (static_cast<int>(observations.size()) < spec->min_poses) {
+    run.failure = method + ": " + std::to_string(observations.size()) + " poses given, at least " +
+                  std::to_string(spec->min_poses) + " needed (" + spec->min_poses_why + ")";
+    return run;
+  }
+  if (spec->solve == &LinearSolver::Solve) {
+    const SolverOutcome& solved = linear->Get();
+    run.result = solved.result;
+    run.failure = solved.failure;
+    run.solve_s = linear->seconds();
+    return run;
+  }
+  RigidTransform start;
+  if (spec->needs_initial) {
+    const SolverOutcome& solved = linear->Get();
+    if (!solved.ok()) {
+      run.failure = method + ": no linear start: " + solved.failure;
+      return run;
+    }
+    start = solved.result->depth_from_laser;
+  }
+  const auto clock = std::chrono::steady_clock::now();
+  SolverOutcome solved = spec->solve(observations, start, options);
+  run.solve_s = SecondsSince(clock);
+  run.result = std::move(solved.result);
+  run.failure = std::move(solved.failure);
+  return run;
+}
+
+}  // namespace
+
 MethodsOutcome RunMethods(const std::vector<PoseObservation>& observations,
-                          const std::vector<std::string>& methods, const SolverOptions& options) {
+                          const std::vector<std::string>& methods, const SolverOptions& options,
+                          OnFailure on_failure) {
   MethodsOutcome outcome;
   std::string error;
   if (!options.Check(&error)) {
     outcome.failure = "solver options: " + error;
     return outcome;
   }
-  std::vector<const SolverSpec*> specs;
-  bool needs_start = false;
+  LinearStart linear(observations, options);
   for (const std::string& method : methods) {
-    const SolverSpec* spec = FindSolver(method);
-    if (spec == nullptr || !spec->available()) {
-      outcome.failure = "method '" + method + "' is unknown or was not built";
+    MethodRun run = RunMethod(observations, method, options, &linear);
+    if (run.result) {
+      outcome.results.push_back(*run.result);
+    } else if (outcome.failure.empty()) {
+      outcome.failure = run.failure;
       outcome.failed_method = method;
-      return outcome;
     }
-    needs_start = needs_start || spec->needs_initial;
-    specs.push_back(spec);
-  }
-  RigidTransform start;
-  std::optional<SolverResult> linear;
-  if (needs_start) {
-    SolverOutcome linear_outcome = LinearSolver::Solve(observations, start, options);
-    if (!linear_outcome.ok()) {
-      outcome.failure = linear_outcome.failure;
-      outcome.failed_method = "linear";
-      return outcome;
-    }
-    linear = std::move(linear_outcome.result);
-    start = linear->depth_from_laser;
-  }
-  for (const SolverSpec* spec : specs) {
-    if (linear && spec->solve == &LinearSolver::Solve) {
-      outcome.results.push_back(*linear);
-      continue;
-    }
-    SolverOutcome method = spec->solve(observations, start, options);
-    if (!method.ok()) {
+    outcome.runs.push_back(std::move(run));
+    if (!outcome.ok() && on_failure == OnFailure::kStop) {
       outcome.results.clear();
-      outcome.failure = method.failure;
-      outcome.failed_method = spec->name;
       return outcome;
     }
-    outcome.results.push_back(std::move(*method.result));
   }
   return outcome;
 }

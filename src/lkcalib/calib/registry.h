@@ -6,6 +6,7 @@
 //   rt-depth LM on R, t and the depth unit's scale and disparity offset (issue 10)
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,16 +40,35 @@ struct DepthCameraFilter {
 DepthCameraFilter KeepMethodsWithoutDepthCamera(bool all_requested,
                                                 std::vector<std::string>* methods);
 
+// What RunMethods does when a method fails.
+enum class OnFailure {
+  kStop,      // the outcome fails with that method (calibrate, the experiment)
+  kContinue,  // every method runs on its own; each run carries its result or failure (trials)
+};
+
+// One requested method's run: its result, or why there is none.
+struct MethodRun {
+  std::string method;
+  std::optional<SolverResult> result;
+  std::string failure;   // empty when `result` is set
+  double solve_s = 0.0;  // wall time of its solve (linear's own for `linear`)
+};
+
 struct MethodsOutcome {
   std::vector<SolverResult> results;  // the requested methods in table order; empty on failure
-  std::string failure;                // the first solver that could not solve, and why
-  std::string failed_method;          // its name
+  std::vector<MethodRun> runs;        // every method run, in the order requested
+  std::string failure;                // the first method that could not solve, and why
+  std::string failed_method;          // its name; empty when the options were refused
   bool ok() const { return failure.empty(); }
 };
 
-// Runs `linear` (once, when any requested method needs a start) and each requested
-// method; a method whose solver is unavailable or fails makes the whole outcome fail.
+// The one driver of the solver table. Each requested method is checked on its own: known
+// and built, at least its SolverSpec::min_poses poses, and, for a method that starts from
+// `linear` (run once, when any needs it), a linear start; then solved. A failing method
+// names itself in `failure`. kStop ends there with no results; kContinue runs the rest, and
+// `results` holds the methods that succeeded.
 MethodsOutcome RunMethods(const std::vector<PoseObservation>& observations,
-                          const std::vector<std::string>& methods, const SolverOptions& options);
+                          const std::vector<std::string>& methods, const SolverOptions& options,
+                          OnFailure on_failure = OnFailure::kStop);
 
 }  // namespace lkcalib

@@ -114,13 +114,17 @@ using SolveFunction = SolverOutcome (*)(const std::vector<PoseObservation>& obse
                                         const RigidTransform& initial_depth_from_laser,
                                         const SolverOptions& options);
 
-// One row of the solver table (registry.cc).
+// One row of the solver table (registry.cc). RunMethods checks `min_poses` before it
+// calls `solve`, so a solver sees at least that many poses; what the solver checks
+// itself is what the count cannot tell (rank, observability).
 struct SolverSpec {
-  const char* name;         // in --methods, configs and every output file
-  const char* paper_name;   // its column in the paper's Table 1
-  bool needs_initial;       // started from `linear`'s solution; otherwise the start is ignored
-  bool needs_depth_camera;  // needs SolverOptions::depth_unit.baseline_focal (rt-depth)
-  SolveFunction solve;      // null when the solver was not built
+  const char* name;           // in --methods, configs and every output file
+  const char* paper_name;     // its column in the paper's Table 1
+  int min_poses;              // fewer cannot determine the unknowns
+  const char* min_poses_why;  // why, for the failure message ("6 unknowns, 2 equations a pose")
+  bool needs_initial;         // started from `linear`'s solution; otherwise the start is ignored
+  bool needs_depth_camera;    // needs SolverOptions::depth_unit.baseline_focal (rt-depth)
+  SolveFunction solve;        // null when the solver was not built
   const char* not_built_reason = "";
   bool available() const { return solve != nullptr; }
 };

@@ -29,40 +29,31 @@ void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d* b1, Eigen::Vector3d
   *b2 = n.cross(*b1);
 }
 
-// Every method on the observations, each on its own: one method's failure leaves the
-// others. The nonlinear ones start from `linear`'s solution, as RunMethods does.
-// `true_unit`: the depth unit's error, when the capture was simulated.
+// Every method on the observations, each on its own (OnFailure::kContinue): one method's
+// failure leaves the others. `true_unit`: the depth unit's error, when the capture was
+// simulated.
 std::vector<MethodTrial> SolveAll(const std::vector<PoseObservation>& observations,
                                   const RigidTransform& truth,
                                   const std::optional<DepthCorrection>& true_unit,
                                   const std::vector<std::string>& methods,
                                   const SolverOptions& options) {
   std::vector<MethodTrial> trials;
-  const Clock::time_point linear_start = Clock::now();
-  const SolverOutcome linear = LinearSolver::Solve(observations, RigidTransform(), options);
-  const double linear_s = Seconds(linear_start);
-  for (const std::string& method : methods) {
+  MethodsOutcome outcome = RunMethods(observations, methods, options, OnFailure::kContinue);
+  if (outcome.runs.empty() && !outcome.failure.empty()) {  // the options were refused
+    for (const std::string& method : methods) {
+      MethodRun refused;
+      refused.method = method;
+      refused.failure = outcome.failure;
+      outcome.runs.push_back(refused);
+    }
+  }
+  for (const MethodRun& run : outcome.runs) {
+    const std::string& method = run.method;
+    const std::optional<SolverResult>& result = run.result;
     MethodTrial trial;
     trial.method = method;
-    const SolverSpec* spec = FindSolver(method);
-    std::optional<SolverResult> result;
-    if (spec == nullptr || !spec->available()) {
-      trial.failure = "method '" + method + "' is unknown or was not built";
-    } else if (spec->solve == &LinearSolver::Solve) {
-      if (linear.ok()) result = linear.result;
-      trial.failure = linear.failure;
-      trial.solve_s = linear_s;
-    } else if (spec->needs_initial && !linear.ok()) {
-      trial.failure = "no linear start: " + linear.failure;
-    } else {
-      const Clock::time_point start = Clock::now();
-      const RigidTransform initial =
-          linear.ok() ? linear.result->depth_from_laser : RigidTransform();
-      SolverOutcome outcome = spec->solve(observations, initial, options);
-      trial.solve_s = Seconds(start);
-      if (outcome.ok()) result = std::move(outcome.result);
-      trial.failure = outcome.failure;
-    }
+    trial.failure = run.failure;
+    trial.solve_s = run.solve_s;
     if (result) {
       const TransformError error = ErrorBetween(result->depth_from_laser, truth);
       trial.ok = std::isfinite(error.rotation_rad) && std::isfinite(error.translation_m);

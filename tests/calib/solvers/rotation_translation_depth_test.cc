@@ -43,8 +43,8 @@ SolverOptions WithIntrinsics() {
 SolverOutcome SolveFromLinear(const SyntheticScene& scene, const SolverOptions& options) {
   const SolverOutcome linear = LinearSolver::Solve(scene.observations, RigidTransform(), options);
   if (!linear.ok()) return linear;
-  return RotationTranslationDepthSolver::Solve(scene.observations, linear.result->depth_from_laser,
-                                               options);
+  return RotationTranslationDepthSolverSpec().solve(scene.observations,
+                                                    linear.result->depth_from_laser, options);
 }
 
 TEST(RotationTranslationDepth, RecoversTheUnitErrorAndTheExtrinsicThatRtMisses) {

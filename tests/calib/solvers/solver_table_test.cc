@@ -37,19 +37,71 @@ TEST(SolverTable, EverySolverRecoversANoisyWellPosedSceneWithinItsNoise) {
   EXPECT_GE(solved, 5);
 }
 
-TEST(SolverTable, EverySolverFailsAsAValueOnTooFewPoses) {
-  SyntheticOptions options = ExactOptions(12);
-  options.num_poses = 3;
-  const SyntheticScene scene = GenerateSyntheticCorrespondences(options);
+SolverOptions WithDepthUnit() {
+  SolverOptions options;
+  options.depth_unit.baseline_focal = 0.075 * 575.8157;  // for rt-depth
+  return options;
+}
+
+// One pose fewer than a solver's own minimum: the driver refuses that method by name,
+// before its solver (or linear's start) runs.
+TEST(SolverTable, EverySolverFailsOnItsOwnBelowItsMinimumPoses) {
   for (const SolverSpec& spec : SolverTable()) {
     if (!spec.available()) continue;
-    SolverOptions solver_options;
-    solver_options.depth_unit.baseline_focal = 0.075 * 575.8157;
-    const MethodsOutcome outcome = RunMethods(scene.observations, {spec.name}, solver_options);
+    ASSERT_GE(spec.min_poses, 3) << spec.name;  // no method determines R and t from fewer
+    SyntheticOptions options = ExactOptions(12);
+    options.num_poses = spec.min_poses - 1;
+    const SyntheticScene scene = GenerateSyntheticCorrespondences(options);
+    const MethodsOutcome outcome = RunMethods(scene.observations, {spec.name}, WithDepthUnit());
     EXPECT_FALSE(outcome.ok()) << spec.name;
     EXPECT_TRUE(outcome.results.empty()) << spec.name;
-    EXPECT_NE(outcome.failure.find("at least 5"), std::string::npos) << outcome.failure;
+    EXPECT_EQ(outcome.failed_method, spec.name);
+    const std::string expected = std::string(spec.name) + ": " +
+                                 std::to_string(spec.min_poses - 1) + " poses given, at least " +
+                                 std::to_string(spec.min_poses) + " needed";
+    EXPECT_EQ(outcome.failure.rfind(expected, 0), 0u) << outcome.failure;
   }
+}
+
+// At a nonlinear method's own minimum but below linear's, the method that fails is the one
+// asked for, saying that its start is missing and why.
+TEST(SolverTable, ANonlinearMethodWithoutALinearStartFailsUnderItsOwnName) {
+  const SyntheticScene scene = GenerateSyntheticCorrespondences([] {
+    SyntheticOptions options = ExactOptions(12);
+    options.num_poses = 3;
+    return options;
+  }());
+  for (const SolverSpec& spec : SolverTable()) {
+    if (!spec.available() || !spec.needs_initial || spec.min_poses > 3) continue;
+    const MethodsOutcome outcome = RunMethods(scene.observations, {spec.name}, WithDepthUnit());
+    EXPECT_EQ(outcome.failed_method, spec.name);
+    EXPECT_EQ(outcome.failure.rfind(std::string(spec.name) + ": no linear start: linear", 0), 0u)
+        << outcome.failure;
+  }
+}
+
+// kStop ends at the first failure with no results; kContinue gives every method its own run,
+// and one method's failure (rt-depth without the depth camera's b f) leaves the others'.
+TEST(SolverTable, TheFailurePolicyStopsOrRunsEachMethodOnItsOwn) {
+  const SyntheticScene scene = GenerateSyntheticCorrespondences(ExactOptions(12));
+  const std::vector<std::string> methods = {"linear", "rt", "rt-depth", "beam"};
+  const MethodsOutcome stopped = RunMethods(scene.observations, methods, SolverOptions());
+  EXPECT_EQ(stopped.failed_method, "rt-depth");
+  EXPECT_TRUE(stopped.results.empty());
+  EXPECT_EQ(stopped.runs.size(), 3u);  // beam was not run
+
+  const MethodsOutcome each =
+      RunMethods(scene.observations, methods, SolverOptions(), OnFailure::kContinue);
+  EXPECT_EQ(each.failed_method, "rt-depth");
+  ASSERT_EQ(each.runs.size(), methods.size());
+  ASSERT_EQ(each.results.size(), 3u);
+  for (size_t k = 0; k < methods.size(); ++k) {
+    EXPECT_EQ(each.runs[k].method, methods[k]);
+    EXPECT_EQ(each.runs[k].result.has_value(), methods[k] != "rt-depth") << methods[k];
+    EXPECT_EQ(each.runs[k].failure.empty(), methods[k] != "rt-depth") << each.runs[k].failure;
+  }
+  EXPECT_EQ(each.results[2].method, "beam");
+  EXPECT_LT(TranslationError(each.results[2].depth_from_laser, scene.depth_from_laser), 1e-6);
 }
 
 }  // namespace

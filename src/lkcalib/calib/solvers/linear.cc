@@ -43,7 +43,13 @@ RigidTransform LinearSolver::TransformFromH(const Eigen::Matrix3d& h_matrix) {
 }
 
 SolverSpec LinearSolver::Spec() {
-  return {"linear", "Linear", /*needs_initial=*/false, /*needs_depth_camera=*/false, &Solve};
+  return {"linear",
+          "Linear",
+          kMinPoses,
+          kMinPosesWhy,
+          /*needs_initial=*/false,
+          /*needs_depth_camera=*/false,
+          &Solve};
 }
 
 SolverOutcome LinearSolver::Solve(const std::vector<PoseObservation>& observations,
@@ -53,8 +59,7 @@ SolverOutcome LinearSolver::Solve(const std::vector<PoseObservation>& observatio
   if (static_cast<int>(observations.size()) < kMinPoses) {
     std::ostringstream message;
     message << "linear solver: " << observations.size() << " poses given, at least " << kMinPoses
-            << " needed (each laser segment gives 2 independent equations on the 9 entries of "
-               "H, Eq. 5)";
+            << " needed (" << kMinPosesWhy << ")";
     return SolverOutcome::Failure(message.str());
   }
   const LinearSystem system = BuildLinearSystem(observations);

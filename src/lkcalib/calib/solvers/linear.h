@@ -24,6 +24,8 @@ LinearSystem BuildLinearSystem(const std::vector<PoseObservation>& observations)
 class LinearSolver {
  public:
   static constexpr int kMinPoses = 5;
+  static constexpr const char* kMinPosesWhy =
+      "each laser segment gives 2 independent equations on the 9 entries of H, Eq. 5";
   static SolverOutcome Solve(const std::vector<PoseObservation>& observations,
                              const RigidTransform& initial_depth_from_laser,
                              const SolverOptions& options);

@@ -1,20 +1,17 @@
-// R & t refinement: Levenberg-Marquardt on R and t together with the orthogonal
-// point-to-plane distance (the cost of the paper's Eq. 8 with R free), the rotation on
-// a Ceres quaternion manifold. Also reports the 6x6 covariance of (rotation, t).
+// R & t refinement, Levenberg-Marquardt on R and t together (the rotation on a Ceres
+// quaternion manifold), started from the linear solution, with two metrics:
+//   rt    the orthogonal point-to-plane distance (the paper's Eq. 8 with R free), which
+//         also reports the 6x6 covariance of (rotation, t);
+//   beam  the squared distance along each laser ray between the measured point and the
+//         target plane (Dupont et al., the paper's ref. [12], "beam opt." in its Table 1;
+//         cost_functions/beam.h).
 #pragma once
-
-#include <vector>
 
 #include "lkcalib/calib/solver.h"
 
 namespace lkcalib {
 
-class RotationTranslationSolver {
- public:
-  static SolverSpec Spec();
-  static SolverOutcome Solve(const std::vector<PoseObservation>& observations,
-                             const RigidTransform& initial_depth_from_laser,
-                             const SolverOptions& options);
-};
+SolverSpec RotationTranslationSolverSpec();  // "rt"
+SolverSpec BeamSolverSpec();                 // "beam"
 
 }  // namespace lkcalib

@@ -230,14 +230,10 @@ bool JackknifeCovariance(const std::vector<PoseObservation>& observations, doubl
 
 }  // namespace
 
-SolverSpec RotationTranslationDepthSolver::Spec() {
-  return {"rt-depth", "R & t & depth unit", /*needs_initial=*/true, /*needs_depth_camera=*/true,
-          &Solve};
-}
+namespace {
 
-SolverOutcome RotationTranslationDepthSolver::Solve(
-    const std::vector<PoseObservation>& observations,
-    const RigidTransform& initial_depth_from_laser, const SolverOptions& options) {
+SolverOutcome Solve(const std::vector<PoseObservation>& observations,
+                    const RigidTransform& initial_depth_from_laser, const SolverOptions& options) {
   const double baseline_focal = options.depth_unit.baseline_focal;
   if (!(baseline_focal > 0) || !std::isfinite(baseline_focal)) {
     return SolverOutcome::Failure(
@@ -353,6 +349,19 @@ SolverOutcome RotationTranslationDepthSolver::Solve(
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return SolverOutcome::Success(std::move(result));
+}
+
+}  // namespace
+
+SolverSpec RotationTranslationDepthSolverSpec() {
+  return {
+      "rt-depth",
+      "R & t & depth unit",
+      4,
+      "8 unknowns (R, t, the unit's scale and offset); a laser line in a plane gives 2 equations",
+      /*needs_initial=*/true,
+      /*needs_depth_camera=*/true,
+      &Solve};
 }
 
 }  // namespace lkcalib

@@ -20,18 +20,10 @@
 // parameters is named, with the planes' distance and tilt spread and what to add.
 #pragma once
 
-#include <vector>
-
 #include "lkcalib/calib/solver.h"
 
 namespace lkcalib {
 
-class RotationTranslationDepthSolver {
- public:
-  static SolverSpec Spec();
-  static SolverOutcome Solve(const std::vector<PoseObservation>& observations,
-                             const RigidTransform& initial_depth_from_laser,
-                             const SolverOptions& options);
-};
+SolverSpec RotationTranslationDepthSolverSpec();  // "rt-depth"
 
 }  // namespace lkcalib

@@ -208,14 +208,10 @@ std::string StatusName(Ipopt::ApplicationReturnStatus status) {
 
 }  // namespace
 
-SolverSpec RotationTranslationIpoptSolver::Spec() {
-  return {"rt-ipopt", "R & t opt. (Ipopt, H)", /*needs_initial=*/true, /*needs_depth_camera=*/false,
-          &Solve};
-}
+namespace {
 
-SolverOutcome RotationTranslationIpoptSolver::Solve(
-    const std::vector<PoseObservation>& observations,
-    const RigidTransform& initial_depth_from_laser, const SolverOptions& options) {
+SolverOutcome Solve(const std::vector<PoseObservation>& observations,
+                    const RigidTransform& initial_depth_from_laser, const SolverOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Ipopt::SmartPtr<ConstrainedHProblem> problem =
       new ConstrainedHProblem(observations, initial_depth_from_laser);
@@ -260,6 +256,18 @@ SolverOutcome RotationTranslationIpoptSolver::Solve(
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return SolverOutcome::Success(std::move(result));
+}
+
+}  // namespace
+
+SolverSpec RotationTranslationIpoptSolverSpec() {
+  return {"rt-ipopt",
+          "R & t opt. (Ipopt, H)",
+          3,
+          "6 unknowns; a laser line in a plane gives 2 equations",
+          /*needs_initial=*/true,
+          /*needs_depth_camera=*/false,
+          &Solve};
 }
 
 }  // namespace lkcalib

@@ -6,18 +6,10 @@
 // It minimises the same cost as RotationTranslationSolver, so the two must agree.
 #pragma once
 
-#include <vector>
-
 #include "lkcalib/calib/solver.h"
 
 namespace lkcalib {
 
-class RotationTranslationIpoptSolver {
- public:
-  static SolverSpec Spec();
-  static SolverOutcome Solve(const std::vector<PoseObservation>& observations,
-                             const RigidTransform& initial_depth_from_laser,
-                             const SolverOptions& options);
-};
+SolverSpec RotationTranslationIpoptSolverSpec();  // "rt-ipopt"
 
 }  // namespace lkcalib

@@ -7,14 +7,10 @@
 #include "lkcalib/calib/pose_compression.h"
 
 namespace lkcalib {
+namespace {
 
-SolverSpec TranslationOnlySolver::Spec() {
-  return {"t", "t opt.", /*needs_initial=*/true, /*needs_depth_camera=*/false, &Solve};
-}
-
-SolverOutcome TranslationOnlySolver::Solve(const std::vector<PoseObservation>& observations,
-                                           const RigidTransform& initial_depth_from_laser,
-                                           const SolverOptions& options) {
+SolverOutcome Solve(const std::vector<PoseObservation>& observations,
+                    const RigidTransform& initial_depth_from_laser, const SolverOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Eigen::Vector3d translation = initial_depth_from_laser.translation;
   ceres::Problem problem;
@@ -48,6 +44,18 @@ SolverOutcome TranslationOnlySolver::Solve(const std::vector<PoseObservation>& o
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return SolverOutcome::Success(std::move(result));
+}
+
+}  // namespace
+
+SolverSpec TranslationOnlySolverSpec() {
+  return {"t",
+          "t opt.",
+          3,
+          "each plane fixes the translation along its normal only",
+          /*needs_initial=*/true,
+          /*needs_depth_camera=*/false,
+          &Solve};
 }
 
 }  // namespace lkcalib

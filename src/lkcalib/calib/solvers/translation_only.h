@@ -2,18 +2,10 @@
 // solution's, minimising the orthogonal point-to-plane distance.
 #pragma once
 
-#include <vector>
-
 #include "lkcalib/calib/solver.h"
 
 namespace lkcalib {
 
-class TranslationOnlySolver {
- public:
-  static SolverSpec Spec();
-  static SolverOutcome Solve(const std::vector<PoseObservation>& observations,
-                             const RigidTransform& initial_depth_from_laser,
-                             const SolverOptions& options);
-};
+SolverSpec TranslationOnlySolverSpec();  // "t"
 
 }  // namespace lkcalib
