@@ -5,6 +5,7 @@ add_library(lkcalib_sim
   targets.cc
   kinect_model.cc
   laser_model.cc
+  simulation_config.cc
   simulator.cc
   scip2_emulator.cc
 )

@@ -48,7 +48,7 @@ lkcalib_stage(lkcalib_correspondences SOURCES lkcalib/correspondences/pose_obser
 lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc lkcalib/sensor/laser_scan.cc
               PUBLIC lkcalib_common)
 lkcalib_stage(lkcalib_io
-  SOURCES lkcalib/io/atomic_file.cc lkcalib/io/yaml_fields.cc lkcalib/io/geometry_yaml.cc
+  SOURCES lkcalib/io/atomic_file.cc lkcalib/io/yaml_fields.cc lkcalib/io/yaml_section.cc lkcalib/io/geometry_yaml.cc
           lkcalib/io/calibration.cc lkcalib/io/calibration_export.cc
           lkcalib/io/correspondences.cc lkcalib/io/dataset.cc lkcalib/io/png.cc
   PUBLIC lkcalib_correspondences lkcalib_sensor yaml-cpp

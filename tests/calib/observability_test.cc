@@ -6,23 +6,24 @@
 
 #include "calib/test_scenes.h"
 #include "lkcalib/common/error.h"
+#include "testing/errors.h"
 
 namespace lkcalib {
 namespace {
 
+ObservabilityOptions FromPosesYaml() {
+  ObservabilityOptions options;
+  options.source = "poses.yaml";
+  return options;
+}
+
 std::string ErrorOf(const std::vector<PoseObservation>& observations) {
-  try {
-    ObservabilityOptions options;
-    options.source = "poses.yaml";
-    CheckObservability(observations, options);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { CheckObservability(observations, FromPosesYaml()); });
 }
 
 TEST(CheckObservability, AcceptsAWellSpreadScene) {
-  EXPECT_EQ(ErrorOf(GenerateSyntheticCorrespondences(NoisyOptions()).observations), "");
+  EXPECT_NO_THROW(CheckObservability(GenerateSyntheticCorrespondences(NoisyOptions()).observations,
+                                     FromPosesYaml()));
 }
 
 TEST(CheckObservability, RefusesFewerThanFivePoses) {

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "testing/files.h"
+
 namespace lkcalib {
 
 struct CommandRun {
@@ -20,22 +22,14 @@ struct CommandRun {
   std::string err;
 };
 
-inline std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using testing::Slurp;
 
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = std::filesystem::temp_directory_path() /
-              ("lkcalib_cli_" +
-               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-               std::to_string(::getpid()));
-    std::filesystem::remove_all(folder_);
-    std::filesystem::create_directories(folder_);
+    folder_ = testing::FreshFolder(
+        "lkcalib_cli_" +
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   }
   void TearDown() override { std::filesystem::remove_all(folder_); }
 

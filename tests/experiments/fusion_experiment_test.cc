@@ -12,19 +12,13 @@
 #include <sstream>
 
 #include "lkcalib/common/error.h"
+#include "testing/files.h"
 
 namespace lkcalib {
 namespace {
 
 namespace fs = std::filesystem;
 const std::string kSource = LKCALIB_SOURCE_DIR;
-
-std::string ReadBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Without the line that names the output folder.
 std::string WithoutCommandLine(const std::string& readme) {
@@ -68,7 +62,7 @@ void ExpectSameFiles(const fs::path& committed, const fs::path& fresh) {
     const fs::path relative = fs::relative(entry.path(), committed);
     if (relative == "run.yaml") continue;  // the revision and the folders of the run
     ASSERT_TRUE(fs::exists(fresh / relative)) << relative << " is not made by a fresh run";
-    std::string want = ReadBytes(entry.path()), got = ReadBytes(fresh / relative);
+    std::string want = testing::Slurp(entry.path()), got = testing::Slurp(fresh / relative);
     if (relative == "README.md") {
       want = WithoutCommandLine(want);
       got = WithoutCommandLine(got);
@@ -150,7 +144,7 @@ TEST(FusionExperiment, AnotherTableIsFoundTooWithTheSameBytesOnOneAndTwoThreads)
   }
   const FusionExperimentResult result = RunFusionExperiment(config.string(), (out / "r").string());
   ExpectTheTableIsFound(Row(result, "other_1", "rt").metrics, "another table, rt");
-  const std::string csv = ReadBytes(out / "r" / "fusion_metrics.csv");
+  const std::string csv = testing::Slurp(out / "r" / "fusion_metrics.csv");
   std::string one, two;
   std::istringstream in(csv);
   for (std::string line; std::getline(in, line);) {

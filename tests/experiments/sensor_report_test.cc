@@ -11,18 +11,12 @@
 #include <vector>
 
 #include "lkcalib/common/error.h"
+#include "testing/files.h"
 
 namespace lkcalib {
 namespace {
 
 const std::string kSource = LKCALIB_SOURCE_DIR;
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 const SensorReport& ShippedReport() {
   static const SensorReport report =
@@ -66,13 +60,13 @@ TEST(SensorReport, HoldsItsTolerancesReproducesTheIssueAndMatchesTheCommittedRes
 
   // results/sensors/ is what a fresh run writes.
   const std::string folder = kSource + "/results/sensors/";
-  EXPECT_EQ(report.fidelity_csv, ReadText(folder + "sensor_fidelity.csv"))
+  EXPECT_EQ(report.fidelity_csv, testing::Slurp(folder + "sensor_fidelity.csv"))
       << "results/sensors/ differs from a fresh run: regenerate with scripts/reproduce";
-  EXPECT_EQ(report.depth_csv, ReadText(folder + "depth_sigma.csv"));
-  EXPECT_EQ(report.laser_csv, ReadText(folder + "laser_sigma.csv"));
-  EXPECT_EQ(report.crenel_csv, ReadText(folder + "crenels.csv"));
-  EXPECT_EQ(report.dropout_csv, ReadText(folder + "dropouts.csv"));
-  EXPECT_EQ(report.readme, ReadText(folder + "README.md"));
+  EXPECT_EQ(report.depth_csv, testing::Slurp(folder + "depth_sigma.csv"));
+  EXPECT_EQ(report.laser_csv, testing::Slurp(folder + "laser_sigma.csv"));
+  EXPECT_EQ(report.crenel_csv, testing::Slurp(folder + "crenels.csv"));
+  EXPECT_EQ(report.dropout_csv, testing::Slurp(folder + "dropouts.csv"));
+  EXPECT_EQ(report.readme, testing::Slurp(folder + "README.md"));
 }
 
 // A copy of the shipped config, with each (from, to) edit applied to its text, in a
@@ -84,7 +78,7 @@ std::string EditedConfig(const std::string& name,
   fs::remove_all(folder);
   fs::create_directories(folder);
   fs::copy(kSource + "/experiments/sim", folder / "sim", fs::copy_options::recursive);
-  std::string text = ReadText(kSource + "/experiments/sensors.yaml");
+  std::string text = testing::Slurp(kSource + "/experiments/sensors.yaml");
   for (const auto& [from, to] : edits) {
     const size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;

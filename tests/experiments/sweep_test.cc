@@ -14,6 +14,7 @@
 #include "lkcalib/io/dataset.h"
 #include "lkcalib/io/yaml_fields.h"
 #include "sim/simulator.h"
+#include "testing/errors.h"
 
 namespace lkcalib {
 namespace {
@@ -124,12 +125,7 @@ std::string WriteConfig(const fs::path& folder, const std::string& text) {
 }
 
 std::string ErrorOf(const std::string& path) {
-  try {
-    ReadSweepConfig(path);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { ReadSweepConfig(path); });
 }
 
 TEST(Sweep, BadConfigsNameTheFileAndTheField) {

@@ -4,6 +4,7 @@
 
 #include "lkcalib/common/error.h"
 #include "sim/synthetic/synthetic_correspondences.h"
+#include "testing/errors.h"
 
 namespace lkcalib {
 namespace {
@@ -21,12 +22,7 @@ poses:
 )";
 
 std::string ErrorOf(const std::string& text) {
-  try {
-    ParseCorrespondences(text, "c.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InputErrorOf([&] { ParseCorrespondences(text, "c.yaml"); });
 }
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/simulator.h"
+#include "testing/files.h"
 
 namespace lkcalib::sim {
 
@@ -17,11 +18,7 @@ inline std::string SourcePath(const std::string& relative) {
 // A test's own empty folder under the temporary directory (per process: ctest runs the
 // tests of one binary in parallel processes).
 inline std::string FreshFolder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                       ("lkcalib_sim_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder.string();
+  return testing::FreshFolder("lkcalib_sim_" + name).string();
 }
 
 // A noise-free laser: no range noise, no dropouts, no mixed pixels.

@@ -12,16 +12,12 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/dataset.h"
 #include "sim/sim_test_util.h"
+#include "testing/files.h"
 
 namespace lkcalib::sim {
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using lkcalib::testing::Slurp;
 
 // RMS distance of the valid laser points on the target from the true target line (the
 // true plane mapped to the laser frame), over every pose.
