@@ -25,13 +25,14 @@
 #include <string>
 #include <vector>
 
+#include "lkcalib/sensor/pinhole_camera.h"
 #include "sim/scene.h"
 
 namespace lkcalib::sim {
 
-struct DepthCameraConfig {
-  int width = 640, height = 480;
-  double fx = 575.8157, fy = 575.8157, cx = 314.5, cy = 235.5;  // ROS/OpenNI defaults
+// The pinhole part (sensor/pinhole_camera.h) has the ROS/OpenNI defaults; the Kinect's
+// depth image is undistorted.
+struct DepthCameraConfig : PinholeCamera {
   double baseline = 0.075;                   // m, wiki.ros.org kinect_calibration/technical
   int subpixel_steps = 8;                    // disparity quantum 1/8 px
   double disparity_noise_px = 0.05;          // sigma, from Khoshelham's sigma_z (see above)

@@ -31,12 +31,7 @@ inline std::vector<RigidTransform> SampleTargetPoses(int count, const PoseSample
   board.band_top = BandTop(target);
   board.anchor_t = target.pattern == "modified" ? target.band_centre : 0.5 * target.height;
   DepthView view;
-  view.width = camera.width;
-  view.height = camera.height;
-  view.fx = camera.fx;
-  view.fy = camera.fy;
-  view.cx = camera.cx;
-  view.cy = camera.cy;
+  static_cast<PinholeCamera&>(view) = camera;
   view.min_range = camera.min_range;
   view.max_range = camera.max_range;
   return lkcalib::SampleTargetPoses(count, config, board, rig, view, seed);

@@ -199,8 +199,11 @@ void SimulatePose(const SimulationConfig& config, int j, const RigidTransform& w
 }
 
 DepthIntrinsics DatasetIntrinsics(const DepthCameraConfig& camera) {
-  return {camera.width, camera.height, camera.fx,       camera.fy,
-          camera.cx,    camera.cy,     camera.baseline, 0.001};
+  DepthIntrinsics intrinsics;
+  static_cast<PinholeCamera&>(intrinsics) = camera;
+  intrinsics.baseline = camera.baseline;
+  intrinsics.depth_scale = 0.001;
+  return intrinsics;
 }
 
 void Simulate(const SimulationConfig& config, const std::string& folder) {

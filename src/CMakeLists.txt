@@ -5,7 +5,7 @@
 #   common <- geometry <- correspondences <- calib <- eval
 #          \            \- sensor <- extraction      \
 #           \- io (geometry, correspondences, sensor)  experiment (all; sim when built)
-#   sim/synthetic (geometry, correspondences); sim (sensor, io, sim/synthetic)
+#   sim/synthetic (geometry, correspondences, sensor); sim (sensor, io, sim/synthetic)
 
 # The git revision of the source tree, at configure time; configuring again (which a
 # commit triggers through the dependency on .git/HEAD and the branch ref) refreshes it.
@@ -46,7 +46,7 @@ lkcalib_stage(lkcalib_geometry SOURCES lkcalib/geometry/rigid_transform.cc
 lkcalib_stage(lkcalib_correspondences SOURCES lkcalib/correspondences/pose_observation.cc
               PUBLIC lkcalib_geometry)
 lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc lkcalib/sensor/laser_scan.cc
-              PUBLIC lkcalib_common)
+              lkcalib/sensor/pinhole_camera.cc PUBLIC lkcalib_common Eigen3::Eigen)
 lkcalib_stage(lkcalib_io
   SOURCES lkcalib/io/atomic_file.cc lkcalib/io/yaml_fields.cc lkcalib/io/yaml_section.cc lkcalib/io/geometry_yaml.cc
           lkcalib/io/calibration.cc lkcalib/io/calibration_export.cc

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lkcalib/geometry/rigid_transform.h"
+#include "lkcalib/sensor/pinhole_camera.h"
 
 namespace lkcalib {
 
@@ -31,9 +32,7 @@ struct BoardGeometry {
 };
 
 // The depth camera's pinhole and range, for "wholly inside the view".
-struct DepthView {
-  int width = 640, height = 480;
-  double fx = 575.8157, fy = 575.8157, cx = 314.5, cy = 235.5;
+struct DepthView : PinholeCamera {
   double min_range = 0.8, max_range = 4.0;
 };
 

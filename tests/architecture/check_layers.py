@@ -22,7 +22,7 @@ ALLOWED = {
     "capture": {"common", "geometry", "correspondences", "sensor", "io"},
     "import": {"common", "geometry", "correspondences", "sensor", "io"},
     "fusion": {"common", "geometry", "sensor"},
-    "sim/synthetic": {"common", "geometry", "correspondences"},
+    "sim/synthetic": {"common", "geometry", "correspondences", "sensor"},
     "sim": {"common", "geometry", "correspondences", "sensor", "io", "sim/synthetic"},
     "pipeline": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
                  "extraction", "fusion", "capture"},

@@ -8,11 +8,13 @@
 #include <optional>
 #include <vector>
 
+#include "lkcalib/sensor/pinhole_camera.h"
+
 namespace lkcalib {
 
-struct DepthIntrinsics {
-  int width = 640, height = 480;
-  double fx = 575.8157, fy = 575.8157, cx = 314.5, cy = 235.5;
+// A depth camera's image: the pinhole (sensor/pinhole_camera.h; its depth is of the
+// undistorted image) and the constants its stored values were converted with.
+struct DepthIntrinsics : PinholeCamera {
   double baseline = 0.075;
   double depth_scale = 0.001;  // stored value x scale = metres
   // The Kinect's raw 11-bit value at infinite range: z = 8 fx baseline / (raw_offset - raw)
