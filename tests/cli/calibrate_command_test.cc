@@ -16,13 +16,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using CalibrateCommand = lkcalib::CliTest;
+class CalibrateCommand : public lkcalib::CliTest {
+ protected:
+  // `lkcalib generate`'s correspondences (1 cm of range noise, no depth camera) in c.yaml;
+  // its exit code.
+  int GenerateCorrespondences() const {
+    return Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code;
+  }
+};
 using lkcalib::CommandRun;
 using lkcalib::Slurp;
 
 TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
-  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code,
-            0);
+  ASSERT_EQ(GenerateCorrespondences(), 0);
   const CommandRun run = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
                                  " --methods all --output " + Path("cal.yaml"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -39,8 +45,7 @@ TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
 // Generated correspondences have no depth camera: "all" leaves rt-depth out with a note,
 // asking for it by name is an error naming the missing block.
 TEST_F(CalibrateCommand, RtDepthNeedsTheDepthCameraBlock) {
-  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code,
-            0);
+  ASSERT_EQ(GenerateCorrespondences(), 0);
   const CommandRun all = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
                                  " --methods all --output " + Path("cal.yaml"));
   ASSERT_EQ(all.exit_code, 0) << all.err;
@@ -58,8 +63,7 @@ TEST_F(CalibrateCommand, RtDepthNeedsTheDepthCameraBlock) {
 }
 
 TEST_F(CalibrateCommand, ExportWritesEveryFormatAndRefusesBadInput) {
-  ASSERT_EQ(Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code,
-            0);
+  ASSERT_EQ(GenerateCorrespondences(), 0);
   ASSERT_EQ(
       Lkcalib("calibrate --correspondences " + Path("c.yaml") + " --output " + Path("cal.yaml"))
           .exit_code,

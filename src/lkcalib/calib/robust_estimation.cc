@@ -19,12 +19,6 @@ bool RobustEstimationOptions::Check(std::string* error) const {
 
 namespace robust_internal {
 
-double Median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 double MsacCost(const std::vector<double>& residuals, double threshold) {
   double cost = 0.0;
   for (double value : residuals) cost += std::min(value * value, threshold * threshold);

@@ -24,6 +24,8 @@
 #include <utility>
 #include <vector>
 
+#include "lkcalib/common/median.h"
+
 namespace lkcalib {
 
 struct RobustEstimationOptions {
@@ -51,7 +53,6 @@ struct RobustEstimationReport {
 
 namespace robust_internal {
 
-double Median(std::vector<double> values);
 double MsacCost(const std::vector<double>& residuals, double threshold);
 // Every k-subset of {0..n-1} in lexicographic order when there are at most max_subsets,
 // otherwise max_subsets seeded random ones.
@@ -66,7 +67,6 @@ RobustEstimationReport<typename Estimator::Model> EstimateRobustly(
     const RobustEstimationOptions& options) {
   using Model = typename Estimator::Model;
   using Sample = typename Estimator::Sample;
-  using robust_internal::Median;
   using robust_internal::MsacCost;
   RobustEstimationReport<Model> report;
   const int n = static_cast<int>(samples.size());

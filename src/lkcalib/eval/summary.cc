@@ -28,13 +28,4 @@ SummaryStatistics SummarizeAbsolute(const std::vector<double>& values) {
   return stats;
 }
 
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + middle, values.end());
-  const double upper = values[middle];
-  if (values.size() % 2) return upper;
-  return 0.5 * (*std::max_element(values.begin(), values.begin() + middle) + upper);
-}
-
 }  // namespace lkcalib

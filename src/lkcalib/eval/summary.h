@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "lkcalib/common/median.h"
+
 namespace lkcalib {
 
 struct SummaryStatistics {
@@ -16,8 +18,5 @@ struct SummaryStatistics {
 
 // Statistics of |value| over the values.
 SummaryStatistics SummarizeAbsolute(const std::vector<double>& values);
-
-// The median (the mean of the two middle values for an even count); 0 for none.
-double Median(std::vector<double> values);
 
 }  // namespace lkcalib

@@ -26,6 +26,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The results folder, created when missing; InputError naming it when it cannot be.
+fs::path CreateResultsFolder(const std::string& out_folder) {
+  const fs::path out(out_folder);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InputError(out_folder + ": cannot create the results folder: " + ec.message());
+  return out;
+}
+
 // The paper's crenels (Figure 4): the calibration error a finding compares with.
 constexpr double kCrenelMm = 57.6;
 
@@ -134,10 +143,7 @@ SweepRun RunSweep(const std::string& config_path, const std::string& out_folder,
                      ShardText(options.shard, options.shards));
   const SweepConfig config = ReadSweepConfig(config_path);
   const std::vector<SweepSetting> settings = ExpandSettings(config);
-  const fs::path out(out_folder);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw InputError(out_folder + ": cannot create the results folder: " + ec.message());
+  const fs::path out = CreateResultsFolder(out_folder);
   const std::string store_path = (out / "trials.sqlite").string();
   const bool existed = fs::exists(store_path);
   SqliteDatabase db(store_path);
@@ -296,10 +302,7 @@ void MergeSweeps(const std::vector<std::string>& shard_folders, const std::strin
                      " (a shard is missing or unfinished)");
   }
   const std::vector<SweepSetting> settings = ExpandSettings(config);
-  const fs::path out(out_folder);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw InputError(out_folder + ": cannot create the results folder: " + ec.message());
+  const fs::path out = CreateResultsFolder(out_folder);
   const std::string store_path = (out / "trials.sqlite").string();
   if (fs::exists(store_path)) throw InputError(store_path + ": exists: merge into a new folder");
   SqliteDatabase db(store_path);

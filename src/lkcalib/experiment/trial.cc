@@ -21,6 +21,20 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+// Pose j's correspondence from its simulated frame and scan, as ExtractDataset reads them
+// from the files (the true beam interval when the options ask for it).
+PoseExtraction ExtractSimulatedPose(int j, const sim::SimulatedPose& simulated,
+                                    const DepthIntrinsics& intrinsics,
+                                    const ExtractionOptions& options) {
+  DepthImage depth;
+  depth.width = simulated.frame.width;
+  depth.height = simulated.frame.height;
+  depth.values = simulated.frame.depth_mm;
+  std::optional<std::array<int, 2>> beams;
+  if (options.use_ground_truth_beams) beams = simulated.laser_beams;
+  return ExtractPose(j, depth, intrinsics, simulated.roi, simulated.scan, beams, options);
+}
+
 // Two unit vectors spanning the tangent plane of n (the plane perturbation directions).
 void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d* b1, Eigen::Vector3d* b2) {
   const Eigen::Vector3d helper =
@@ -192,14 +206,7 @@ ExtractionResult ExtractSimulatedCapture(const sim::SimulationConfig& config,
   sim::SimulatedPose simulated;
   for (int j = 0; j < config.poses; ++j) {
     sim::SimulatePose(config, j, targets[j], outputs, &simulated);
-    DepthImage depth;
-    depth.width = simulated.frame.width;
-    depth.height = simulated.frame.height;
-    depth.values = simulated.frame.depth_mm;
-    std::optional<std::array<int, 2>> beams;
-    if (options.use_ground_truth_beams) beams = simulated.laser_beams;
-    PoseExtraction extraction =
-        ExtractPose(j, depth, intrinsics, simulated.roi, simulated.scan, beams, options);
+    PoseExtraction extraction = ExtractSimulatedPose(j, simulated, intrinsics, options);
     std::vector<Eigen::Vector3d>().swap(extraction.cloud);
     if (extraction.ok) result.correspondences.poses.push_back(extraction.observation);
     result.poses.push_back(std::move(extraction));
@@ -229,14 +236,7 @@ TrialOutcome RunSimulatedTrial(const sim::SimulationConfig& config,
     sim::SimulatePose(config, j, targets[j], outputs, &simulated);
     outcome.render_s += Seconds(render_start);
     const Clock::time_point extract_start = Clock::now();
-    DepthImage depth;
-    depth.width = simulated.frame.width;
-    depth.height = simulated.frame.height;
-    depth.values = simulated.frame.depth_mm;
-    std::optional<std::array<int, 2>> beams;
-    if (extraction.use_ground_truth_beams) beams = simulated.laser_beams;
-    const PoseExtraction pose =
-        ExtractPose(j, depth, intrinsics, simulated.roi, simulated.scan, beams, extraction);
+    const PoseExtraction pose = ExtractSimulatedPose(j, simulated, intrinsics, extraction);
     outcome.extract_s += Seconds(extract_start);
     if (!pose.ok) continue;
     observations.push_back(pose.observation);

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "lkcalib/common/format.h"
+#include "lkcalib/common/median.h"
 
 namespace lkcalib {
 namespace {
@@ -158,10 +159,7 @@ Picture LaserOverlay(const DepthImage& depth, const DepthIntrinsics& intrinsics,
     cv::circle(image, cv::Point(iu, iv), 2, colour, cv::FILLED, cv::LINE_AA);
   }
   stats.with_depth = static_cast<int>(distances.size());
-  if (!distances.empty()) {
-    std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
-    stats.median_m = distances[distances.size() / 2];
-  }
+  if (!distances.empty()) stats.median_m = UpperMedian(distances);
   // Colour bar and caption.
   for (int x = 0; x < 150; ++x) {
     const double f = x / 149.0;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "lkcalib/common/error.h"
+#include "lkcalib/common/median.h"
 #include "lkcalib/import/pcd_scan.h"
 #include "lkcalib/io/png.h"
 #include "lkcalib/io/read_file.h"
@@ -172,8 +173,7 @@ BinnedScans BinScans(const std::vector<std::vector<std::array<double, 2>>>& scan
       throw InputError(where +
                        ": angle increment: expected two returns at "
                        "different angles to infer it (or give it)");
-    std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
-    angle_increment = gaps[gaps.size() / 2];
+    angle_increment = UpperMedian(gaps);  // one of the gaps: the scan's step
   }
   const double span = (highest - lowest) / angle_increment;
   if (!(span < 100000.0))

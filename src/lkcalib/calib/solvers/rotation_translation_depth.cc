@@ -39,12 +39,17 @@ bool ResidualCoefficients(const Eigen::Vector3d& measured_normal, double measure
   return true;
 }
 
-// One pose, one residual a laser point (what a robust loss needs).
+// One pose's residuals rows * c, c the coefficients above: with a row (x, y, 1) a laser
+// point (Rows dynamic), one residual a point (what a robust loss needs); with the QR factor
+// R of the pose's homogeneous points (Rows = 3, calib/pose_compression.h), three residuals
+// a pose with the same cost and J^T J, since sum_i (p~_i . c)^2 = |P c|^2 = |R c|^2.
+template <int Rows>
 struct CorrectedPlaneResidual {
-  CorrectedPlaneResidual(const PoseObservation& pose, double baseline_focal)
-      : normal(pose.plane_in_depth.normal),
-        distance(pose.plane_in_depth.distance),
-        points(pose.points_in_laser),
+  CorrectedPlaneResidual(Eigen::Matrix<double, Rows, 3> rows, const Plane& plane,
+                         double baseline_focal)
+      : rows(std::move(rows)),
+        normal(plane.normal),
+        distance(plane.distance),
         baseline_focal(baseline_focal) {}
 
   template <typename T>
@@ -54,45 +59,26 @@ struct CorrectedPlaneResidual {
     if (!ResidualCoefficients(normal, distance, baseline_focal, rotation_xyzw, translation, unit,
                               &c))
       return false;
-    for (size_t i = 0; i < points.size(); ++i) {
-      residuals[i] = T(points[i].x()) * c(0) + T(points[i].y()) * c(1) + c(2);
-    }
+    const Eigen::Matrix<T, Rows, 1> product = rows.template cast<T>() * c;
+    for (Eigen::Index k = 0; k < product.size(); ++k) residuals[k] = product(k);
     return true;
   }
 
-  const Eigen::Vector3d normal;
-  const double distance;
-  const std::vector<Eigen::Vector2d> points;
-  const double baseline_focal;
-};
-
-// The same cost compressed to three residuals a pose (calib/pose_compression.h):
-// sum_i (p~_i . c)^2 = |P c|^2 = |R c|^2 with R the QR factor of the pose's homogeneous
-// points P: the same cost and J^T J.
-struct CompressedCorrectedPlaneResidual {
-  CompressedCorrectedPlaneResidual(const PoseObservation& pose, double baseline_focal)
-      : r_factor(CompressPose(pose).r_factor),
-        normal(pose.plane_in_depth.normal),
-        distance(pose.plane_in_depth.distance),
-        baseline_focal(baseline_focal) {}
-
-  template <typename T>
-  bool operator()(const T* const rotation_xyzw, const T* const translation, const T* const unit,
-                  T* residuals) const {
-    Eigen::Matrix<T, 3, 1> c;
-    if (!ResidualCoefficients(normal, distance, baseline_focal, rotation_xyzw, translation, unit,
-                              &c))
-      return false;
-    const Eigen::Matrix<T, 3, 1> compressed = r_factor.cast<T>() * c;
-    for (int k = 0; k < 3; ++k) residuals[k] = compressed(k);
-    return true;
-  }
-
-  const Eigen::Matrix3d r_factor;
+  const Eigen::Matrix<double, Rows, 3> rows;
   const Eigen::Vector3d normal;
   const double distance;
   const double baseline_focal;
 };
+
+// (x, y, 1) a laser point of the pose.
+Eigen::Matrix<double, Eigen::Dynamic, 3> HomogeneousPoints(const PoseObservation& pose) {
+  Eigen::Matrix<double, Eigen::Dynamic, 3> rows(pose.points_in_laser.size(), 3);
+  for (size_t i = 0; i < pose.points_in_laser.size(); ++i) {
+    const Eigen::Vector2d& point = pose.points_in_laser[i];
+    rows.row(static_cast<Eigen::Index>(i)) << point.x(), point.y(), 1.0;
+  }
+  return rows;
+}
 
 // The Jacobian of every residual with respect to (rotation vector, t, s, delta) at the
 // problem's current parameters. Ceres evaluates it in the quaternion manifold's tangent
@@ -172,16 +158,18 @@ bool RefineJointly(const std::vector<PoseObservation>& observations, double base
   double* q = joint->rotation.coeffs().data();
   for (const PoseObservation& pose : observations) {
     if (pose.points_in_laser.empty()) continue;
+    double* translation = joint->translation.data();
     if (options.loss.enabled()) {  // the loss must see each point
-      auto* cost = new ceres::AutoDiffCostFunction<CorrectedPlaneResidual, ceres::DYNAMIC, 4, 3, 2>(
-          new CorrectedPlaneResidual(pose, baseline_focal),
+      using PerPoint = CorrectedPlaneResidual<Eigen::Dynamic>;
+      auto* cost = new ceres::AutoDiffCostFunction<PerPoint, ceres::DYNAMIC, 4, 3, 2>(
+          new PerPoint(HomogeneousPoints(pose), pose.plane_in_depth, baseline_focal),
           static_cast<int>(pose.points_in_laser.size()));
-      problem->AddResidualBlock(cost, MakeLossFunction(options.loss), q, joint->translation.data(),
-                                joint->unit);
+      problem->AddResidualBlock(cost, MakeLossFunction(options.loss), q, translation, joint->unit);
     } else {
-      auto* cost = new ceres::AutoDiffCostFunction<CompressedCorrectedPlaneResidual, 3, 4, 3, 2>(
-          new CompressedCorrectedPlaneResidual(pose, baseline_focal));
-      problem->AddResidualBlock(cost, nullptr, q, joint->translation.data(), joint->unit);
+      using Compressed = CorrectedPlaneResidual<3>;
+      auto* cost = new ceres::AutoDiffCostFunction<Compressed, 3, 4, 3, 2>(
+          new Compressed(CompressPose(pose).r_factor, pose.plane_in_depth, baseline_focal));
+      problem->AddResidualBlock(cost, nullptr, q, translation, joint->unit);
     }
   }
   problem->SetManifold(q, new ceres::EigenQuaternionManifold);
