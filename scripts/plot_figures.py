@@ -24,6 +24,18 @@ import numpy as np  # noqa: E402
 METADATA = {"Software": None, "Creation Time": None}  # no version or date: stable bytes
 
 
+def save(fig, folder, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, name), dpi=90, metadata=METADATA)
+    plt.close(fig)
+
+
+def captures(folder, suffix):
+    """The figure data folder, and the sorted names of the captures with a file NAME + suffix."""
+    data = os.path.join(folder, "figure_data")
+    return data, sorted(n[: -len(suffix)] for n in os.listdir(data) if n.endswith(suffix))
+
+
 def figure6(folder):
     samples = defaultdict(list)
     targets, methods = [], []
@@ -44,14 +56,11 @@ def figure6(folder):
             ax.set_title(f"{target}: {metric} distance")
             ax.set_ylabel("absolute error (cm)")
             ax.grid(axis="y", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "figure6.png"), dpi=90, metadata=METADATA)
-    plt.close(fig)
+    save(fig, folder, "figure6.png")
 
 
 def figure1_2(folder):
-    data = os.path.join(folder, "figure_data")
-    names = sorted(n[: -len("_cloud.csv")] for n in os.listdir(data) if n.endswith("_cloud.csv"))
+    data, names = captures(folder, "_cloud.csv")
     if not names:
         return
     cloud = np.loadtxt(os.path.join(data, names[0] + "_cloud.csv"), delimiter=",", skiprows=1)
@@ -69,14 +78,11 @@ def figure1_2(folder):
         ax.set_zlabel("-y (cm)")
         ax.legend(loc="upper left", markerscale=6)
     fig.suptitle(f"RANSAC plane over the ROI cloud ({names[0]})")
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "figure1_2.png"), dpi=90, metadata=METADATA)
-    plt.close(fig)
+    save(fig, folder, "figure1_2.png")
 
 
 def figure4(folder):
-    data = os.path.join(folder, "figure_data")
-    names = sorted(n[: -len("_laser.csv")] for n in os.listdir(data) if n.endswith("_laser.csv"))
+    data, names = captures(folder, "_laser.csv")
     if not names:
         return
     fig, axes = plt.subplots(1, len(names), figsize=(5.5 * len(names), 4.5), squeeze=False)
@@ -89,9 +95,7 @@ def figure4(folder):
         ax.set_ylabel("y (m)")
         ax.set_title(name)
         ax.legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "figure4.png"), dpi=90, metadata=METADATA)
-    plt.close(fig)
+    save(fig, folder, "figure4.png")
 
 
 def main():

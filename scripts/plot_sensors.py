@@ -30,6 +30,16 @@ def rows(folder, name):
         return list(csv.DictReader(f))
 
 
+def finish(fig, ax, folder, name, xlabel, ylabel, title, legend_size=8, ncol=1):
+    """Labels, title, grid and legend of a one-axes figure, then save it."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=legend_size, ncol=ncol)
+    save(fig, folder, name)
+
+
 def save(fig, folder, name):
     fig.tight_layout()
     fig.savefig(os.path.join(folder, name), dpi=90, metadata=METADATA)
@@ -53,12 +63,9 @@ def depth_figure(folder):
         ax.plot([p[0] for p in points], [1000 * p[1] for p in points], markers.get(kind, "x"),
                 color=colour, ms=4, alpha=0.7, linestyle="none",
                 label=f"{model}: {scene}")
-    ax.set_xlabel("depth z (m)")
-    ax.set_ylabel("random error sigma_z (mm)")
-    ax.set_title("Simulated Kinect depth noise about a plane, against measured Kinects")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=6, ncol=2)
-    save(fig, folder, "depth_sigma.png")
+    finish(fig, ax, folder, "depth_sigma.png", "depth z (m)", "random error sigma_z (mm)",
+           "Simulated Kinect depth noise about a plane, against measured Kinects",
+           legend_size=6, ncol=2)
 
 
 def laser_figure(folder):
@@ -68,12 +75,8 @@ def laser_figure(folder):
     ax.plot(r, [1000 * float(d["sigma_m"]) for d in data], "o-", label="simulated URG-04LX")
     ax.plot(r, [1000 * float(d["datasheet_half_bound_m"]) for d in data], "k--",
             label="datasheet accuracy / 2 (uncertain)")
-    ax.set_xlabel("range (m)")
-    ax.set_ylabel("sigma (mm)")
-    ax.set_title("Laser random error, white wall, normal incidence")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, folder, "laser_sigma.png")
+    finish(fig, ax, folder, "laser_sigma.png", "range (m)", "sigma (mm)",
+           "Laser random error, white wall, normal incidence")
 
 
 def crenel_figure(folder):
@@ -85,12 +88,9 @@ def crenel_figure(folder):
         points.sort()
         ax.plot([p[0] for p in points], [100 * p[1] for p in points], "o-", label=f"{rng:.1f} m")
     ax.plot([30], [5.76], "k*", ms=14, label="the paper's Figure 4 (2 m, 30 deg assumed)")
-    ax.set_xlabel("incidence (deg)")
-    ax.set_ylabel("crenel amplitude, black - white (cm)")
-    ax.set_title("Chessboard crenels of the laser")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, folder, "crenels.png")
+    finish(fig, ax, folder, "crenels.png", "incidence (deg)",
+           "crenel amplitude, black - white (cm)",
+           "Chessboard crenels of the laser")
 
 
 def dropout_figure(folder):
@@ -100,12 +100,8 @@ def dropout_figure(folder):
     ax.plot(angle, [100 * float(d["segment_loss_rate"]) for d in data], "o-", label="segment")
     ax.plot(angle, [100 * float(d["dark_loss_rate"]) for d in data], "s--", label="dark squares")
     ax.axvline(30, color="k", lw=1, label="the paper: from about 30 deg")
-    ax.set_xlabel("incidence (deg)")
-    ax.set_ylabel("returns lost (%)")
-    ax.set_title("Laser dropouts on the chessboard at 2 m")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, folder, "dropouts.png")
+    finish(fig, ax, folder, "dropouts.png", "incidence (deg)", "returns lost (%)",
+           "Laser dropouts on the chessboard at 2 m")
 
 
 def main(folder):

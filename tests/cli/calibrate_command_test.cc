@@ -23,14 +23,18 @@ class CalibrateCommand : public lkcalib::CliTest {
   int GenerateCorrespondences() const {
     return Lkcalib("generate --range-noise 0.01 --seed 3 --output " + Path("c.yaml")).exit_code;
   }
+  // `calibrate --methods all` on them, into cal.yaml.
+  lkcalib::CommandRun CalibrateWithEveryMethod() const {
+    return Lkcalib("calibrate --correspondences " + Path("c.yaml") + " --methods all --output " +
+                   Path("cal.yaml"));
+  }
 };
 using lkcalib::CommandRun;
 using lkcalib::Slurp;
 
 TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
   ASSERT_EQ(GenerateCorrespondences(), 0);
-  const CommandRun run = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
-                                 " --methods all --output " + Path("cal.yaml"));
+  const CommandRun run = CalibrateWithEveryMethod();
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("Mean  Orthog."), std::string::npos) << run.out;
   const std::string yaml = Slurp(Path("cal.yaml"));
@@ -46,8 +50,7 @@ TEST_F(CalibrateCommand, GeneratedExampleCalibratesWithEveryMethod) {
 // asking for it by name is an error naming the missing block.
 TEST_F(CalibrateCommand, RtDepthNeedsTheDepthCameraBlock) {
   ASSERT_EQ(GenerateCorrespondences(), 0);
-  const CommandRun all = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
-                                 " --methods all --output " + Path("cal.yaml"));
+  const CommandRun all = CalibrateWithEveryMethod();
   ASSERT_EQ(all.exit_code, 0) << all.err;
   EXPECT_NE(all.err.find("note: rt-depth skipped (--methods all)"), std::string::npos) << all.err;
   EXPECT_EQ(Slurp(Path("cal.yaml")).find("rt-depth"), std::string::npos);

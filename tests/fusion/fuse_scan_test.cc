@@ -17,12 +17,17 @@ namespace {
 RigidTransform DepthFromLaser() { return fusion_test::RoomDepthFromLaser(); }
 DepthImage RenderScene(const DepthIntrinsics& k) { return fusion_test::RenderRoom(k); }
 
-TEST(FuseScan, TheApronTheLaserPassesUnderIsSeenAndTheFloorIsNot) {
+// The room seen by the default depth camera, and an empty scan of the default laser.
+class RoomScan : public ::testing::Test {
+ protected:
+  RoomScan() { laser.ranges.resize(geometry.beams); }
   const DepthIntrinsics k;
   const DepthImage depth = RenderScene(k);
   LaserGeometry geometry;
   LaserScanRecord laser;
-  laser.ranges.resize(geometry.beams);
+};
+
+TEST_F(RoomScan, TheApronTheLaserPassesUnderIsSeenAndTheFloorIsNot) {
   laser.angles.resize(geometry.beams);
   for (int i = 0; i < geometry.beams; ++i) {
     const double angle = geometry.angle_min + i * geometry.angle_increment;
@@ -61,12 +66,7 @@ TEST(FuseScan, TheApronTheLaserPassesUnderIsSeenAndTheFloorIsNot) {
   EXPECT_LT(with_floor.ranges[centre], 1.5);
 }
 
-TEST(FuseScan, ADepthUnitCorrectionIsAppliedToEveryPoint) {
-  const DepthIntrinsics k;
-  const DepthImage depth = RenderScene(k);
-  LaserGeometry geometry;
-  LaserScanRecord laser;
-  laser.ranges.resize(geometry.beams);
+TEST_F(RoomScan, ADepthUnitCorrectionIsAppliedToEveryPoint) {
   FusionOptions options;
   options.min_height = -0.25;
   const int centre = static_cast<int>(std::lround(-geometry.angle_min / geometry.angle_increment));

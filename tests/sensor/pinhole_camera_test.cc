@@ -12,30 +12,30 @@
 namespace lkcalib {
 namespace {
 
+PinholeCamera Camera(std::array<int, 2> size, std::array<double, 4> k, LensDistortion model,
+                     std::array<double, 5> coefficients) {
+  PinholeCamera camera;
+  camera.width = size[0];
+  camera.height = size[1];
+  camera.fx = k[0];
+  camera.fy = k[1];
+  camera.cx = k[2];
+  camera.cy = k[3];
+  camera.distortion = model;
+  camera.coefficients = coefficients;
+  return camera;
+}
+
 // A colour camera of the Kinect v1 class with real-looking coefficients.
 PinholeCamera BrownConrady() {
-  PinholeCamera camera;
-  camera.fx = 525.0;
-  camera.fy = 522.5;
-  camera.cx = 319.5;
-  camera.cy = 239.5;
-  camera.distortion = LensDistortion::kBrownConrady;
-  camera.coefficients = {0.2624, -0.9531, -0.0054, 0.0026, 1.1633};
-  return camera;
+  return Camera({640, 480}, {525.0, 522.5, 319.5, 239.5}, LensDistortion::kBrownConrady,
+                {0.2624, -0.9531, -0.0054, 0.0026, 1.1633});
 }
 
 // A fisheye of the T265 class (848 x 800, about 163 deg).
 PinholeCamera Equidistant() {
-  PinholeCamera camera;
-  camera.width = 848;
-  camera.height = 800;
-  camera.fx = 286.2;
-  camera.fy = 286.4;
-  camera.cx = 416.5;
-  camera.cy = 403.8;
-  camera.distortion = LensDistortion::kEquidistant;
-  camera.coefficients = {-0.0104, 0.0478, -0.0455, 0.0088, 0.0};
-  return camera;
+  return Camera({848, 800}, {286.2, 286.4, 416.5, 403.8}, LensDistortion::kEquidistant,
+                {-0.0104, 0.0478, -0.0455, 0.0088, 0.0});
 }
 
 // Points in front of the camera, up to `max_slope` off the axis (x/z, y/z).

@@ -5,22 +5,29 @@
 
 namespace lkcalib {
 
+namespace {
+
+struct ModelName {
+  LensDistortion model;
+  const char* name;
+};
+constexpr ModelName kModelNames[] = {{LensDistortion::kNone, "none"},
+                                     {LensDistortion::kBrownConrady, "plumb_bob"},
+                                     {LensDistortion::kEquidistant, "equidistant"}};
+
+}  // namespace
+
 std::string ToString(LensDistortion model) {
-  switch (model) {
-    case LensDistortion::kBrownConrady:
-      return "plumb_bob";
-    case LensDistortion::kEquidistant:
-      return "equidistant";
-    case LensDistortion::kNone:
-      break;
+  for (const ModelName& entry : kModelNames) {
+    if (entry.model == model) return entry.name;
   }
   return "none";
 }
 
 std::optional<LensDistortion> ParseLensDistortion(const std::string& name) {
-  if (name == "none") return LensDistortion::kNone;
-  if (name == "plumb_bob") return LensDistortion::kBrownConrady;
-  if (name == "equidistant") return LensDistortion::kEquidistant;
+  for (const ModelName& entry : kModelNames) {
+    if (name == entry.name) return entry.model;
+  }
   return std::nullopt;
 }
 
