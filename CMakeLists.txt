@@ -66,8 +66,9 @@ if(LKCALIB_WITH_EMBREE)
   endif()
 endif()
 
-add_subdirectory(sim/synthetic)
 add_subdirectory(src)
+# Device emulators for the capture tests and users without a device (no Embree).
+add_subdirectory(emulators)
 if(LKCALIB_HAVE_EMBREE)
   add_subdirectory(sim)
 endif()

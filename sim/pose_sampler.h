@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "sim/kinect_model.h"
-#include "sim/synthetic/synthetic_correspondences.h"
-#include "sim/synthetic/target_pose_sampler.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
+#include "lkcalib/synthetic/target_pose_sampler.h"
 #include "sim/targets.h"
 
 namespace lkcalib::sim {

@@ -5,7 +5,8 @@
 #   common <- geometry <- correspondences <- calib <- eval
 #          \            \- sensor <- extraction      \
 #           \- io (geometry, correspondences, sensor)  experiment (all; sim when built)
-#   sim/synthetic (geometry, correspondences, sensor); sim (sensor, io, sim/synthetic)
+#   synthetic (geometry, correspondences, sensor); sim/ (sensor, io, synthetic; Embree)
+#   emulators/ (io)
 
 # The git revision of the source tree, at configure time; configuring again (which a
 # commit triggers through the dependency on .git/HEAD and the branch ref) refreshes it.
@@ -47,6 +48,11 @@ lkcalib_stage(lkcalib_correspondences SOURCES lkcalib/correspondences/pose_obser
               PUBLIC lkcalib_geometry)
 lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc lkcalib/sensor/laser_scan.cc
               lkcalib/sensor/pinhole_camera.cc PUBLIC lkcalib_common Eigen3::Eigen)
+# Exact plane-line correspondences of a simulated rig with stated noise, and the one
+# target pose sampler (no Embree): tests, benchmarks, sweeps and `lkcalib generate`.
+lkcalib_stage(lkcalib_synthetic
+  SOURCES lkcalib/synthetic/synthetic_correspondences.cc lkcalib/synthetic/target_pose_sampler.cc
+  PUBLIC lkcalib_correspondences lkcalib_sensor)
 lkcalib_stage(lkcalib_io
   SOURCES lkcalib/io/atomic_file.cc lkcalib/io/yaml_fields.cc lkcalib/io/yaml_section.cc lkcalib/io/geometry_yaml.cc
           lkcalib/io/calibration.cc lkcalib/io/calibration_export.cc
@@ -61,7 +67,8 @@ if(NOT LKCALIB_HAVE_IPOPT)
 endif()
 lkcalib_stage(lkcalib_calib
   SOURCES lkcalib/calib/solver.cc lkcalib/calib/pose_compression.cc lkcalib/calib/ceres_common.cc
-          lkcalib/calib/observability.cc lkcalib/calib/registry.cc
+          lkcalib/calib/observability.cc lkcalib/calib/cramer_rao_bound.cc
+          lkcalib/calib/registry.cc
           lkcalib/calib/robust_estimation.cc lkcalib/calib/pose_rejection.cc
           ${LKCALIB_SOLVER_SOURCES}
   PUBLIC lkcalib_correspondences Ceres::ceres)
@@ -181,7 +188,7 @@ add_executable(lkcalib
   lkcalib/cli/fuse_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
-target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_pipeline lkcalib_sim_synthetic lkcalib_capture
+target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_pipeline lkcalib_synthetic lkcalib_capture
                                       lkcalib_import lkcalib_fusion
                                       CLI11::CLI11)
 if(LKCALIB_HAVE_EMBREE)

@@ -4,7 +4,7 @@ include(GoogleTest)
 function(lkcalib_test name)
   cmake_parse_arguments(TEST "" "" "PROPERTIES" ${ARGN})
   add_executable(${name} ${TEST_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE lkcalib_experiment lkcalib_sim_synthetic GTest::gtest
+  target_link_libraries(${name} PRIVATE lkcalib_experiment lkcalib_synthetic GTest::gtest
                                         GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     LKCALIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -55,7 +55,7 @@ if(LKCALIB_BUILD_BENCHMARKS)
   find_package(benchmark)
   if(benchmark_FOUND)
     add_executable(calib_benchmark benchmarks/calib_benchmark.cc)
-    target_link_libraries(calib_benchmark PRIVATE lkcalib_experiment lkcalib_sim_synthetic
+    target_link_libraries(calib_benchmark PRIVATE lkcalib_experiment lkcalib_synthetic
                                                   benchmark::benchmark)
     target_include_directories(calib_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     add_executable(fusion_benchmark benchmarks/fusion_benchmark.cc)
@@ -71,7 +71,7 @@ if(LKCALIB_HAVE_EMBREE)
   # Imports compared with the simulated capture the recordings were written from.
   lkcalib_test(import_cli_test cli/import_command_test.cc)
   lkcalib_test(fuse_cli_test cli/fuse_command_test.cc)
-  # lkcalib record against fakenect and the SCIP 2.0 emulator (tools built with the sim).
+  # lkcalib record against fakenect and the SCIP 2.0 emulator (emulators/).
   lkcalib_test(record_cli_test cli/record_command_test.cc PROPERTIES RESOURCE_LOCK pty)
   add_dependencies(record_cli_test lkcalib-scip2-emulator lkcalib-fakenect-dump)
   lkcalib_test(sim_test sim/kinect_model_test.cc sim/laser_model_test.cc sim/simulator_test.cc)
@@ -127,7 +127,7 @@ if(LKCALIB_HAVE_EMBREE)
   # A pty a vanished device gives back can be taken by another test's emulator: the tests
   # that open ptys never run side by side.
   lkcalib_test(capture_test capture/scip2_test.cc PROPERTIES RESOURCE_LOCK pty)
-  target_link_libraries(capture_test PRIVATE lkcalib_capture lkcalib_sim)
+  target_link_libraries(capture_test PRIVATE lkcalib_capture lkcalib_scip2_emulator lkcalib_sim)
   find_package(SQLite3 REQUIRED)  # the test edits a store (src/CMakeLists.txt finds it too)
   target_link_libraries(sweep_test PRIVATE lkcalib_sim SQLite::SQLite3)
 endif()

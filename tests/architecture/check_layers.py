@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The layering of lkcalib, checked on the sources: every #include of a project header
 must point to the same stage or to one the stage may use (src/CMakeLists.txt links the
-same DAG), and the folder-level include graph of src/ and sim/ must have no cycle.
+same DAG), and the folder-level include graph of src/, sim/ and emulators/ must have no cycle.
 
 Usage: check_layers.py SOURCE_DIR        Prints 'N passed, N failed'; exits 1 on a failure.
 """
@@ -22,14 +22,15 @@ ALLOWED = {
     "capture": {"common", "geometry", "correspondences", "sensor", "io"},
     "import": {"common", "geometry", "correspondences", "sensor", "io"},
     "fusion": {"common", "geometry", "sensor"},
-    "sim/synthetic": {"common", "geometry", "correspondences", "sensor"},
-    "sim": {"common", "geometry", "correspondences", "sensor", "io", "sim/synthetic"},
+    "synthetic": {"common", "geometry", "correspondences", "sensor"},
+    "sim": {"common", "geometry", "correspondences", "sensor", "io", "synthetic"},
+    "emulators": {"common", "geometry", "correspondences", "sensor", "io"},
     "pipeline": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
                  "extraction", "fusion", "capture"},
     "experiment": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-                   "extraction", "sim", "sim/synthetic", "fusion", "pipeline"},
+                   "extraction", "sim", "synthetic", "fusion", "pipeline"},
     "cli": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-            "extraction", "experiment", "sim", "sim/synthetic", "capture", "import", "fusion",
+            "extraction", "experiment", "sim", "synthetic", "capture", "import", "fusion",
             "pipeline"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
@@ -39,8 +40,8 @@ def stage_of_file(relative):
     parts = relative.split("/")
     if parts[0] == "src" and len(parts) > 3 and parts[1] == "lkcalib":
         return parts[2]
-    if parts[0] == "sim":
-        return "sim/synthetic" if len(parts) > 2 and parts[1] == "synthetic" else "sim"
+    if parts[0] in ("sim", "emulators"):
+        return parts[0]
     return None
 
 
@@ -48,15 +49,15 @@ def stage_of_include(path):
     parts = path.split("/")
     if parts[0] == "lkcalib" and len(parts) > 2:
         return parts[1]
-    if parts[0] == "sim":
-        return "sim/synthetic" if len(parts) > 2 and parts[1] == "synthetic" else "sim"
+    if parts[0] in ("sim", "emulators"):
+        return parts[0]
     return None
 
 
 def main(source_dir):
     passed = failed = 0
     edges = {}
-    for top in ("src", "sim"):
+    for top in ("src", "sim", "emulators"):
         for root, _, files in os.walk(os.path.join(source_dir, top)):
             for name in sorted(files):
                 if not name.endswith((".h", ".cc", ".h.in")):

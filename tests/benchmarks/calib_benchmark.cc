@@ -11,7 +11,7 @@
 #include "lkcalib/calib/solvers/rotation_translation.h"
 #include "lkcalib/calib/solvers/rotation_translation_depth.h"
 #include "lkcalib/calib/solvers/translation_only.h"
-#include "sim/synthetic/synthetic_correspondences.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
 #ifdef LKCALIB_HAVE_IPOPT
 #include "lkcalib/calib/solvers/rotation_translation_ipopt.h"
 #endif

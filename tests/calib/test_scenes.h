@@ -7,7 +7,7 @@
 #include "lkcalib/calib/registry.h"
 #include "lkcalib/calib/solver.h"
 #include "lkcalib/geometry/rigid_transform.h"
-#include "sim/synthetic/synthetic_correspondences.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
 
 namespace lkcalib {
 

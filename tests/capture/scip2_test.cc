@@ -10,7 +10,7 @@
 
 #include "lkcalib/capture/scip2_laser.h"
 #include "lkcalib/capture/scip2_protocol.h"
-#include "sim/scip2_emulator.h"
+#include "emulators/scip2_emulator.h"
 
 namespace lkcalib {
 namespace {

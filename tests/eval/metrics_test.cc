@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "lkcalib/eval/calibration_report.h"
-#include "sim/synthetic/synthetic_correspondences.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
 
 namespace lkcalib {
 namespace {

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "lkcalib/calib/cramer_rao_bound.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/experiment/trial.h"
 #include "lkcalib/io/dataset.h"

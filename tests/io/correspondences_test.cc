@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "lkcalib/common/error.h"
-#include "sim/synthetic/synthetic_correspondences.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
 #include "testing/errors.h"
 
 namespace lkcalib {

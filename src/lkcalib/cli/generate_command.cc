@@ -11,7 +11,7 @@
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/correspondences.h"
 #include "lkcalib/io/geometry_yaml.h"
-#include "sim/synthetic/synthetic_correspondences.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
 
 namespace lkcalib {
 namespace {

@@ -12,7 +12,7 @@
 #include "lkcalib/calib/solver.h"
 #include "lkcalib/extraction/extract.h"
 #include "lkcalib/io/yaml_fields.h"
-#include "sim/synthetic/synthetic_correspondences.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
 
 namespace lkcalib {
 

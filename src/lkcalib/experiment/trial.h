@@ -11,8 +11,8 @@
 
 #include "lkcalib/calib/solver.h"
 #include "lkcalib/pipeline/extract_dataset.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
 #include "sim/simulator.h"
-#include "sim/synthetic/synthetic_correspondences.h"
 
 namespace lkcalib {
 
@@ -51,24 +51,6 @@ struct TrialOutcome {
 ExtractionResult ExtractSimulatedCapture(const sim::SimulationConfig& config,
                                          const ExtractionOptions& options,
                                          std::vector<sim::SimulatedPose>* poses = nullptr);
-
-// Fisher information of xi = (rotation vector, translation) of depth_from_laser =
-// (Exp(w) R, t + dt) at `truth`, for the laser points of `observations` with Gaussian
-// range noise along their rays (`range_sigmas`, metres, one a point in order) on the
-// planes `true_planes` (one a pose), and per pose a plane information matrix (3x3: two
-// normal directions tangent to n, then the distance) whose plane is a nuisance
-// marginalised out; an empty `plane_information` means known planes.
-//   A point at true range r along u: n . (R r u + t) = d, so r(xi) = (d - n.t) / (n.R u),
-//   dr/dw = -((R r u) x n) / (n.R u), dr/dt = -n / (n.R u); the information is
-//   sum J J^T / sigma^2 over the points (and the Schur complement over the planes).
-Eigen::Matrix<double, 6, 6> FisherInformation(
-    const std::vector<PoseObservation>& observations, const std::vector<Plane>& true_planes,
-    const RigidTransform& truth, const std::vector<double>& range_sigmas,
-    const std::vector<Eigen::Matrix3d>& plane_information);
-
-// The traces of the inverse's rotation and translation blocks; false when singular.
-bool CramerRaoTraces(const Eigen::Matrix<double, 6, 6>& information, double* rotation_trace,
-                     double* translation_trace);
 
 TrialOutcome RunSimulatedTrial(const sim::SimulationConfig& config,
                                const ExtractionOptions& extraction,

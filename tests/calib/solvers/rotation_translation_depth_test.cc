@@ -8,7 +8,7 @@
 #include "lkcalib/calib/registry.h"
 #include "lkcalib/calib/solvers/linear.h"
 #include "lkcalib/geometry/transform_error.h"
-#include "sim/synthetic/synthetic_correspondences.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
 
 namespace lkcalib {
 namespace {

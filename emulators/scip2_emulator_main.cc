@@ -9,9 +9,9 @@
 #include <csignal>
 #include <iostream>
 
+#include "emulators/scip2_emulator.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/dataset.h"
-#include "sim/scip2_emulator.h"
 
 namespace {
 std::atomic<bool> g_stop{false};

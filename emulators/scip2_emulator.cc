@@ -1,4 +1,4 @@
-#include "sim/scip2_emulator.h"
+#include "emulators/scip2_emulator.h"
 
 #include <arpa/inet.h>
 #include <fcntl.h>

@@ -1,4 +1,4 @@
-#include "sim/synthetic/target_pose_sampler.h"
+#include "lkcalib/synthetic/target_pose_sampler.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sim/synthetic/synthetic_correspondences.h"
+#include "lkcalib/synthetic/synthetic_correspondences.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "lkcalib/common/random.h"
-#include "sim/synthetic/target_pose_sampler.h"
+#include "lkcalib/synthetic/target_pose_sampler.h"
 
 namespace lkcalib {
 namespace {
