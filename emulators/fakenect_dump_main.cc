@@ -39,12 +39,13 @@ int main(int argc, char** argv) {
     int frames = 0;
     for (size_t j = 0; j < dataset.poses.size(); ++j) {
       const lkcalib::DatasetPose& pose = dataset.poses[j];
-      if (pose.depth_raw.empty()) continue;
-      lkcalib::DepthIntrinsics intrinsics = dataset.depth_camera;
-      const lkcalib::DepthImage raw =
-          lkcalib::ReadDepthPng(dataset.Path(pose.depth_raw), intrinsics);
+      const lkcalib::DatasetStream* depth = dataset.Find(lkcalib::StreamKind::kDepth);
+      const auto raw_file = depth ? pose.raw.find(depth->name) : pose.raw.end();
+      if (raw_file == pose.raw.end()) continue;
+      const std::string path = dataset.Path(raw_file->second);
+      const lkcalib::DepthImage raw = lkcalib::ReadDepthPng(path, depth->depth);
       if (raw.width != 640 || raw.height != 480)
-        throw lkcalib::InputError(dataset.Path(pose.depth_raw) + ": expected 640 x 480");
+        throw lkcalib::InputError(path + ": expected 640 x 480");
       std::ostringstream time;
       time << std::fixed << std::setprecision(6) << 1.0 + period * frames;
       const std::string stamp = std::to_string(1000 + 33 * frames);

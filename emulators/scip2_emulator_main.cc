@@ -43,9 +43,10 @@ int main(int argc, char** argv) {
     const double step = 2.0 * M_PI / model.ares;
     std::vector<lkcalib::sim::Scip2Scan> scans;
     for (const lkcalib::DatasetPose& pose : data.poses) {
-      if (only_pose >= 0 && pose.id != only_pose) continue;
+      const std::string file = data.LaserFile(pose);
+      if ((only_pose >= 0 && pose.id != only_pose) || file.empty()) continue;
       const lkcalib::LaserScanRecord record =
-          lkcalib::ReadLaserCsv(data.Path(pose.laser), data.laser);
+          lkcalib::ReadLaserCsv(data.Path(file), data.Laser().laser);
       lkcalib::sim::Scip2Scan scan(model.amax - model.amin + 1, 6);  // 6: an error code
       for (size_t i = 0; i < record.angles.size(); ++i) {
         const int s = static_cast<int>(std::lround(record.angles[i] / step)) + model.afrt;

@@ -220,11 +220,13 @@ void Simulate(const SimulationConfig& config, const std::string& folder) {
   dataset.folder = folder;
   dataset.source = "simulated: lkcalib simulate, target " + config.target.pattern + ", seed " +
                    std::to_string(config.seed);
-  dataset.depth_camera = DatasetIntrinsics(config.depth_camera);
+  DepthIntrinsics& depth = dataset.AddStream("depth", StreamKind::kDepth).depth;
+  depth = DatasetIntrinsics(config.depth_camera);
   // The raw frames' conversion (z = 8 fx b / (raw_offset - raw)), when they are written.
-  if (config.write_raw_disparity) dataset.depth_camera.raw_offset = config.depth_camera.raw_offset;
-  dataset.laser = {config.laser.angle_min, config.laser.angle_increment, config.laser.beams,
-                   config.laser.range_min, config.laser.range_max};
+  if (config.write_raw_disparity) depth.raw_offset = config.depth_camera.raw_offset;
+  dataset.AddStream("laser", StreamKind::kLaser).laser = {
+      config.laser.angle_min, config.laser.angle_increment, config.laser.beams,
+      config.laser.range_min, config.laser.range_max};
   dataset.depth_from_laser = config.rig.depth_from_laser;
   const bool show_progress = isatty(STDERR_FILENO);
   DepthOutputs outputs;
@@ -237,14 +239,14 @@ void Simulate(const SimulationConfig& config, const std::string& folder) {
     const std::string stem = PoseStem(j);
     DatasetPose pose;
     pose.id = j;
-    pose.depth = "depth/" + stem + ".png";
-    pose.laser = "laser/" + stem + ".csv";
-    WritePng16(dataset.Path(pose.depth), frame.width, frame.height, frame.depth_mm);
+    const std::string& depth_file = pose.files["depth"] = "depth/" + stem + ".png";
+    const std::string& laser_file = pose.files["laser"] = "laser/" + stem + ".csv";
+    WritePng16(dataset.Path(depth_file), frame.width, frame.height, frame.depth_mm);
     if (config.write_raw_disparity) {
-      pose.depth_raw = "depth/" + stem + "_raw.png";
-      WritePng16(dataset.Path(pose.depth_raw), frame.width, frame.height, frame.raw_disparity);
+      const std::string& raw_file = pose.raw["depth"] = "depth/" + stem + "_raw.png";
+      WritePng16(dataset.Path(raw_file), frame.width, frame.height, frame.raw_disparity);
     }
-    WriteFileAtomically(dataset.Path(pose.laser), FormatLaserCsv(simulated.scan));
+    WriteFileAtomically(dataset.Path(laser_file), FormatLaserCsv(simulated.scan));
     PoseGroundTruth truth;
     truth.plane_in_depth = simulated.plane_in_depth;
     truth.mask = "masks/" + stem + ".png";

@@ -1,7 +1,7 @@
 // `lkcalib simulate`: a whole calibration capture from one config (experiments/sim/):
 // the calibration scene (target, floor, walls), m sampled target poses, per pose a Kinect
 // depth frame (and raw disparity), a laser scan, the target mask and a rough user ROI,
-// written as an `lkcalib-dataset/1` folder with the ground truth.
+// written as an `lkcalib-dataset/2` folder with the ground truth.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

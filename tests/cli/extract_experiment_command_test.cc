@@ -155,7 +155,7 @@ TEST_F(PipelineCommands, MissingManifestKeyExits2) {
   std::ofstream(Path("ds/dataset.yaml")) << manifest;
   const CommandRun run = Lkcalib("extract --dataset " + Path("ds") + " --out " + Path("c.yaml"));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("dataset.yaml: depth_camera.depth_scale: missing key"), std::string::npos)
+  EXPECT_NE(run.err.find("dataset.yaml: streams.depth.depth_scale: missing key"), std::string::npos)
       << run.err;
 }
 
@@ -193,6 +193,40 @@ TEST_F(PipelineCommands, HelpNamesEveryDocumentedPipelineOption) {
     for (const std::string& option : options)
       EXPECT_NE(run.out.find("  " + option + " "), std::string::npos) << sub << " " << option;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A version 1 manifest (written before streams, tests/data/datasets/) over the files the
+// current simulator writes for the same capture: the same poses, and extract gives the
+// same correspondences, byte for byte, as from the version 2 manifest.
+TEST_F(PipelineCommands, AVersion1DatasetExtractsAsItsVersion2Rewrite) {
+  std::ofstream(Path("sim.yaml")) << "format: lkcalib-sim/1\nbase: " << LKCALIB_SOURCE_DIR
+                                  << "/experiments/sim/paper_modified.yaml\nposes: 5\n"
+                                  << "write_raw_disparity: true\n";
+  ASSERT_EQ(Lkcalib("simulate --config " + Path("sim.yaml") + " --out " + Path("v2")).exit_code, 0);
+  const lkcalib::Dataset v2 = lkcalib::ReadDataset(Path("v2"));
+  fs::copy(Path("v2"), Path("v1"), fs::copy_options::recursive);
+  fs::copy_file(std::string(LKCALIB_SOURCE_DIR) + "/tests/data/datasets/simulated_v1.dataset.yaml",
+                Path("v1/dataset.yaml"), fs::copy_options::overwrite_existing);
+  const lkcalib::Dataset v1 = lkcalib::ReadDataset(Path("v1"));
+  ASSERT_EQ(v1.poses.size(), v2.poses.size());
+  for (size_t j = 0; j < v1.poses.size(); ++j) {
+    EXPECT_EQ(v1.poses[j].files, v2.poses[j].files);
+    EXPECT_EQ(v1.poses[j].raw, v2.poses[j].raw);
+    EXPECT_EQ(*v1.poses[j].roi->box, *v2.poses[j].roi->box);
+    EXPECT_EQ(v1.poses[j].ground_truth->laser_beams, v2.poses[j].ground_truth->laser_beams);
+  }
+  for (const std::string version : {"v1", "v2"}) {
+    const CommandRun run =
+        Lkcalib("extract --dataset " + Path(version) + " --out " + Path(version + ".yaml"));
+    ASSERT_EQ(run.exit_code, 0) << version << ": " << run.err;
+  }
+  const std::string v1_text = Slurp(Path("v1.yaml")), v2_text = Slurp(Path("v2.yaml"));
+  EXPECT_NE(v2_text.find("poses:"), std::string::npos);
+  EXPECT_EQ(v1_text.substr(v1_text.find("poses:")), v2_text.substr(v2_text.find("poses:")));
 }
 
 }  // namespace

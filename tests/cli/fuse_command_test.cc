@@ -64,7 +64,8 @@ TEST_F(FuseCommand, EveryBeamIsTheNearerSensorAndAnEmptyBandGivesTheLaserBack) {
   const lkcalib::Dataset dataset = lkcalib::ReadDataset(Path("ds"));
   int from_depth = 0;
   for (const auto& pose : dataset.poses) {
-    const auto laser = lkcalib::ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);
+    const auto laser =
+        lkcalib::ReadLaserCsv(dataset.Path(pose.File("laser")), dataset.Laser().laser);
     char name[32];
     std::snprintf(name, sizeof(name), "f/fused/%03d.csv", pose.id);
     const auto fused = ReadFused(Path(name));
@@ -85,7 +86,8 @@ TEST_F(FuseCommand, EveryBeamIsTheNearerSensorAndAnEmptyBandGivesTheLaserBack) {
                 " --min-height -0.01 --max-height 0.01 --out " + Path("thin"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   for (const auto& pose : dataset.poses) {
-    const auto laser = lkcalib::ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);
+    const auto laser =
+        lkcalib::ReadLaserCsv(dataset.Path(pose.File("laser")), dataset.Laser().laser);
     char name[32];
     std::snprintf(name, sizeof(name), "thin/fused/%03d.csv", pose.id);
     const auto fused = ReadFused(Path(name));
@@ -98,7 +100,8 @@ TEST_F(FuseCommand, EveryBeamIsTheNearerSensorAndAnEmptyBandGivesTheLaserBack) {
   run = Lkcalib("fuse --dataset " + Path("ds") + " --calibration " + Path("truth.yaml") +
                 " --min-height 20 --max-height 21 --out " + Path("g"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto laser = lkcalib::ReadLaserCsv(dataset.Path(dataset.poses[0].laser), dataset.laser);
+  const auto laser =
+      lkcalib::ReadLaserCsv(dataset.Path(dataset.poses[0].File("laser")), dataset.Laser().laser);
   const auto fused = ReadFused(Path("g/fused/000.csv"));
   for (size_t i = 0; i < fused.size(); ++i) {
     ASSERT_EQ(fused[i].second, laser.ranges[i] ? "laser" : "") << i;

@@ -35,20 +35,20 @@ void ExpectSameCapture(const std::string& source_folder, const std::string& impo
   const Dataset source = lkcalib::ReadDataset(source_folder);
   const Dataset imported = lkcalib::ReadDataset(imported_folder);
   ASSERT_EQ(imported.poses.size(), source_poses.size());
-  EXPECT_EQ(imported.depth_camera.width, source.depth_camera.width);
-  EXPECT_DOUBLE_EQ(imported.depth_camera.fx, source.depth_camera.fx);
-  EXPECT_DOUBLE_EQ(imported.depth_camera.cy, source.depth_camera.cy);
-  EXPECT_EQ(imported.laser.beams, source.laser.beams);
-  EXPECT_NEAR(imported.laser.angle_increment, source.laser.angle_increment, 1e-9);
+  EXPECT_EQ(imported.Depth().depth.width, source.Depth().depth.width);
+  EXPECT_DOUBLE_EQ(imported.Depth().depth.fx, source.Depth().depth.fx);
+  EXPECT_DOUBLE_EQ(imported.Depth().depth.cy, source.Depth().depth.cy);
+  EXPECT_EQ(imported.Laser().laser.beams, source.Laser().laser.beams);
+  EXPECT_NEAR(imported.Laser().laser.angle_increment, source.Laser().laser.angle_increment, 1e-9);
   for (size_t k = 0; k < source_poses.size(); ++k) {
     SCOPED_TRACE("pose " + std::to_string(k));
     const lkcalib::DatasetPose& from = source.poses[source_poses[k]];
     const lkcalib::DatasetPose& to = imported.poses[k];
-    const auto a = lkcalib::ReadDepthPng(source.Path(from.depth), source.depth_camera);
-    const auto b = lkcalib::ReadDepthPng(imported.Path(to.depth), imported.depth_camera);
+    const auto a = lkcalib::ReadDepthPng(source.Path(from.File("depth")), source.Depth().depth);
+    const auto b = lkcalib::ReadDepthPng(imported.Path(to.File("depth")), imported.Depth().depth);
     EXPECT_TRUE(a.values == b.values) << "depth differs";
-    const auto la = lkcalib::ReadLaserCsv(source.Path(from.laser), source.laser);
-    const auto lb = lkcalib::ReadLaserCsv(imported.Path(to.laser), imported.laser);
+    const auto la = lkcalib::ReadLaserCsv(source.Path(from.File("laser")), source.Laser().laser);
+    const auto lb = lkcalib::ReadLaserCsv(imported.Path(to.File("laser")), imported.Laser().laser);
     ASSERT_EQ(la.ranges.size(), lb.ranges.size());
     int valid = 0;
     for (size_t i = 0; i < la.ranges.size(); ++i) {
@@ -228,11 +228,11 @@ TEST_F(ImportCommand, TumDepthAndARostopicLaserCsvPairByTime) {
   csv << "%time,field.header.seq,field.header.stamp,field.header.frame_id,field.angle_min,"
          "field.angle_max,field.angle_increment,field.time_increment,field.scan_time,"
          "field.range_min,field.range_max";
-  for (int i = 0; i < source.laser.beams; ++i) csv << ",field.ranges" << i;
+  for (int i = 0; i < source.Laser().laser.beams; ++i) csv << ",field.ranges" << i;
   csv << "\n";
   for (size_t k = 0; k < source.poses.size(); ++k) {
     const auto depth =
-        lkcalib::ReadDepthPng(source.Path(source.poses[k].depth), source.depth_camera);
+        lkcalib::ReadDepthPng(source.Path(source.poses[k].File("depth")), source.Depth().depth);
     std::vector<std::uint16_t> tum(depth.values.size());
     for (size_t i = 0; i < tum.size(); ++i)
       tum[i] = static_cast<std::uint16_t>(std::min(65535, depth.values[i] * 5));
@@ -243,11 +243,12 @@ TEST_F(ImportCommand, TumDepthAndARostopicLaserCsvPairByTime) {
       lkcalib::WritePng16(Path("tum/") + name, depth.width, depth.height, tum);
       list << std::fixed << std::setprecision(6) << t + frame / 30.0 << " " << name << "\n";
     }
-    const auto scan = lkcalib::ReadLaserCsv(source.Path(source.poses[k].laser), source.laser);
+    const auto scan =
+        lkcalib::ReadLaserCsv(source.Path(source.poses[k].File("laser")), source.Laser().laser);
     const long long ns = static_cast<long long>(std::llround((t + 0.02) * 1e9));
     csv << ns << "," << k << "," << ns << ",laser," << std::setprecision(17)
-        << source.laser.angle_min << ",0," << source.laser.angle_increment << ",0,0.1,"
-        << source.laser.range_min << "," << source.laser.range_max;
+        << source.Laser().laser.angle_min << ",0," << source.Laser().laser.angle_increment
+        << ",0,0.1," << source.Laser().laser.range_min << "," << source.Laser().laser.range_max;
     for (const auto& r : scan.ranges) {
       csv << ",";
       if (r)
@@ -265,15 +266,18 @@ TEST_F(ImportCommand, TumDepthAndARostopicLaserCsvPairByTime) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Dataset imported = lkcalib::ReadDataset(Path("d"));
   ASSERT_EQ(imported.poses.size(), 5u);
-  EXPECT_DOUBLE_EQ(imported.depth_camera.depth_scale, 0.0002);
+  EXPECT_DOUBLE_EQ(imported.Depth().depth.depth_scale, 0.0002);
   for (size_t k = 0; k < 5; ++k) {
-    const auto a = lkcalib::ReadDepthPng(source.Path(source.poses[k].depth), source.depth_camera);
-    const auto b =
-        lkcalib::ReadDepthPng(imported.Path(imported.poses[k].depth), imported.depth_camera);
+    const auto a =
+        lkcalib::ReadDepthPng(source.Path(source.poses[k].File("depth")), source.Depth().depth);
+    const auto b = lkcalib::ReadDepthPng(imported.Path(imported.poses[k].File("depth")),
+                                         imported.Depth().depth);
     for (size_t i = 0; i < a.values.size(); i += 97)
       ASSERT_EQ(b.values[i], std::min(65535, a.values[i] * 5));
-    const auto la = lkcalib::ReadLaserCsv(source.Path(source.poses[k].laser), source.laser);
-    const auto lb = lkcalib::ReadLaserCsv(imported.Path(imported.poses[k].laser), imported.laser);
+    const auto la =
+        lkcalib::ReadLaserCsv(source.Path(source.poses[k].File("laser")), source.Laser().laser);
+    const auto lb = lkcalib::ReadLaserCsv(imported.Path(imported.poses[k].File("laser")),
+                                          imported.Laser().laser);
     for (size_t i = 0; i < la.ranges.size(); ++i) {
       ASSERT_EQ(la.ranges[i].has_value(), lb.ranges[i].has_value());
       if (la.ranges[i]) ASSERT_NEAR(*la.ranges[i], *lb.ranges[i], 1e-12);
@@ -291,11 +295,11 @@ TEST_F(ImportCommand, TheSharedSickLaserCsvImports) {
   const CommandRun run = Lkcalib("import --laser-csv" + files + " --out " + Path("d"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Dataset imported = lkcalib::ReadDataset(Path("d"));
-  EXPECT_FALSE(imported.has_depth_camera);
+  EXPECT_EQ(imported.Find(lkcalib::StreamKind::kDepth), nullptr);
   ASSERT_EQ(imported.poses.size(), 23u);  // one static pose a file
-  EXPECT_EQ(imported.laser.beams, 542);
-  EXPECT_NEAR(imported.laser.angle_min, -1.5708758831, 1e-9);
-  EXPECT_NEAR(imported.laser.angle_increment, 0.00581718, 1e-7);
+  EXPECT_EQ(imported.Laser().laser.beams, 542);
+  EXPECT_NEAR(imported.Laser().laser.angle_min, -1.5708758831, 1e-9);
+  EXPECT_NEAR(imported.Laser().laser.angle_increment, 0.00581718, 1e-7);
   EXPECT_NE(run.out.find("laser 30 scans"), std::string::npos) << run.out;
   // The per-beam median of the 30 rows of scan0.txt, beam 100, from the file itself.
   std::ifstream in(folder + "scan0.txt");
@@ -313,7 +317,8 @@ TEST_F(ImportCommand, TheSharedSickLaserCsvImports) {
   std::sort(beam.begin(), beam.end());
   const double median = beam.size() % 2 ? beam[beam.size() / 2]
                                         : 0.5 * (beam[beam.size() / 2 - 1] + beam[beam.size() / 2]);
-  const auto scan = lkcalib::ReadLaserCsv(imported.Path(imported.poses[0].laser), imported.laser);
+  const auto scan =
+      lkcalib::ReadLaserCsv(imported.Path(imported.poses[0].File("laser")), imported.Laser().laser);
   ASSERT_TRUE(scan.ranges[100]);
   EXPECT_NEAR(*scan.ranges[100], median, 1e-12);
   // Laser only: extract says there is nothing to pair rather than crash.
@@ -329,10 +334,12 @@ TEST_F(ImportCommand, TheSharedAcfrPcdScansImport) {
   const Dataset imported = lkcalib::ReadDataset(Path("d"));
   ASSERT_EQ(imported.poses.size(), 5u);
   // About 0.71 degrees a step, the full circle (README of the data).
-  EXPECT_NEAR(imported.laser.angle_increment * 180.0 / M_PI, 0.71, 0.01);
-  EXPECT_NEAR(imported.laser.beams * imported.laser.angle_increment, 2.0 * M_PI, 0.05);
+  EXPECT_NEAR(imported.Laser().laser.angle_increment * 180.0 / M_PI, 0.71, 0.01);
+  EXPECT_NEAR(imported.Laser().laser.beams * imported.Laser().laser.angle_increment, 2.0 * M_PI,
+              0.05);
   for (const auto& pose : imported.poses) {
-    const auto scan = lkcalib::ReadLaserCsv(imported.Path(pose.laser), imported.laser);
+    const auto scan =
+        lkcalib::ReadLaserCsv(imported.Path(pose.File("laser")), imported.Laser().laser);
     int valid = 0;
     for (const auto& r : scan.ranges) valid += r.has_value();
     EXPECT_GT(valid, 300);  // about 506 points a scan, about 140 of them missing

@@ -32,7 +32,7 @@ class RecordCommand : public lkcalib::CliTest {
                                        "write_raw_disparity: true\n";
     ASSERT_EQ(Lkcalib("simulate --config " + Path("sim.yaml") + " --out " + Path("sim")).exit_code,
               0);
-    ASSERT_EQ(std::system((kBuild + "/sim/lkcalib-fakenect-dump --dataset " + Path("sim") +
+    ASSERT_EQ(std::system((kBuild + "/emulators/lkcalib-fakenect-dump --dataset " + Path("sim") +
                            " --out " + Path("dump") + " > /dev/null")
                               .c_str()),
               0);
@@ -40,7 +40,7 @@ class RecordCommand : public lkcalib::CliTest {
   // Starts the emulator on a pty serving `pose`'s scan; returns its /dev/pts path.
   std::string StartEmulator(const std::string& faults) {
     const std::string log = Path("emulator.txt");
-    const std::string command = kBuild + "/sim/lkcalib-scip2-emulator --dataset " + Path("sim") +
+    const std::string command = kBuild + "/emulators/lkcalib-scip2-emulator --dataset " + Path("sim") +
                                 " --pose 0 " + faults + " > " + log + " 2>&1 & echo $!";
     FILE* pipe = popen(command.c_str(), "r");
     char pid[32] = {0};
@@ -72,15 +72,15 @@ TEST_F(RecordCommand, FakenectReplayGivesTheSimulatedRawExactlyAndDepthWithin1mm
   const lkcalib::Dataset recorded = lkcalib::ReadDataset(Path("rec2"));
   ASSERT_EQ(recorded.poses.size(), 2u);
   for (int j = 0; j < 2; ++j) {
-    const auto raw_sim =
-        lkcalib::ReadDepthPng(simulated.Path(simulated.poses[j].depth_raw), simulated.depth_camera);
-    const auto raw_rec =
-        lkcalib::ReadDepthPng(recorded.Path(recorded.poses[j].depth_raw), recorded.depth_camera);
+    const auto raw_sim = lkcalib::ReadDepthPng(simulated.Path(simulated.poses[j].raw.at("depth")),
+                                               simulated.Depth().depth);
+    const auto raw_rec = lkcalib::ReadDepthPng(recorded.Path(recorded.poses[j].raw.at("depth")),
+                                               recorded.Depth().depth);
     EXPECT_EQ(raw_sim.values, raw_rec.values) << "pose " << j;
-    const auto depth_sim =
-        lkcalib::ReadDepthPng(simulated.Path(simulated.poses[j].depth), simulated.depth_camera);
-    const auto depth_rec =
-        lkcalib::ReadDepthPng(recorded.Path(recorded.poses[j].depth), recorded.depth_camera);
+    const auto depth_sim = lkcalib::ReadDepthPng(simulated.Path(simulated.poses[j].File("depth")),
+                                                 simulated.Depth().depth);
+    const auto depth_rec = lkcalib::ReadDepthPng(recorded.Path(recorded.poses[j].File("depth")),
+                                                 recorded.Depth().depth);
     int worst = 0, mismatched_validity = 0;
     for (size_t i = 0; i < depth_sim.values.size(); ++i) {
       if ((depth_sim.values[i] == 0) != (depth_rec.values[i] == 0)) ++mismatched_validity;
@@ -106,12 +106,13 @@ TEST_F(RecordCommand, LaserOnAPtyGivesTheServedRangesThroughCorruptionAndAVanish
   const lkcalib::Dataset simulated = lkcalib::ReadDataset(Path("sim"));
   const lkcalib::Dataset recorded = lkcalib::ReadDataset(Path("rec"));
   ASSERT_EQ(recorded.poses.size(), 3u);
-  EXPECT_EQ(recorded.laser.beams, 682);
-  const auto served =
-      lkcalib::ReadLaserCsv(simulated.Path(simulated.poses[0].laser), simulated.laser);
+  EXPECT_EQ(recorded.Laser().laser.beams, 682);
+  const auto served = lkcalib::ReadLaserCsv(simulated.Path(simulated.poses[0].File("laser")),
+                                            simulated.Laser().laser);
   for (int j = 0; j < 3; ++j) {
-    EXPECT_TRUE(recorded.poses[j].depth.empty());
-    const auto scan = lkcalib::ReadLaserCsv(recorded.Path(recorded.poses[j].laser), recorded.laser);
+    EXPECT_TRUE(recorded.poses[j].File("depth").empty());
+    const auto scan = lkcalib::ReadLaserCsv(recorded.Path(recorded.poses[j].File("laser")),
+                                            recorded.Laser().laser);
     ASSERT_EQ(scan.ranges.size(), served.ranges.size());
     int empty = 0;
     for (size_t i = 0; i < scan.ranges.size(); ++i) {
@@ -159,8 +160,8 @@ TEST_F(RecordCommand, KilledBetweenPosesLeavesADatasetExtractAccepts) {
   ASSERT_GE(recorded.poses.size(), 1u);
   ASSERT_LE(recorded.poses.size(), 2u);
   for (const auto& pose : recorded.poses) {
-    EXPECT_TRUE(fs::exists(recorded.Path(pose.depth)));
-    EXPECT_TRUE(fs::exists(recorded.Path(pose.laser)));
+    EXPECT_TRUE(fs::exists(recorded.Path(pose.File("depth"))));
+    EXPECT_TRUE(fs::exists(recorded.Path(pose.File("laser"))));
   }
   const CommandRun extract =
       Lkcalib("extract --dataset " + Path("rec") + " --out " + Path("c.yaml"));

@@ -1,4 +1,4 @@
-// libFuzzer target: the lkcalib-dataset/1 manifest reader (io/dataset.h).
+// libFuzzer target: the dataset manifest reader, lkcalib-dataset/2 and /1 (io/dataset.h).
 #include "fuzz_common.h"
 #include "lkcalib/io/dataset.h"
 

@@ -38,16 +38,19 @@ def main():
     args = parser.parse_args()
     with open(os.path.join(args.dataset, "dataset.yaml")) as f:
         manifest = yaml.safe_load(f)
-    cam = manifest["depth_camera"]
-    laser = manifest["laser"]
+    # lkcalib-dataset/2: the streams by name, each of a kind; a pose's files by stream.
+    streams = manifest["streams"]
+    depth_name = next(name for name, s in streams.items() if s["kind"] == "depth")
+    laser_name = next(name for name, s in streams.items() if s["kind"] == "laser")
+    cam, laser = streams[depth_name], streams[laser_name]
     t0 = 1700000000.0
     with rosbag.Bag(args.out, "w", compression=args.compression) as bag:
         for k, pose in enumerate(manifest["poses"]):
             start = t0 + k * (0.5 + args.gap)
-            depth = numpy.array(PilImage.open(os.path.join(args.dataset, pose["depth"])),
+            depth = numpy.array(PilImage.open(os.path.join(args.dataset, pose["files"][depth_name])),
                                 dtype=numpy.uint16)
             ranges = []
-            with open(os.path.join(args.dataset, pose["laser"])) as f:
+            with open(os.path.join(args.dataset, pose["files"][laser_name])) as f:
                 next(f)
                 for line in f:
                     fields = line.rstrip("\n").split(",")

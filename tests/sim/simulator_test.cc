@@ -26,7 +26,8 @@ double LaserResidualRms(const Dataset& dataset) {
   int count = 0;
   const RigidTransform laser_from_depth = dataset.depth_from_laser->Inverse();
   for (const DatasetPose& pose : dataset.poses) {
-    const LaserScanRecord scan = ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);
+    const LaserScanRecord scan =
+        ReadLaserCsv(dataset.Path(pose.File("laser")), dataset.Laser().laser);
     const Plane& plane = pose.ground_truth->plane_in_depth;
     const Eigen::Vector3d normal_in_laser = laser_from_depth.rotation * plane.normal;
     const double distance_in_laser =
@@ -62,9 +63,10 @@ TEST_F(PaperSimulation, EveryDepthLiesOnTheQuantisationLattice) {
   for (const std::string& folder : {chessboard_, modified_}) {
     const Dataset dataset = ReadDataset(folder);
     ASSERT_EQ(dataset.poses.size(), 16u);
-    const double bf8 = 8 * dataset.depth_camera.baseline * dataset.depth_camera.fx;
+    const double bf8 = 8 * dataset.Depth().depth.baseline * dataset.Depth().depth.fx;
     for (const DatasetPose& pose : dataset.poses) {
-      const DepthImage depth = ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera);
+      const DepthImage depth =
+          ReadDepthPng(dataset.Path(pose.File("depth")), dataset.Depth().depth);
       int valid = 0;
       for (std::uint16_t mm : depth.values) {
         if (mm == 0) continue;
@@ -82,9 +84,9 @@ TEST_F(PaperSimulation, EveryDepthLiesOnTheQuantisationLattice) {
 TEST_F(PaperSimulation, GroundTruthPlanesReproduceTheRenderedTarget) {
   for (const std::string& folder : {chessboard_, modified_}) {
     const Dataset dataset = ReadDataset(folder);
-    const DepthIntrinsics& k = dataset.depth_camera;
+    const DepthIntrinsics& k = dataset.Depth().depth;
     for (const DatasetPose& pose : dataset.poses) {
-      const DepthImage depth = ReadDepthPng(dataset.Path(pose.depth), k);
+      const DepthImage depth = ReadDepthPng(dataset.Path(pose.File("depth")), k);
       const std::vector<std::uint8_t> mask =
           ReadPng8(dataset.Path(pose.ground_truth->mask), k.width, k.height);
       double sum = 0.0, sum_squares = 0.0;
@@ -274,7 +276,7 @@ TEST(Simulate, WritesTheObstacleRangesOfAFusionScenario) {
   const PoseGroundTruth& truth = *dataset.poses[0].ground_truth;
   EXPECT_EQ(truth.obstacle_ranges, "obstacles/000.csv");
   const LaserScanRecord obstacles =
-      ReadLaserCsv(dataset.Path(truth.obstacle_ranges), dataset.laser);
+      ReadLaserCsv(dataset.Path(truth.obstacle_ranges), dataset.Laser().laser);
   SimulatedPose pose;
   SimulatePose(config, 0, SampleCaptureTargets(config)[0], DepthOutputs{}, &pose);
   ASSERT_EQ(obstacles.ranges.size(), pose.obstacle_ranges.size());

@@ -1,5 +1,5 @@
 // `lkcalib import` (import/import_request.h): a ROS 1 bag, a ROS 2 MCAP file, or TUM,
-// rostopic CSV and PCD files into a lkcalib-dataset/1 folder; flags to ImportRequest.
+// rostopic CSV and PCD files into a lkcalib-dataset/2 folder; flags to ImportRequest.
 #include <iostream>
 #include <memory>
 

@@ -1,5 +1,5 @@
 // `lkcalib simulate --config experiments/sim/<name>.yaml --out DIR`: a simulated capture
-// written as an lkcalib-dataset/1 folder (sim/simulator.h).
+// written as an lkcalib-dataset/2 folder (sim/simulator.h).
 #include <iostream>
 #include <memory>
 

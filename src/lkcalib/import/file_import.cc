@@ -296,7 +296,6 @@ FileImport ImportFiles(const FileImportOptions& options, const std::string& out)
       SplitPoses(depth_times, scan_times, scan_groups, options.split, where);
   Dataset header;
   std::vector<ImportedPose> poses;
-  header.has_depth_camera = !depth_times.empty();
   if (!depth_times.empty()) {
     DepthIntrinsics intrinsics;
     intrinsics.fx = 525.0, intrinsics.fy = 525.0, intrinsics.cx = 319.5, intrinsics.cy = 239.5;
@@ -318,12 +317,12 @@ FileImport ImportFiles(const FileImportOptions& options, const std::string& out)
       pose.time = s.time;
       poses.push_back(std::move(pose));
     }
-    header.depth_camera = intrinsics;
+    header.AddStream("depth", StreamKind::kDepth).depth = intrinsics;
   } else {
     for (const SelectedPose& s : selected)
       poses.push_back(ImportedPose{std::nullopt, std::nullopt, s.time, 0});
   }
-  if (geometry) header.laser = *geometry;
+  if (geometry) header.AddStream("laser", StreamKind::kLaser).laser = *geometry;
   for (size_t p = 0; p < selected.size(); ++p) {
     std::vector<LaserScanRecord> inside;
     for (size_t i : selected[p].scans) inside.push_back(scans[i]);
@@ -339,7 +338,6 @@ FileImport ImportFiles(const FileImportOptions& options, const std::string& out)
                    : "");
   if (!options.pcd_folder.empty()) source += " PCD " + options.pcd_folder;
   header.source = source;
-  header.has_laser = geometry.has_value();
   FileImport result;
   result.dataset = WriteImportedDataset(out, header, poses);
   for (ImportedPose& pose : poses) pose.depth.reset(), pose.laser.reset();

@@ -40,11 +40,11 @@ void PrintPoses(const Dataset& dataset, const std::vector<ImportedPose>& poses, 
   int both = 0;
   for (size_t p = 0; p < poses.size(); ++p) {
     const DatasetPose& entry = dataset.poses[p];
-    both += !entry.depth.empty() && !entry.laser.empty();
+    const bool depth = !dataset.DepthFile(entry).empty(), laser = !dataset.LaserFile(entry).empty();
+    both += depth && laser;
     log << "pose " << std::setw(3) << p << "  t = " << std::fixed << std::setprecision(3)
-        << std::setw(9) << poses[p].time << " s  depth " << (entry.depth.empty() ? "-" : "yes")
-        << "  laser " << (entry.laser.empty() ? "-" : std::to_string(poses[p].scans) + " scans")
-        << "\n";
+        << std::setw(9) << poses[p].time << " s  depth " << (depth ? "yes" : "-") << "  laser "
+        << (laser ? std::to_string(poses[p].scans) + " scans" : "-") << "\n";
   }
   log << "wrote " << dataset.folder << ": " << poses.size() << " poses, " << both
       << " with both devices\n";

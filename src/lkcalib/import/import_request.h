@@ -1,4 +1,4 @@
-// `lkcalib import`: a recording or plain files into a lkcalib-dataset/1 folder. One source
+// `lkcalib import`: a recording or plain files into a lkcalib-dataset/2 folder. One source
 // of both devices (--bag: ros1_bag.h, --mcap: mcap_recording.h, through stream_import.h), or
 // files of one device each (--tum for depth; --laser-csv or --pcd for the laser), paired by
 // time (file_import.h). The output folder must be new or empty; nothing is written before

@@ -35,13 +35,14 @@ Dataset WriteImportedDataset(const std::string& out, Dataset header,
     DatasetPose entry;
     entry.id = static_cast<int>(i);
     if (pose.depth) {
-      entry.depth = std::string("depth/") + name + ".png";
-      WritePng16(header.Path(entry.depth), pose.depth->width, pose.depth->height,
-                 pose.depth->values);
+      const std::string& file = entry.files[header.Depth().name] =
+          std::string("depth/") + name + ".png";
+      WritePng16(header.Path(file), pose.depth->width, pose.depth->height, pose.depth->values);
     }
     if (pose.laser) {
-      entry.laser = std::string("laser/") + name + ".csv";
-      WriteFileAtomically(header.Path(entry.laser), FormatLaserCsv(*pose.laser));
+      const std::string& file = entry.files[header.Laser().name] =
+          std::string("laser/") + name + ".csv";
+      WriteFileAtomically(header.Path(file), FormatLaserCsv(*pose.laser));
     }
     header.poses.push_back(entry);
   }

@@ -144,8 +144,8 @@ StreamImport ImportRecording(Recording& recording, const StreamImportOptions& op
   Dataset header;
   header.source = "imported: " + path + " (scan " + result.scan_topic + ", depth " +
                   result.depth_topic + ", camera info " + result.camera_info_topic + ")";
-  header.depth_camera = intrinsics;
-  header.laser = *geometry;
+  header.AddStream("depth", StreamKind::kDepth).depth = intrinsics;
+  header.AddStream("laser", StreamKind::kLaser).laser = *geometry;
   result.dataset = WriteImportedDataset(out, header, poses);
   for (ImportedPose& pose : poses) pose.depth.reset(), pose.laser.reset();
   result.poses = std::move(poses);

@@ -1,18 +1,17 @@
 #include "lkcalib/io/dataset.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <limits>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/geometry_yaml.h"
-#include "lkcalib/io/png.h"
 #include "lkcalib/io/yaml_fields.h"
 
 namespace lkcalib {
@@ -58,10 +57,268 @@ RegionOfInterest ParseRoi(const YAML::Node& node, const YamlContext& context,
   return roi;
 }
 
+// The pinhole keys every camera stream has.
+void ParsePinhole(const YAML::Node& node, const YamlContext& file, const std::string& field,
+                  PinholeCamera* camera) {
+  auto require = [&](const char* key) { return file.Require(node, field, key); };
+  camera->width = file.Integer(require("width"), field + ".width");
+  camera->height = file.Integer(require("height"), field + ".height");
+  camera->fx = file.FiniteDouble(require("fx"), field + ".fx");
+  camera->fy = file.FiniteDouble(require("fy"), field + ".fy");
+  camera->cx = file.FiniteDouble(require("cx"), field + ".cx");
+  camera->cy = file.FiniteDouble(require("cy"), field + ".cy");
+}
+
+// A depth camera's block: version 1's `depth_camera`, version 2's depth stream.
+void ParseDepth(const YAML::Node& node, const YamlContext& file, const std::string& field,
+                DepthIntrinsics* d) {
+  ParsePinhole(node, file, field, d);
+  if (node["baseline"]) d->baseline = file.FiniteDouble(node["baseline"], field + ".baseline");
+  if (node["raw_offset"])
+    d->raw_offset = file.FiniteDouble(node["raw_offset"], field + ".raw_offset");
+  d->depth_scale =
+      file.FiniteDouble(file.Require(node, field, "depth_scale"), field + ".depth_scale");
+  if (d->width <= 0 || d->height <= 0 || !(d->fx > 0) || !(d->fy > 0) || !(d->depth_scale > 0)) {
+    file.Fail(field, "expected positive width, height, fx, fy and depth_scale");
+  }
+}
+
+void ParseLaser(const YAML::Node& node, const YamlContext& file, const std::string& field,
+                LaserGeometry* l) {
+  auto number = [&](const char* key) {
+    return file.FiniteDouble(file.Require(node, field, key), field + "." + key);
+  };
+  l->angle_min = number("angle_min");
+  l->angle_increment = number("angle_increment");
+  l->beams = file.Integer(file.Require(node, field, "beams"), field + ".beams");
+  l->range_min = number("range_min");
+  l->range_max = number("range_max");
+  if (l->beams <= 0 || !(l->angle_increment != 0) || !(l->range_max > l->range_min)) {
+    file.Fail(field, "expected beams > 0, angle_increment != 0, range_max > range_min");
+  }
+}
+
+void ParseColor(const YAML::Node& node, const YamlContext& file, const std::string& field,
+                PinholeCamera* camera) {
+  ParsePinhole(node, file, field, camera);
+  if (node["distortion"]) {
+    const std::string name = file.String(node["distortion"], field + ".distortion");
+    const std::optional<LensDistortion> model = ParseLensDistortion(name);
+    if (!model)
+      file.Fail(field + ".distortion",
+                "expected none, plumb_bob or equidistant, got '" + name + "'");
+    camera->distortion = *model;
+    const int count = *model == LensDistortion::kBrownConrady  ? 5
+                      : *model == LensDistortion::kEquidistant ? 4
+                                                               : 0;
+    if (count > 0) {
+      const std::vector<double> c = file.FiniteVector(file.Require(node, field, "coefficients"),
+                                                      field + ".coefficients", count);
+      std::copy(c.begin(), c.end(), camera->coefficients.begin());
+    }
+  }
+  std::string error;
+  if (!camera->Check(&error)) file.Fail(field, error);
+}
+
+DatasetStream ParseStream(const std::string& name, const YAML::Node& node,
+                          const YamlContext& file) {
+  const std::string field = "streams." + name;
+  if (!node.IsMap()) file.Fail(field, "a map with the stream's kind and geometry", node);
+  for (const char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
+      file.Fail(field, "expected a name of letters, digits and '_'");
+  }
+  DatasetStream stream;
+  stream.name = name;
+  const std::string kind = file.String(file.Require(node, field, "kind"), field + ".kind");
+  if (kind == "depth") {
+    stream.kind = StreamKind::kDepth;
+    ParseDepth(node, file, field, &stream.depth);
+  } else if (kind == "laser") {
+    stream.kind = StreamKind::kLaser;
+    ParseLaser(node, file, field, &stream.laser);
+  } else if (kind == "color") {
+    stream.kind = StreamKind::kColor;
+    ParseColor(node, file, field, &stream.camera);
+  } else {
+    file.Fail(field + ".kind", "expected depth, laser or color, got '" + kind + "'");
+  }
+  return stream;
+}
+
+// Version 2's streams, or version 1's depth_camera and laser blocks as the streams
+// "depth" and "laser".
+void ParseStreams(const YAML::Node& root, const YamlContext& file, bool version1,
+                  Dataset* dataset) {
+  if (version1) {
+    if (root["depth_camera"])
+      ParseDepth(root["depth_camera"], file, "depth_camera",
+                 &dataset->AddStream("depth", StreamKind::kDepth).depth);
+    if (root["laser"])
+      ParseLaser(root["laser"], file, "laser",
+                 &dataset->AddStream("laser", StreamKind::kLaser).laser);
+    return;
+  }
+  const YAML::Node streams = file.Require(root, "", "streams");
+  if (!streams.IsMap() || streams.size() == 0)
+    file.Fail("streams", "a map of the sensors' streams by name", streams);
+  for (const auto& entry : streams) {
+    const std::string name = entry.first.as<std::string>();
+    DatasetStream stream = ParseStream(name, entry.second, file);
+    if (const DatasetStream* other = dataset->Find(stream.kind)) {
+      file.Fail("streams." + name, std::string("expected at most one stream of kind ") +
+                                       ToString(stream.kind) + ", '" + other->name +
+                                       "' is one already");
+    }
+    dataset->streams.push_back(stream);
+  }
+}
+
+// A pose's files: version 2's `files` and `raw` maps, version 1's depth, laser and
+// depth_raw keys.
+void ParsePoseFiles(const YAML::Node& node, const YamlContext& context, bool version1,
+                    const Dataset& dataset, DatasetPose* pose) {
+  const YamlContext& file = context;
+  if (version1) {
+    if (node["depth"]) pose->files["depth"] = context.String(node["depth"], "depth");
+    if (node["laser"]) pose->files["laser"] = context.String(node["laser"], "laser");
+    if (node["depth_raw"]) pose->raw["depth"] = context.String(node["depth_raw"], "depth_raw");
+    if (pose->files.empty()) context.Fail("depth", "expected a depth frame, a laser scan or both");
+    if (pose->Has("depth") && !dataset.Find(StreamKind::kDepth))
+      file.Fail("depth_camera", "expected the depth camera's block: the pose has depth");
+    if (pose->Has("laser") && !dataset.Find(StreamKind::kLaser))
+      file.Fail("laser", "expected the laser's block: the pose has a laser scan");
+    return;
+  }
+  auto read_map = [&](const char* key, std::map<std::string, std::string>* out, bool depth_only) {
+    const YAML::Node map = node[key];
+    if (!map) return;
+    if (!map.IsMap()) context.Fail(key, "a map from stream name to file", map);
+    for (const auto& entry : map) {
+      const std::string stream = entry.first.as<std::string>();
+      const std::string field = std::string(key) + "." + stream;
+      const DatasetStream* known = nullptr;
+      for (const DatasetStream& s : dataset.streams) known = s.name == stream ? &s : known;
+      if (known == nullptr) context.Fail(field, "expected the name of one of the streams");
+      if (depth_only && known->kind != StreamKind::kDepth)
+        context.Fail(field, "expected a depth stream (raw disparity is a depth camera's)");
+      (*out)[stream] = context.String(entry.second, field);
+    }
+  };
+  read_map("files", &pose->files, false);
+  read_map("raw", &pose->raw, true);
+  if (pose->files.empty()) context.Fail("files", "expected the file of at least one stream");
+}
+
+void FormatPinhole(const PinholeCamera& c, std::ostream& out) {
+  out << "width: " << c.width << ", height: " << c.height << ", fx: " << RoundTrip(c.fx)
+      << ", fy: " << RoundTrip(c.fy) << ", cx: " << RoundTrip(c.cx) << ", cy: " << RoundTrip(c.cy);
+}
+
+std::string FormatStream(const DatasetStream& stream) {
+  std::ostringstream out;
+  out << "{kind: " << ToString(stream.kind) << ", ";
+  if (stream.kind == StreamKind::kDepth) {
+    const DepthIntrinsics& d = stream.depth;
+    FormatPinhole(d, out);
+    out << ", baseline: " << RoundTrip(d.baseline) << ", depth_scale: " << RoundTrip(d.depth_scale);
+    if (d.raw_offset > 0) out << ", raw_offset: " << RoundTrip(d.raw_offset);
+    out << "}   # PNG value x depth_scale = m";
+  } else if (stream.kind == StreamKind::kLaser) {
+    const LaserGeometry& l = stream.laser;
+    out << "angle_min: " << RoundTrip(l.angle_min)
+        << ", angle_increment: " << RoundTrip(l.angle_increment) << ", beams: " << l.beams
+        << ", range_min: " << RoundTrip(l.range_min) << ", range_max: " << RoundTrip(l.range_max)
+        << "}   # rad, m";
+  } else {
+    const PinholeCamera& c = stream.camera;
+    FormatPinhole(c, out);
+    out << ", distortion: " << ToString(c.distortion);
+    const int count = c.distortion == LensDistortion::kBrownConrady  ? 5
+                      : c.distortion == LensDistortion::kEquidistant ? 4
+                                                                     : 0;
+    if (count > 0) {
+      out << ", coefficients: [";
+      for (int k = 0; k < count; ++k) out << (k ? ", " : "") << RoundTrip(c.coefficients[k]);
+      out << "]";
+    }
+    out << "}   # pixels";
+  }
+  return out.str();
+}
+
+void FormatFileMap(const char* key, const std::map<std::string, std::string>& files,
+                   const Dataset& dataset, std::ostream& out) {
+  if (files.empty()) return;
+  out << "    " << key << ": {";
+  bool first = true;
+  for (const DatasetStream& stream : dataset.streams) {  // in the streams' order
+    const auto found = files.find(stream.name);
+    if (found == files.end()) continue;
+    out << (first ? "" : ", ") << stream.name << ": " << found->second;
+    first = false;
+  }
+  out << "}\n";
+}
+
 }  // namespace
+
+const char* ToString(StreamKind kind) {
+  static constexpr const char* kNames[] = {"depth", "laser", "color"};  // in StreamKind's order
+  return kNames[static_cast<int>(kind)];
+}
+
+std::string DatasetPose::File(const std::string& stream) const {
+  const auto found = files.find(stream);
+  return found == files.end() ? std::string() : found->second;
+}
 
 std::string Dataset::Path(const std::string& relative) const {
   return (std::filesystem::path(folder) / relative).string();
+}
+
+const DatasetStream* Dataset::Find(StreamKind kind) const {
+  for (const DatasetStream& stream : streams) {
+    if (stream.kind == kind) return &stream;
+  }
+  return nullptr;
+}
+
+const DatasetStream& Dataset::Depth() const {
+  const DatasetStream* stream = Find(StreamKind::kDepth);
+  if (stream == nullptr)
+    throw InputError(Path("dataset.yaml") + ": streams: expected a depth stream, there is none");
+  return *stream;
+}
+
+const DatasetStream& Dataset::Laser() const {
+  const DatasetStream* stream = Find(StreamKind::kLaser);
+  if (stream == nullptr)
+    throw InputError(Path("dataset.yaml") + ": streams: expected a laser stream, there is none");
+  return *stream;
+}
+
+DatasetStream& Dataset::AddStream(const std::string& name, StreamKind kind) {
+  for (const DatasetStream& stream : streams) {
+    if (stream.name == name || stream.kind == kind)
+      throw std::logic_error("dataset stream '" + name + "' added twice");
+  }
+  DatasetStream stream;
+  stream.name = name;
+  stream.kind = kind;
+  streams.push_back(stream);
+  return streams.back();
+}
+
+std::string Dataset::DepthFile(const DatasetPose& pose) const {
+  const DatasetStream* stream = Find(StreamKind::kDepth);
+  return stream == nullptr ? std::string() : pose.File(stream->name);
+}
+
+std::string Dataset::LaserFile(const DatasetPose& pose) const {
+  const DatasetStream* stream = Find(StreamKind::kLaser);
+  return stream == nullptr ? std::string() : pose.File(stream->name);
 }
 
 Dataset ReadDataset(const std::string& folder) {
@@ -70,51 +327,17 @@ Dataset ReadDataset(const std::string& folder) {
   const YamlContext file(manifest, "");
   if (!root.IsMap()) file.Fail("document", "a map", root);
   const std::string format = file.String(file.Require(root, "", "format"), "format");
-  if (format != kDatasetFormat)
-    file.Fail("format", std::string("expected '") + kDatasetFormat + "', got '" + format + "'");
+  const bool version1 = format == kDatasetFormatV1;
+  if (format != kDatasetFormat && !version1) {
+    file.Fail("format", std::string("expected '") + kDatasetFormat + "' (or '" + kDatasetFormatV1 +
+                            "'), got '" + format + "'");
+  }
   Dataset dataset;
   dataset.folder = folder;
   if (root["source"]) dataset.source = file.String(root["source"], "source");
-
-  // depth_camera and laser may be left out when no pose has that device's data (an
-  // import of one device); the poses are checked against that below.
-  dataset.has_depth_camera = static_cast<bool>(root["depth_camera"]);
-  if (dataset.has_depth_camera) {
-    const YAML::Node depth = root["depth_camera"];
-    DepthIntrinsics& d = dataset.depth_camera;
-    d.width = file.Integer(file.Require(depth, "depth_camera", "width"), "depth_camera.width");
-    d.height = file.Integer(file.Require(depth, "depth_camera", "height"), "depth_camera.height");
-    d.fx = file.FiniteDouble(file.Require(depth, "depth_camera", "fx"), "depth_camera.fx");
-    d.fy = file.FiniteDouble(file.Require(depth, "depth_camera", "fy"), "depth_camera.fy");
-    d.cx = file.FiniteDouble(file.Require(depth, "depth_camera", "cx"), "depth_camera.cx");
-    d.cy = file.FiniteDouble(file.Require(depth, "depth_camera", "cy"), "depth_camera.cy");
-    if (depth["baseline"])
-      d.baseline = file.FiniteDouble(depth["baseline"], "depth_camera.baseline");
-    if (depth["raw_offset"])
-      d.raw_offset = file.FiniteDouble(depth["raw_offset"], "depth_camera.raw_offset");
-    d.depth_scale = file.FiniteDouble(file.Require(depth, "depth_camera", "depth_scale"),
-                                      "depth_camera.depth_scale");
-    if (d.width <= 0 || d.height <= 0 || !(d.fx > 0) || !(d.fy > 0) || !(d.depth_scale > 0)) {
-      file.Fail("depth_camera", "expected positive width, height, fx, fy and depth_scale");
-    }
-  }
-  DepthIntrinsics& d = dataset.depth_camera;
-
-  dataset.has_laser = static_cast<bool>(root["laser"]);
-  if (dataset.has_laser) {
-    const YAML::Node laser = root["laser"];
-    LaserGeometry& l = dataset.laser;
-    l.angle_min = file.FiniteDouble(file.Require(laser, "laser", "angle_min"), "laser.angle_min");
-    l.angle_increment =
-        file.FiniteDouble(file.Require(laser, "laser", "angle_increment"), "laser.angle_increment");
-    l.beams = file.Integer(file.Require(laser, "laser", "beams"), "laser.beams");
-    l.range_min = file.FiniteDouble(file.Require(laser, "laser", "range_min"), "laser.range_min");
-    l.range_max = file.FiniteDouble(file.Require(laser, "laser", "range_max"), "laser.range_max");
-    if (l.beams <= 0 || !(l.angle_increment != 0) || !(l.range_max > l.range_min)) {
-      file.Fail("laser", "expected beams > 0, angle_increment != 0, range_max > range_min");
-    }
-  }
-  LaserGeometry& l = dataset.laser;
+  ParseStreams(root, file, version1, &dataset);
+  const DatasetStream* depth = dataset.Find(StreamKind::kDepth);
+  const DatasetStream* laser = dataset.Find(StreamKind::kLaser);
 
   if (root["ground_truth"]) {
     const YAML::Node truth = root["ground_truth"];
@@ -134,24 +357,20 @@ Dataset ReadDataset(const std::string& folder) {
     const YamlContext context = file.At("pose " + std::to_string(pose.id));
     if (!ids.insert(pose.id).second)
       context.Fail("id", "expected unique pose ids, got a duplicate");
-    if (node["depth"]) pose.depth = context.String(node["depth"], "depth");
-    if (node["laser"]) pose.laser = context.String(node["laser"], "laser");
-    if (pose.depth.empty() && pose.laser.empty())
-      context.Fail("depth", "expected a depth frame, a laser scan or both");
-    if (!pose.depth.empty() && !dataset.has_depth_camera)
-      file.Fail("depth_camera", "expected the depth camera's block: pose " +
-                                    std::to_string(pose.id) + " has depth");
-    if (!pose.laser.empty() && !dataset.has_laser)
-      file.Fail("laser", "expected the laser's block: pose " + std::to_string(pose.id) +
-                             " has a laser scan");
+    ParsePoseFiles(node, context, version1, dataset, &pose);
     if (node["accelerometer"]) {
       const std::vector<double> a = context.FiniteVector(node["accelerometer"], "accelerometer", 3);
       pose.accelerometer = std::array<double, 3>{a[0], a[1], a[2]};
     }
-    if (node["depth_raw"]) pose.depth_raw = context.String(node["depth_raw"], "depth_raw");
-    if (node["roi"]) pose.roi = ParseRoi(node["roi"], context, d);
-    if (node["laser_beams"])
-      pose.laser_beams = ParseBeamInterval(node["laser_beams"], context, "laser_beams", l.beams);
+    if (node["roi"]) {
+      if (depth == nullptr) context.Fail("roi", "expected a depth stream for the ROI to select in");
+      pose.roi = ParseRoi(node["roi"], context, depth->depth);
+    }
+    const int beams = laser != nullptr ? laser->laser.beams : 0;
+    if (node["laser_beams"]) {
+      if (laser == nullptr) context.Fail("laser_beams", "expected a laser stream");
+      pose.laser_beams = ParseBeamInterval(node["laser_beams"], context, "laser_beams", beams);
+    }
     if (node["ground_truth"]) {
       const YAML::Node truth = node["ground_truth"];
       PoseGroundTruth gt;
@@ -163,8 +382,9 @@ Dataset ReadDataset(const std::string& folder) {
             context.String(truth["obstacle_ranges"], "ground_truth.obstacle_ranges");
       }
       if (truth["laser_beams"]) {
+        if (laser == nullptr) context.Fail("ground_truth.laser_beams", "expected a laser stream");
         gt.laser_beams =
-            ParseBeamInterval(truth["laser_beams"], context, "ground_truth.laser_beams", l.beams);
+            ParseBeamInterval(truth["laser_beams"], context, "ground_truth.laser_beams", beams);
       }
       pose.ground_truth = gt;
     }
@@ -175,23 +395,12 @@ Dataset ReadDataset(const std::string& folder) {
 
 std::string FormatManifest(const Dataset& dataset) {
   std::ostringstream out;
-  const DepthIntrinsics& d = dataset.depth_camera;
-  const LaserGeometry& l = dataset.laser;
   out << "format: " << kDatasetFormat << "\n";
   if (!dataset.source.empty()) out << "source: \"" << dataset.source << "\"\n";
-  if (dataset.has_depth_camera) {
-    out << "depth_camera: {width: " << d.width << ", height: " << d.height
-        << ", fx: " << RoundTrip(d.fx) << ", fy: " << RoundTrip(d.fy) << ", cx: " << RoundTrip(d.cx)
-        << ", cy: " << RoundTrip(d.cy) << ", baseline: " << RoundTrip(d.baseline)
-        << ", depth_scale: " << RoundTrip(d.depth_scale);
-    if (d.raw_offset > 0) out << ", raw_offset: " << RoundTrip(d.raw_offset);
-    out << "}   # PNG value x depth_scale = m\n";
+  out << "streams:\n";
+  for (const DatasetStream& stream : dataset.streams) {  // in their order, as the file maps
+    out << "  " << stream.name << ": " << FormatStream(stream) << "\n";
   }
-  if (dataset.has_laser)
-    out << "laser: {angle_min: " << RoundTrip(l.angle_min)
-        << ", angle_increment: " << RoundTrip(l.angle_increment) << ", beams: " << l.beams
-        << ", range_min: " << RoundTrip(l.range_min) << ", range_max: " << RoundTrip(l.range_max)
-        << "}   # rad, m\n";
   if (dataset.depth_from_laser) {
     out << "ground_truth:\n  depth_from_laser: " << FormatTransform(*dataset.depth_from_laser)
         << "\n";
@@ -199,14 +408,13 @@ std::string FormatManifest(const Dataset& dataset) {
   out << "poses:\n";
   for (const DatasetPose& pose : dataset.poses) {
     out << "  - id: " << pose.id << "\n";
-    if (!pose.depth.empty()) out << "    depth: " << pose.depth << "\n";
-    if (!pose.laser.empty()) out << "    laser: " << pose.laser << "\n";
+    FormatFileMap("files", pose.files, dataset, out);
+    FormatFileMap("raw", pose.raw, dataset, out);
     if (pose.accelerometer) {
       const auto& a = *pose.accelerometer;
       out << "    accelerometer: [" << RoundTrip(a[0]) << ", " << RoundTrip(a[1]) << ", "
           << RoundTrip(a[2]) << "]   # m/s^2, libfreenect's axes\n";
     }
-    if (!pose.depth_raw.empty()) out << "    depth_raw: " << pose.depth_raw << "\n";
     if (pose.roi && pose.roi->box) {
       const auto& b = *pose.roi->box;
       out << "    roi: {box: [" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << "]}\n";
@@ -235,123 +443,6 @@ std::string FormatManifest(const Dataset& dataset) {
 
 void WriteManifest(const Dataset& dataset) {
   WriteFileAtomically(dataset.Path("dataset.yaml"), FormatManifest(dataset));
-}
-
-LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geometry) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open laser scan");
-  std::string line;
-  if (!std::getline(in, line))
-    throw InputError(path + ": header: expected a header line, got an empty file");
-  LaserScanRecord scan;
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::stringstream stream(line);
-    std::string field;
-    while (std::getline(stream, field, ',')) fields.push_back(field);
-    if (line.back() == ',') fields.emplace_back();
-    const std::string where = path + ": line " + std::to_string(line_number) + ": ";
-    if (fields.size() < 3) throw InputError(where + "expected index,angle,range[,intensity]");
-    auto parse = [&](const std::string& text, const char* name) -> std::optional<double> {
-      if (text.empty()) return std::nullopt;
-      size_t used = 0;
-      double value = 0.0;
-      try {
-        value = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || !std::isfinite(value)) {
-        std::string message = where;
-        message.append(name)
-            .append(": expected a finite number or empty, got '")
-            .append(text)
-            .append("'");
-        throw InputError(message);
-      }
-      return value;
-    };
-    const std::optional<double> index = parse(fields[0], "index");
-    if (!index || *index != static_cast<double>(scan.angles.size())) {
-      throw InputError(where + "index: expected " + std::to_string(scan.angles.size()) + ", got '" +
-                       fields[0] + "'");
-    }
-    const std::optional<double> angle = parse(fields[1], "angle");
-    if (!angle) throw InputError(where + "angle: expected a number");
-    std::optional<double> range = parse(fields[2], "range");
-    if (range && (*range < 0.0)) throw InputError(where + "range: expected >= 0 metres or empty");
-    scan.angles.push_back(*angle);
-    scan.ranges.push_back(range);
-    scan.intensities.push_back(fields.size() > 3 ? parse(fields[3], "intensity") : std::nullopt);
-  }
-  if (static_cast<int>(scan.angles.size()) != geometry.beams) {
-    throw InputError(path + ": beams: expected " + std::to_string(geometry.beams) +
-                     " rows (laser.beams), got " + std::to_string(scan.angles.size()));
-  }
-  return scan;
-}
-
-namespace {
-
-// index,angle,range[,intensity] rows, exact decimals, empty fields for missing values.
-std::string FormatScanCsv(const LaserScanRecord& scan, bool intensities) {
-  std::ostringstream out;
-  out << (intensities ? "index,angle,range,intensity\n" : "index,angle,range\n");
-  out << std::setprecision(std::numeric_limits<double>::max_digits10);
-  for (size_t i = 0; i < scan.angles.size(); ++i) {
-    out << i << "," << scan.angles[i] << ",";
-    if (scan.ranges[i]) out << *scan.ranges[i];
-    if (intensities) {
-      out << ",";
-      if (scan.intensities[i]) out << *scan.intensities[i];
-    }
-    out << "\n";
-  }
-  return out.str();
-}
-
-}  // namespace
-
-std::string FormatLaserCsv(const LaserScanRecord& scan) { return FormatScanCsv(scan, true); }
-
-std::string FormatRangesCsv(const LaserScanRecord& scan) { return FormatScanCsv(scan, false); }
-
-DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics) {
-  GrayImage image = ReadGrayPng(path);
-  if (image.bit_depth != 16)
-    throw InputError(path + ": expected a 16-bit single-channel depth PNG, got 8 bits");
-  if (image.width != intrinsics.width || image.height != intrinsics.height) {
-    throw InputError(path + ": size: expected " + std::to_string(intrinsics.width) + "x" +
-                     std::to_string(intrinsics.height) + " (depth_camera), got " +
-                     std::to_string(image.width) + "x" + std::to_string(image.height));
-  }
-  DepthImage depth;
-  depth.width = image.width;
-  depth.height = image.height;
-  depth.values = std::move(image.values);
-  return depth;
-}
-
-void WritePng16(const std::string& path, int width, int height,
-                const std::vector<std::uint16_t>& values) {
-  WriteFileAtomically(path, EncodeGrayPng({width, height, 16, values}));
-}
-
-void WritePng8(const std::string& path, int width, int height,
-               const std::vector<std::uint8_t>& values) {
-  WriteFileAtomically(path, EncodeGrayPng({width, height, 8, {values.begin(), values.end()}}));
-}
-
-std::vector<std::uint8_t> ReadPng8(const std::string& path, int width, int height) {
-  const GrayImage image = ReadGrayPng(path);
-  if (image.bit_depth != 8) throw InputError(path + ": expected an 8-bit mask PNG");
-  if (image.width != width || image.height != height)
-    throw InputError(path + ": size: expected the depth image's size");
-  return std::vector<std::uint8_t>(image.values.begin(), image.values.end());
 }
 
 }  // namespace lkcalib

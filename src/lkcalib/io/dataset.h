@@ -1,23 +1,47 @@
-// The dataset format `lkcalib-dataset/1` (datasets/README.md, docs/design.md): one folder with
-// a manifest `dataset.yaml`, per pose a 16-bit depth PNG and a laser CSV, and for
-// simulated data the ground truth. The same reader serves simulated, recorded and
+// The dataset format `lkcalib-dataset/2` (datasets/README.md, docs/design.md): one folder
+// with a manifest `dataset.yaml` naming its sensors' streams, each of a kind (depth,
+// laser, colour), and per pose a file of each stream that has one; for simulated data the
+// ground truth. `lkcalib-dataset/1` manifests (fixed depth and laser fields) still read,
+// as the streams "depth" and "laser". The same reader serves simulated, recorded and
 // imported data; every problem is an InputError naming the file and the field.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "lkcalib/geometry/plane.h"
 #include "lkcalib/geometry/rigid_transform.h"
+#include "lkcalib/io/dataset_files.h"
 #include "lkcalib/sensor/depth_image.h"
 #include "lkcalib/sensor/laser_scan.h"
+#include "lkcalib/sensor/pinhole_camera.h"
 
 namespace lkcalib {
 
-inline constexpr char kDatasetFormat[] = "lkcalib-dataset/1";
+inline constexpr char kDatasetFormat[] = "lkcalib-dataset/2";
+inline constexpr char kDatasetFormatV1[] = "lkcalib-dataset/1";
+
+// What a stream holds a frame of, a pose at a time.
+enum class StreamKind {
+  kDepth,  // 16-bit depth PNG (value x depth_scale = m), optionally the raw disparity beside
+  kLaser,  // a laser scan CSV
+  kColor,  // an 8-bit grey or colour image
+};
+const char* ToString(StreamKind kind);  // "depth", "laser", "color"
+
+// One sensor's stream: its name (unique in the dataset, also its frame's name in the
+// ground truth), its kind, and the geometry of its frames (the member of its kind).
+struct DatasetStream {
+  std::string name;
+  StreamKind kind = StreamKind::kDepth;
+  DepthIntrinsics depth;  // kDepth
+  LaserGeometry laser;    // kLaser
+  PinholeCamera camera;   // kColor
+};
 
 struct PoseGroundTruth {
   Plane plane_in_depth;
@@ -30,51 +54,48 @@ struct PoseGroundTruth {
 
 struct DatasetPose {
   int id = 0;
-  // Relative paths; a recorded pose may have only one of them (the other device was not
-  // given), never neither.
-  std::string depth;
-  std::string laser;
-  std::string depth_raw;  // optional 11-bit disparity PNG
+  // Per stream name, the relative path of this pose's frame; a pose need not have a frame
+  // of every stream (a recording with one device), never of none.
+  std::map<std::string, std::string> files;
+  // Per depth stream, the raw 11-bit disparity PNG beside the depth (optional).
+  std::map<std::string, std::string> raw;
   // The Kinect's accelerometer when the pose was taken (m/s^2, libfreenect's axes,
   // freenect_get_mks_accel): the gravity's direction, up to the sign of each axis.
   std::optional<std::array<double, 3>> accelerometer;
-  std::optional<RegionOfInterest> roi;
+  std::optional<RegionOfInterest> roi;            // in the depth stream's image
   std::optional<std::array<int, 2>> laser_beams;  // user's beam interval on the target
   std::optional<PoseGroundTruth> ground_truth;
+
+  // The file of `stream` in this pose, "" when it has none.
+  std::string File(const std::string& stream) const;
+  bool Has(const std::string& stream) const { return !File(stream).empty(); }
 };
 
 struct Dataset {
   std::string folder;  // absolute or relative folder of the manifest
   std::string source;  // simulated / recorded / imported, free text
-  // A dataset of one device (an import of laser scans or of depth only) leaves the other
-  // device's block out; no pose then refers to that device.
-  bool has_depth_camera = true;
-  bool has_laser = true;
-  DepthIntrinsics depth_camera;
-  LaserGeometry laser;
+  // In manifest order. At most one stream of each kind: the calibration pairs the depth
+  // (or colour) camera with the laser; a dataset of one device has only its stream.
+  std::vector<DatasetStream> streams;
   std::optional<RigidTransform> depth_from_laser;  // ground truth, simulated data only
   std::vector<DatasetPose> poses;
+
   std::string Path(const std::string& relative) const;
+  // The stream of that kind; null when there is none.
+  const DatasetStream* Find(StreamKind kind) const;
+  // The depth stream, the laser stream: InputError naming the manifest when there is none.
+  const DatasetStream& Depth() const;
+  const DatasetStream& Laser() const;
+  // Adds a stream (its name must be new, its kind not yet there).
+  DatasetStream& AddStream(const std::string& name, StreamKind kind);
+  // The file of the depth or laser stream in `pose`, "" when the dataset or the pose has
+  // none.
+  std::string DepthFile(const DatasetPose& pose) const;
+  std::string LaserFile(const DatasetPose& pose) const;
 };
 
 Dataset ReadDataset(const std::string& folder);
 std::string FormatManifest(const Dataset& dataset);
 void WriteManifest(const Dataset& dataset);
-
-// One laser scan file: header line, then index,angle,range,intensity per beam (range
-// empty when invalid).
-LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geometry);
-std::string FormatLaserCsv(const LaserScanRecord& scan);
-// index,angle,range only (range empty when none): the true obstacle ranges of a
-// simulated pose. ReadLaserCsv reads it back (intensities then all empty).
-std::string FormatRangesCsv(const LaserScanRecord& scan);
-
-// 16-bit depth PNG (0 = invalid); throws InputError on a bad file.
-DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics);
-void WritePng16(const std::string& path, int width, int height,
-                const std::vector<std::uint16_t>& values);
-void WritePng8(const std::string& path, int width, int height,
-               const std::vector<std::uint8_t>& values);
-std::vector<std::uint8_t> ReadPng8(const std::string& path, int width, int height);
 
 }  // namespace lkcalib

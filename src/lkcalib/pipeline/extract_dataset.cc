@@ -14,27 +14,35 @@ namespace lkcalib {
 ExtractionResult ExtractDataset(const Dataset& dataset, const ExtractionOptions& options,
                                 int keep_cloud_of) {
   ExtractionResult result;
-  result.correspondences.depth_camera = dataset.depth_camera;  // for rt-depth
+  // The dataset's depth and laser streams; a dataset of one device has no pose with both,
+  // and every pose is skipped.
+  const DatasetStream* depth_stream = dataset.Find(StreamKind::kDepth);
+  const DatasetStream* laser_stream = dataset.Find(StreamKind::kLaser);
+  const DepthIntrinsics intrinsics = depth_stream ? depth_stream->depth : DepthIntrinsics();
+  const LaserGeometry geometry = laser_stream ? laser_stream->laser : LaserGeometry();
+  result.correspondences.depth_camera = intrinsics;  // for rt-depth
   if (options.depth_correction) {
     // The corrected points are those of a unit with focal s fx and no offset (CorrectPoint).
     result.correspondences.depth_camera->fx *= options.depth_correction->scale;
     result.correspondences.depth_camera->fy *= options.depth_correction->scale;
   }
   for (const DatasetPose& pose : dataset.poses) {
-    if (pose.depth.empty() || pose.laser.empty()) {  // a recorded pose with one device only
+    const std::string depth_file = dataset.DepthFile(pose);
+    const std::string laser_file = dataset.LaserFile(pose);
+    if (depth_file.empty() || laser_file.empty()) {  // a recorded pose with one device only
       PoseExtraction skipped;
       skipped.id = pose.id;
-      skipped.problem = pose.depth.empty() ? "no depth frame" : "no laser scan";
+      skipped.problem = depth_file.empty() ? "no depth frame" : "no laser scan";
       result.poses.push_back(std::move(skipped));
       continue;
     }
-    const DepthImage depth = ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera);
-    const LaserScanRecord scan = ReadLaserCsv(dataset.Path(pose.laser), dataset.laser);
+    const DepthImage depth = ReadDepthPng(dataset.Path(depth_file), intrinsics);
+    const LaserScanRecord scan = ReadLaserCsv(dataset.Path(laser_file), geometry);
     std::optional<std::array<int, 2>> beams = pose.laser_beams;
     if (!beams && options.use_ground_truth_beams && pose.ground_truth)
       beams = pose.ground_truth->laser_beams;
     PoseExtraction extraction =
-        ExtractPose(pose.id, depth, dataset.depth_camera, pose.roi, scan, beams, options);
+        ExtractPose(pose.id, depth, intrinsics, pose.roi, scan, beams, options);
     if (pose.id != keep_cloud_of) std::vector<Eigen::Vector3d>().swap(extraction.cloud);
     if (extraction.ok) result.correspondences.poses.push_back(extraction.observation);
     result.poses.push_back(std::move(extraction));
@@ -111,7 +119,8 @@ std::string ApplyDepthCorrectionFrom(const std::string& calibration_path,
                      "distances and tilts) rather than apply it");
   }
   // The correction is relative to the nominal constants it was estimated with.
-  const double dataset_bf = dataset.depth_camera.baseline * dataset.depth_camera.fx;
+  const DepthIntrinsics& depth = dataset.Depth().depth;
+  const double dataset_bf = depth.baseline * depth.fx;
   if (!(std::abs(method.baseline_focal - dataset_bf) <= 1e-6 * dataset_bf)) {
     std::ostringstream message;
     message << calibration_path << ": methods." << method.name

@@ -65,8 +65,10 @@ int FuseDataset(const std::string& dataset_folder, const std::string& calibratio
   if (fs::exists(out, error) && !fs::is_empty(out, error))
     throw InputError(out + ": output folder: expected a new or empty folder");
   const Dataset dataset = ReadDataset(dataset_folder);
-  if (!dataset.has_depth_camera || !dataset.has_laser)
+  if (!dataset.Find(StreamKind::kDepth) || !dataset.Find(StreamKind::kLaser))
     throw InputError(dataset_folder + "/dataset.yaml: expected a depth camera and a laser");
+  const DepthIntrinsics& intrinsics = dataset.Depth().depth;
+  const LaserGeometry& geometry = dataset.Laser().laser;
   const CalibrationFile file = ReadCalibration(calibration_path);
   file.RequireDepthFrame("fusing the depth camera into the scan");
   const CalibratedMethod& method = file.Method(method_name, "--method");
@@ -80,12 +82,12 @@ int FuseDataset(const std::string& dataset_folder, const std::string& calibratio
   // Read every pose first: bad input leaves nothing written.
   std::vector<Frame> frames;
   for (const DatasetPose& pose : dataset.poses) {
-    if (pose.depth.empty() || pose.laser.empty()) continue;
-    Frame frame{pose.id, ReadDepthPng(dataset.Path(pose.depth), dataset.depth_camera),
-                ReadLaserCsv(dataset.Path(pose.laser), dataset.laser), std::nullopt};
+    const std::string depth_file = dataset.DepthFile(pose), laser_file = dataset.LaserFile(pose);
+    if (depth_file.empty() || laser_file.empty()) continue;
+    Frame frame{pose.id, ReadDepthPng(dataset.Path(depth_file), intrinsics),
+                ReadLaserCsv(dataset.Path(laser_file), geometry), std::nullopt};
     if (pose.ground_truth && !pose.ground_truth->obstacle_ranges.empty()) {
-      frame.truth =
-          ReadLaserCsv(dataset.Path(pose.ground_truth->obstacle_ranges), dataset.laser).ranges;
+      frame.truth = ReadLaserCsv(dataset.Path(pose.ground_truth->obstacle_ranges), geometry).ranges;
     }
     frames.push_back(std::move(frame));
   }
@@ -95,7 +97,7 @@ int FuseDataset(const std::string& dataset_folder, const std::string& calibratio
     const std::string stem = PoseStem(frame.id);
     std::optional<FloorFit> floor;
     const FusionOptions frame_options =
-        FrameFusionOptions(options.fusion, options.ransac_floor, frame.depth, dataset.depth_camera,
+        FrameFusionOptions(options.fusion, options.ransac_floor, frame.depth, intrinsics,
                            method.depth_from_laser, unit, &floor);
     if (floor) {
       log << "pose " << frame.id << ": floor " << Fixed(-floor->plane_in_laser.distance, 3)
@@ -105,10 +107,9 @@ int FuseDataset(const std::string& dataset_folder, const std::string& calibratio
       notes << "note: pose " << frame.id
             << ": no floor plane found below the laser; the height band alone\n";
     }
-    const FusedPoseOutputs outputs =
-        FusePose(frame.depth, dataset.depth_camera, method.depth_from_laser, dataset.laser,
-                 frame.laser, frame_options, unit, frame.truth ? &*frame.truth : nullptr,
-                 "pose " + stem + ", " + method.name);
+    const FusedPoseOutputs outputs = FusePose(
+        frame.depth, intrinsics, method.depth_from_laser, geometry, frame.laser, frame_options,
+        unit, frame.truth ? &*frame.truth : nullptr, "pose " + stem + ", " + method.name);
     WriteFusedPoseFiles(out, stem, outputs);
     log << "pose " << frame.id << ": " << outputs.from_laser << " beams from the laser, "
         << outputs.from_depth << " from depth; laser points off the depth surface: median "

@@ -76,18 +76,21 @@ int RecordSession(RecordOptions args, std::istream& in, std::ostream& out, std::
   Dataset dataset;
   dataset.folder = args.out;
   dataset.source = "recorded: lkcalib record";
-  dataset.depth_camera = args.depth;
   std::unique_ptr<Scip2Laser> laser;
   std::unique_ptr<FreenectKinect> kinect;
   int done = 0;
   try {
     if (!args.laser.empty()) {
       laser = std::make_unique<Scip2Laser>(args.laser);
-      dataset.laser = laser->Geometry();
-      out << "laser " << args.laser << ": " << laser->parameters().model << ", "
-          << dataset.laser.beams << " beams\n";
+      const LaserGeometry& geometry = dataset.AddStream("laser", StreamKind::kLaser).laser =
+          laser->Geometry();
+      out << "laser " << args.laser << ": " << laser->parameters().model << ", " << geometry.beams
+          << " beams\n";
     }
-    if (!args.kinect.empty()) kinect = std::make_unique<FreenectKinect>(args.kinect);
+    if (!args.kinect.empty()) {
+      kinect = std::make_unique<FreenectKinect>(args.kinect);
+      dataset.AddStream("depth", StreamKind::kDepth).depth = args.depth;
+    }
     WriteManifest(dataset);  // an empty dataset, valid from the start
     for (int j = 0; j < args.poses; ++j) {
       if (interval < 0) {  // enter: a live line until the Enter key
@@ -111,8 +114,8 @@ int RecordSession(RecordOptions args, std::istream& in, std::ostream& out, std::
       std::string summary;
       if (laser) {
         const LaserScanRecord median = MedianScan(laser->Stream(args.average));
-        pose.laser = "laser/" + stem + ".csv";
-        WriteFileAtomically(dataset.Path(pose.laser), FormatLaserCsv(median));
+        const std::string& laser_file = pose.files["laser"] = "laser/" + stem + ".csv";
+        WriteFileAtomically(dataset.Path(laser_file), FormatLaserCsv(median));
         const long valid = std::count_if(median.ranges.begin(), median.ranges.end(),
                                          [](const auto& r) { return r.has_value(); });
         summary += "laser " + std::to_string(valid) + " valid beams (median of " +
@@ -120,17 +123,17 @@ int RecordSession(RecordOptions args, std::istream& in, std::ostream& out, std::
       }
       if (kinect) {
         const KinectFrame frame = kinect->Grab();
-        pose.depth = "depth/" + stem + ".png";
-        pose.depth_raw = "depth/" + stem + "_raw.png";
+        const std::string& depth_file = pose.files["depth"] = "depth/" + stem + ".png";
+        const std::string& raw_file = pose.raw["depth"] = "depth/" + stem + "_raw.png";
         const int width = args.depth.width, height = args.depth.height;
         if (frame.raw.size() != static_cast<size_t>(width) * static_cast<size_t>(height)) {
           throw DeviceError(args.kinect + ": a frame of " + std::to_string(frame.raw.size()) +
                             " pixels, expected " + std::to_string(width) + " x " +
                             std::to_string(height));
         }
-        WritePng16(dataset.Path(pose.depth_raw), width, height, frame.raw);
+        WritePng16(dataset.Path(raw_file), width, height, frame.raw);
         const std::vector<std::uint16_t> depth = RawToDepth(frame.raw, args.depth);
-        WritePng16(dataset.Path(pose.depth), width, height, depth);
+        WritePng16(dataset.Path(depth_file), width, height, depth);
         pose.accelerometer = frame.accelerometer;
         const long valid =
             std::count_if(depth.begin(), depth.end(), [](std::uint16_t v) { return v; });

@@ -1,0 +1,132 @@
+#include "lkcalib/io/dataset_files.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "lkcalib/common/error.h"
+#include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/png.h"
+
+namespace lkcalib {
+
+LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geometry) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open laser scan");
+  std::string line;
+  if (!std::getline(in, line))
+    throw InputError(path + ": header: expected a header line, got an empty file");
+  LaserScanRecord scan;
+  int line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ',')) fields.push_back(field);
+    if (line.back() == ',') fields.emplace_back();
+    const std::string where = path + ": line " + std::to_string(line_number) + ": ";
+    if (fields.size() < 3) throw InputError(where + "expected index,angle,range[,intensity]");
+    auto parse = [&](const std::string& text, const char* name) -> std::optional<double> {
+      if (text.empty()) return std::nullopt;
+      size_t used = 0;
+      double value = 0.0;
+      try {
+        value = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || !std::isfinite(value)) {
+        std::string message = where;
+        message.append(name)
+            .append(": expected a finite number or empty, got '")
+            .append(text)
+            .append("'");
+        throw InputError(message);
+      }
+      return value;
+    };
+    const std::optional<double> index = parse(fields[0], "index");
+    if (!index || *index != static_cast<double>(scan.angles.size())) {
+      throw InputError(where + "index: expected " + std::to_string(scan.angles.size()) + ", got '" +
+                       fields[0] + "'");
+    }
+    const std::optional<double> angle = parse(fields[1], "angle");
+    if (!angle) throw InputError(where + "angle: expected a number");
+    std::optional<double> range = parse(fields[2], "range");
+    if (range && (*range < 0.0)) throw InputError(where + "range: expected >= 0 metres or empty");
+    scan.angles.push_back(*angle);
+    scan.ranges.push_back(range);
+    scan.intensities.push_back(fields.size() > 3 ? parse(fields[3], "intensity") : std::nullopt);
+  }
+  if (static_cast<int>(scan.angles.size()) != geometry.beams) {
+    throw InputError(path + ": beams: expected " + std::to_string(geometry.beams) +
+                     " rows (laser.beams), got " + std::to_string(scan.angles.size()));
+  }
+  return scan;
+}
+
+namespace {
+
+// index,angle,range[,intensity] rows, exact decimals, empty fields for missing values.
+std::string FormatScanCsv(const LaserScanRecord& scan, bool intensities) {
+  std::ostringstream out;
+  out << (intensities ? "index,angle,range,intensity\n" : "index,angle,range\n");
+  out << std::setprecision(std::numeric_limits<double>::max_digits10);
+  for (size_t i = 0; i < scan.angles.size(); ++i) {
+    out << i << "," << scan.angles[i] << ",";
+    if (scan.ranges[i]) out << *scan.ranges[i];
+    if (intensities) {
+      out << ",";
+      if (scan.intensities[i]) out << *scan.intensities[i];
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::string FormatLaserCsv(const LaserScanRecord& scan) { return FormatScanCsv(scan, true); }
+
+std::string FormatRangesCsv(const LaserScanRecord& scan) { return FormatScanCsv(scan, false); }
+
+DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics) {
+  GrayImage image = ReadGrayPng(path);
+  if (image.bit_depth != 16)
+    throw InputError(path + ": expected a 16-bit single-channel depth PNG, got 8 bits");
+  if (image.width != intrinsics.width || image.height != intrinsics.height) {
+    throw InputError(path + ": size: expected " + std::to_string(intrinsics.width) + "x" +
+                     std::to_string(intrinsics.height) + " (depth_camera), got " +
+                     std::to_string(image.width) + "x" + std::to_string(image.height));
+  }
+  DepthImage depth;
+  depth.width = image.width;
+  depth.height = image.height;
+  depth.values = std::move(image.values);
+  return depth;
+}
+
+void WritePng16(const std::string& path, int width, int height,
+                const std::vector<std::uint16_t>& values) {
+  WriteFileAtomically(path, EncodeGrayPng({width, height, 16, values}));
+}
+
+void WritePng8(const std::string& path, int width, int height,
+               const std::vector<std::uint8_t>& values) {
+  WriteFileAtomically(path, EncodeGrayPng({width, height, 8, {values.begin(), values.end()}}));
+}
+
+std::vector<std::uint8_t> ReadPng8(const std::string& path, int width, int height) {
+  const GrayImage image = ReadGrayPng(path);
+  if (image.bit_depth != 8) throw InputError(path + ": expected an 8-bit mask PNG");
+  if (image.width != width || image.height != height)
+    throw InputError(path + ": size: expected the depth image's size");
+  return std::vector<std::uint8_t>(image.values.begin(), image.values.end());
+}
+
+}  // namespace lkcalib
