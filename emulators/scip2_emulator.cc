@@ -17,7 +17,7 @@
 #include <thread>
 
 namespace lkcalib {
-namespace sim {
+namespace emulators {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -307,5 +307,5 @@ void Scip2Emulator::Serve(const std::atomic<bool>& stop,
   }
 }
 
-}  // namespace sim
+}  // namespace emulators
 }  // namespace lkcalib

@@ -18,7 +18,7 @@
 #include <vector>
 
 namespace lkcalib {
-namespace sim {
+namespace emulators {
 
 struct Scip2Faults {
   int corrupt_checksum_every = 0;
@@ -86,5 +86,5 @@ class Scip2Emulator {
   } stream_;
 };
 
-}  // namespace sim
+}  // namespace emulators
 }  // namespace lkcalib

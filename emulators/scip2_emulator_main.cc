@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   CLI::App app{"A SCIP 2.0 laser (URG-04LX) on a pty or TCP, serving a dataset's scans"};
   std::string dataset;
   int tcp_port = -1, only_pose = -1;
-  lkcalib::sim::Scip2Faults faults;
+  lkcalib::emulators::Scip2Faults faults;
   app.add_option("--dataset", dataset, "Dataset folder whose laser scans are served")->required();
   app.add_option("--tcp", tcp_port, "Listen on 127.0.0.1:PORT (0: any) instead of a pty");
   app.add_option("--pose", only_pose, "Serve only this pose's scan (every scan the same)");
@@ -39,15 +39,15 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const lkcalib::Dataset data = lkcalib::ReadDataset(dataset);
-    const lkcalib::sim::Scip2DeviceModel model;
+    const lkcalib::emulators::Scip2DeviceModel model;
     const double step = 2.0 * M_PI / model.ares;
-    std::vector<lkcalib::sim::Scip2Scan> scans;
+    std::vector<lkcalib::emulators::Scip2Scan> scans;
     for (const lkcalib::DatasetPose& pose : data.poses) {
       const std::string file = data.LaserFile(pose);
       if ((only_pose >= 0 && pose.id != only_pose) || file.empty()) continue;
       const lkcalib::LaserScanRecord record =
           lkcalib::ReadLaserCsv(data.Path(file), data.Laser().laser);
-      lkcalib::sim::Scip2Scan scan(model.amax - model.amin + 1, 6);  // 6: an error code
+      lkcalib::emulators::Scip2Scan scan(model.amax - model.amin + 1, 6);  // 6: an error code
       for (size_t i = 0; i < record.angles.size(); ++i) {
         const int s = static_cast<int>(std::lround(record.angles[i] / step)) + model.afrt;
         if (s < model.amin || s > model.amax || !record.ranges[i]) continue;
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
       scans.push_back(scan);
     }
     if (scans.empty()) throw lkcalib::InputError(dataset + ": poses: no laser scan to serve");
-    lkcalib::sim::Scip2Emulator emulator(model, scans, faults);
+    lkcalib::emulators::Scip2Emulator emulator(model, scans, faults);
     if (tcp_port >= 0) {
       emulator.ListenTcp(tcp_port);
     } else {

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <thread>
 
+#include "emulators/scip2_emulator.h"
 #include "lkcalib/capture/scip2_laser.h"
 #include "lkcalib/capture/scip2_protocol.h"
-#include "emulators/scip2_emulator.h"
 
 namespace lkcalib {
 namespace {
@@ -58,8 +58,8 @@ TEST(Scip2Protocol, TheReaderSkipsGarbageAndKeepsPartialReplies) {
 
 // A scan of 682 steps: a ramp of ranges, with error codes (below 20 mm) on some beams and
 // values beyond DMAX on others.
-std::vector<sim::Scip2Scan> Scans() {
-  std::vector<sim::Scip2Scan> scans(3, sim::Scip2Scan(682));
+std::vector<emulators::Scip2Scan> Scans() {
+  std::vector<emulators::Scip2Scan> scans(3, emulators::Scip2Scan(682));
   for (int k = 0; k < 3; ++k)
     for (int i = 0; i < 682; ++i)
       scans[k][i] = i % 50 == 7 ? 6 : (i % 97 == 3 ? 5700 : 500 + 7 * i + k);
@@ -68,8 +68,9 @@ std::vector<sim::Scip2Scan> Scans() {
 
 class Scip2Device : public ::testing::TestWithParam<bool> {  // true: TCP, false: pty
  protected:
-  void Start(const sim::Scip2Faults& faults) {
-    emulator_ = std::make_unique<sim::Scip2Emulator>(sim::Scip2DeviceModel(), Scans(), faults);
+  void Start(const emulators::Scip2Faults& faults) {
+    emulator_ =
+        std::make_unique<emulators::Scip2Emulator>(emulators::Scip2DeviceModel(), Scans(), faults);
     if (GetParam()) {
       emulator_->ListenTcp(0);
       spec_ = "tcp:" + emulator_->endpoint();
@@ -98,14 +99,14 @@ class Scip2Device : public ::testing::TestWithParam<bool> {  // true: TCP, false
     return k;
   }
 
-  std::unique_ptr<sim::Scip2Emulator> emulator_;
+  std::unique_ptr<emulators::Scip2Emulator> emulator_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
   std::string spec_;
 };
 
 TEST_P(Scip2Device, ReadsTheGeometryFromPpAndTheRangesServed) {
-  Start(sim::Scip2Faults());
+  Start(emulators::Scip2Faults());
   Scip2Laser laser(spec_);
   EXPECT_EQ(laser.parameters().amin, 44);
   EXPECT_EQ(laser.parameters().afrt, 384);
@@ -129,7 +130,7 @@ TEST_P(Scip2Device, ReadsTheGeometryFromPpAndTheRangesServed) {
 
 // GS and MS: two characters a value, so up to 4095 mm (the device caps longer ranges).
 TEST_P(Scip2Device, TwoCharacterScansAndStreams) {
-  Start(sim::Scip2Faults());
+  Start(emulators::Scip2Faults());
   Scip2Options options;
   options.three_characters = false;
   Scip2Laser laser(spec_, options);
@@ -153,7 +154,7 @@ TEST_P(Scip2Device, TwoCharacterScansAndStreams) {
 }
 
 TEST_P(Scip2Device, SurvivesCorruptedGarbledAndTruncatedReplies) {
-  sim::Scip2Faults faults;
+  emulators::Scip2Faults faults;
   faults.corrupt_checksum_every = 3;
   faults.garbage_every = 4;
   faults.truncate_every = 5;
@@ -167,7 +168,7 @@ TEST_P(Scip2Device, SurvivesCorruptedGarbledAndTruncatedReplies) {
 }
 
 TEST_P(Scip2Device, AStallIsATimeoutAndTheCommandIsSentAgain) {
-  sim::Scip2Faults faults;
+  emulators::Scip2Faults faults;
   faults.stall_on_command = 6;  // SCIP2.0, VV, II, PP, BM, then the first GD
   faults.stall_s = 0.4;
   Start(faults);
@@ -178,7 +179,7 @@ TEST_P(Scip2Device, AStallIsATimeoutAndTheCommandIsSentAgain) {
 }
 
 TEST_P(Scip2Device, ReconnectsWhenTheDeviceVanishesForASecond) {
-  sim::Scip2Faults faults;
+  emulators::Scip2Faults faults;
   faults.vanish_after_scans = 2;
   faults.vanish_s = 1.0;
   Start(faults);
@@ -188,7 +189,7 @@ TEST_P(Scip2Device, ReconnectsWhenTheDeviceVanishesForASecond) {
 }
 
 TEST_P(Scip2Device, ADeviceGoneForGoodIsAnErrorNamingIt) {
-  sim::Scip2Faults faults;
+  emulators::Scip2Faults faults;
   faults.vanish_after_scans = 1;
   faults.vanish_s = 30.0;
   Start(faults);

@@ -31,11 +31,7 @@ std::string WithoutCommandLine(const std::string& readme) {
 }
 
 fs::path FreshFolder(const std::string& name) {
-  const fs::path folder =
-      fs::temp_directory_path() / ("lkcalib_fusion_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
+  return testing::FreshFolder("lkcalib_fusion_" + name);
 }
 
 const FusionMetricsRow& Row(const FusionExperimentResult& result, const std::string& scenario,

@@ -74,9 +74,7 @@ TEST(SensorReport, HoldsItsTolerancesReproducesTheIssueAndMatchesTheCommittedRes
 std::string EditedConfig(const std::string& name,
                          const std::vector<std::pair<std::string, std::string>>& edits) {
   namespace fs = std::filesystem;
-  const fs::path folder = fs::temp_directory_path() / ("lkcalib_sensor_report_" + name);
-  fs::remove_all(folder);
-  fs::create_directories(folder);
+  const fs::path folder = testing::FreshFolder("lkcalib_sensor_report_" + name);
   fs::copy(kSource + "/experiments/sim", folder / "sim", fs::copy_options::recursive);
   std::string text = testing::Slurp(kSource + "/experiments/sensors.yaml");
   for (const auto& [from, to] : edits) {

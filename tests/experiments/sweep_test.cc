@@ -16,6 +16,7 @@
 #include "lkcalib/io/yaml_fields.h"
 #include "sim/simulator.h"
 #include "testing/errors.h"
+#include "testing/files.h"
 
 namespace lkcalib {
 namespace {
@@ -24,10 +25,7 @@ namespace fs = std::filesystem;
 const std::string kSource = LKCALIB_SOURCE_DIR;
 
 fs::path TempFolder(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("lkcalib_sweep_test_" + name);
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
+  return testing::FreshFolder("lkcalib_sweep_test_" + name);
 }
 
 TEST(Sweep, InMemoryExtractionGivesTheFilePipelinesCorrespondencesBitForBit) {

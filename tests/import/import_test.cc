@@ -18,6 +18,7 @@
 #include "lkcalib/import/pose_split.h"
 #include "lkcalib/import/ros1_bag_check.h"
 #include "lkcalib/import/ros_messages.h"
+#include "testing/files.h"
 
 namespace lkcalib {
 namespace {
@@ -343,9 +344,7 @@ TEST(Pcd, BinningPutsEachReturnOnItsBeam) {
 }
 
 TEST(Ros1BagCheck, NotABagAndATruncatedBagAreRefusedByPlace) {
-  const fs::path folder =
-      fs::temp_directory_path() / ("lkcalib_bagcheck_" + std::to_string(getpid()));
-  fs::create_directories(folder);
+  const fs::path folder = testing::FreshFolder("lkcalib_bagcheck");
   const std::string path = (folder / "x.bag").string();
   std::ofstream(path) << "#ROSBAG V1.2\n";
   try {

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "lkcalib/import/pcd_scan.h"
+#include "testing/files.h"
 
 namespace {
 
@@ -28,8 +29,7 @@ TEST(PcdReader, GivesPclIoPointsOnTheAcfrScansInEveryEncoding) {
   const std::string folder =
       std::string(LKCALIB_SOURCE_DIR) + "/../shared/data/real/acfr_2d_lidar_camera/lasers";
   if (!fs::exists(folder)) GTEST_SKIP() << folder << " absent";
-  const fs::path scratch = fs::temp_directory_path() / ("lkcalib_pcd_" + std::to_string(getpid()));
-  fs::create_directories(scratch);
+  const fs::path scratch = lkcalib::testing::FreshFolder("lkcalib_pcd");
   int files = 0;
   for (const auto& entry : fs::directory_iterator(folder)) {
     if (entry.path().extension() != ".pcd") continue;
