@@ -85,7 +85,7 @@ namespace {
 
 PoseObservation NoisyPose() {
   PoseObservation pose;
-  pose.plane_in_depth = Plane{Eigen::Vector3d(0.2, -0.3, 0.93).normalized(), 1.7};
+  pose.plane_in_camera = Plane{Eigen::Vector3d(0.2, -0.3, 0.93).normalized(), 1.7};
   for (int i = 0; i < 40; ++i) {
     pose.points_in_laser.emplace_back(1.5 + 0.01 * i + 0.003 * std::sin(7.0 * i), -0.3 + 0.015 * i);
   }
@@ -102,7 +102,7 @@ TEST(OrthogonalPoseResidual, SquaredNormPlusConstantIsThePointwiseCost) {
   double pointwise = 0.0;
   for (const Eigen::Vector2d& point : pose.points_in_laser) {
     double residual = 0.0;
-    OrthogonalResidual(pose.plane_in_depth.normal, pose.plane_in_depth.distance, point)(
+    OrthogonalResidual(pose.plane_in_camera.normal, pose.plane_in_camera.distance, point)(
         f.rotation.coeffs().data(), f.translation.data(), &residual);
     pointwise += residual * residual;
   }
@@ -119,14 +119,15 @@ TEST(BeamPoseResidual, EqualsThePointwiseResiduals) {
   Fixture f;
   const PoseObservation pose = NoisyPose();
   std::unique_ptr<ceres::CostFunction> cost(BeamPoseResidual::Create(
-      pose.plane_in_depth.normal, pose.plane_in_depth.distance, pose.points_in_laser));
+      pose.plane_in_camera.normal, pose.plane_in_camera.distance, pose.points_in_laser));
   std::vector<double> residuals(pose.points_in_laser.size());
   const double* parameters[] = {f.rotation.coeffs().data(), f.translation.data()};
   ASSERT_TRUE(cost->Evaluate(parameters, residuals.data(), nullptr));
   for (size_t i = 0; i < pose.points_in_laser.size(); ++i) {
     double expected = 0.0;
-    BeamResidual(pose.plane_in_depth.normal, pose.plane_in_depth.distance, pose.points_in_laser[i])(
-        f.rotation.coeffs().data(), f.translation.data(), &expected);
+    BeamResidual(pose.plane_in_camera.normal, pose.plane_in_camera.distance,
+                 pose.points_in_laser[i])(f.rotation.coeffs().data(), f.translation.data(),
+                                          &expected);
     EXPECT_DOUBLE_EQ(residuals[i], expected) << i;
   }
   ExpectJacobiansMatchNumeric(cost.release(), f);

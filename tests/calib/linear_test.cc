@@ -40,9 +40,9 @@ TEST(LinearSolver, CompressedSystemHasTheSameNormalEquationsAsOneRowAPoint) {
       Eigen::Matrix<double, 9, 1> row;
       const Eigen::Vector3d homogeneous(p.x(), p.y(), 1.0);
       for (int a = 0; a < 3; ++a)
-        row.segment<3>(3 * a) = pose.plane_in_depth.normal(a) * homogeneous;
+        row.segment<3>(3 * a) = pose.plane_in_camera.normal(a) * homogeneous;
       normal_matrix += row * row.transpose();
-      normal_rhs += row * pose.plane_in_depth.distance;
+      normal_rhs += row * pose.plane_in_camera.distance;
     }
   }
   EXPECT_TRUE((compressed.matrix.transpose() * compressed.matrix).isApprox(normal_matrix, 1e-10));

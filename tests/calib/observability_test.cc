@@ -41,8 +41,8 @@ TEST(CheckObservability, NamesTheDirectionWhenNormalsDoNotSpan3D) {
   std::vector<PoseObservation> observations =
       GenerateSyntheticCorrespondences(options).observations;
   for (PoseObservation& pose : observations) {
-    pose.plane_in_depth.normal.y() = 0.0;
-    pose.plane_in_depth.normal.normalize();
+    pose.plane_in_camera.normal.y() = 0.0;
+    pose.plane_in_camera.normal.normalize();
   }
   const std::string error = ErrorOf(observations);
   EXPECT_NE(error.find("do not span 3-D"), std::string::npos) << error;
@@ -56,7 +56,7 @@ TEST(CheckObservability, RefusesNearlyParallelNormals) {
   std::vector<PoseObservation> observations =
       GenerateSyntheticCorrespondences(ExactOptions()).observations;
   for (size_t j = 0; j < observations.size(); ++j) {
-    observations[j].plane_in_depth.normal =
+    observations[j].plane_in_camera.normal =
         Eigen::Vector3d(0.01 * std::sin(j), 0.01 * std::cos(j), 1.0).normalized();
   }
   const std::string error = ErrorOf(observations);

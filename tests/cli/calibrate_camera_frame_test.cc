@@ -47,9 +47,9 @@ RigidTransform Compose(const RigidTransform& a_from_b, const RigidTransform& b_f
 std::string CameraFrameFile(const RigidTransform& camera_from_depth) {
   CorrespondenceSet set = ReadCorrespondences(kExample);
   for (PoseObservation& pose : set.poses) {
-    const Eigen::Vector3d normal = camera_from_depth.rotation * pose.plane_in_depth.normal;
-    pose.plane_in_depth =
-        Plane{normal, pose.plane_in_depth.distance + normal.dot(camera_from_depth.translation)}
+    const Eigen::Vector3d normal = camera_from_depth.rotation * pose.plane_in_camera.normal;
+    pose.plane_in_camera =
+        Plane{normal, pose.plane_in_camera.distance + normal.dot(camera_from_depth.translation)}
             .Canonical();
   }
   set.frame_plane = "camera";  // and no camera_from_depth: the planes stay in the camera

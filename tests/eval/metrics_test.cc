@@ -30,7 +30,7 @@ TEST(ComputePoseRms, KnownOffsetGivesKnownRms) {
   // gives an orthogonal error of 0.1 at every point.
   PoseObservation pose;
   pose.id = 4;
-  pose.plane_in_depth = Plane{Eigen::Vector3d::UnitZ(), 2.0};
+  pose.plane_in_camera = Plane{Eigen::Vector3d::UnitZ(), 2.0};
   RigidTransform depth_from_laser;
   depth_from_laser.rotation << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // laser y -> depth z
   depth_from_laser.translation = Eigen::Vector3d(0, 0, 0.1);

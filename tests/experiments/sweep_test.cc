@@ -44,8 +44,8 @@ TEST(Sweep, InMemoryExtractionGivesTheFilePipelinesCorrespondencesBitForBit) {
   ASSERT_GE(a.size(), 3u);
   for (size_t j = 0; j < a.size(); ++j) {
     EXPECT_EQ(a[j].id, b[j].id);
-    EXPECT_EQ(a[j].plane_in_depth.normal, b[j].plane_in_depth.normal);  // exact, not near
-    EXPECT_EQ(a[j].plane_in_depth.distance, b[j].plane_in_depth.distance);
+    EXPECT_EQ(a[j].plane_in_camera.normal, b[j].plane_in_camera.normal);  // exact, not near
+    EXPECT_EQ(a[j].plane_in_camera.distance, b[j].plane_in_camera.distance);
     ASSERT_EQ(a[j].points_in_laser.size(), b[j].points_in_laser.size());
     for (size_t i = 0; i < a[j].points_in_laser.size(); ++i)
       ASSERT_EQ(a[j].points_in_laser[i], b[j].points_in_laser[i]) << "pose " << j << " point " << i;

@@ -37,8 +37,8 @@ TEST(ParseCorrespondences, ReadsAValidFileAndCanonicalisesPlanes) {
   EXPECT_EQ(set.poses[1].id, 7);
   EXPECT_EQ(set.poses[1].points_in_laser.size(), 3u);
   // d < 0 in the file: same plane with n flipped.
-  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.distance, 1.5);
-  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.normal.x(), -0.6);
+  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_camera.distance, 1.5);
+  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_camera.normal.x(), -0.6);
 }
 
 // Without camera_from_depth, a colour camera's planes stay in its frame: a camera-laser
@@ -49,13 +49,13 @@ TEST(ParseCorrespondences, CameraFramePlanesWithoutCameraFromDepthStayInTheCamer
   EXPECT_EQ(set.CameraFrame(), "camera");
   EXPECT_EQ(set.TransformName(), "camera_from_laser");
   EXPECT_FALSE(set.camera_from_depth.has_value());
-  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.distance, 1.5);  // canonical, not moved
-  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_depth.normal.x(), -0.6);
+  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_camera.distance, 1.5);  // canonical, not moved
+  EXPECT_DOUBLE_EQ(set.poses[1].plane_in_camera.normal.x(), -0.6);
   const std::string written = FormatCorrespondences(set);
   EXPECT_NE(written.find("frame_plane: camera\n"), std::string::npos) << written;
   const CorrespondenceSet again = ParseCorrespondences(written, "again.yaml");
   EXPECT_EQ(again.CameraFrame(), "camera");
-  EXPECT_EQ(again.poses[1].plane_in_depth.normal, set.poses[1].plane_in_depth.normal);
+  EXPECT_EQ(again.poses[1].plane_in_camera.normal, set.poses[1].plane_in_camera.normal);
   // A depth camera's intrinsics describe planes in the depth frame only.
   const std::string with_depth_block = Replace(
       camera, "poses:",
@@ -77,13 +77,13 @@ TEST(ParseCorrespondences, CameraFramePlanesWithCameraFromDepthAreMappedIntoDept
   EXPECT_EQ(set.frame_plane, "camera");
   EXPECT_EQ(set.CameraFrame(), "depth");
   // Pose 0: n_c = (0, 0, 1), d_c = 2 -> n_d = R^T n_c = (0, 0, 1), d_d = 2 - n_c . t = 2.
-  EXPECT_TRUE(set.poses[0].plane_in_depth.normal.isApprox(Eigen::Vector3d(0, 0, 1)));
-  EXPECT_DOUBLE_EQ(set.poses[0].plane_in_depth.distance, 2.0);
+  EXPECT_TRUE(set.poses[0].plane_in_camera.normal.isApprox(Eigen::Vector3d(0, 0, 1)));
+  EXPECT_DOUBLE_EQ(set.poses[0].plane_in_camera.distance, 2.0);
   // Pose 7: n_c = (0.6, 0, -0.8), d_c = -1.5, canonical (-0.6, 0, 0.8), 1.5 in the camera;
   // n_d = R^T n_c = (0, -0.6, 0.8), d_d = 1.5 - (-0.6)(-0.1) = 1.44.
-  EXPECT_TRUE(set.poses[1].plane_in_depth.normal.isApprox(Eigen::Vector3d(0, -0.6, 0.8), 1e-12))
-      << set.poses[1].plane_in_depth.normal.transpose();
-  EXPECT_NEAR(set.poses[1].plane_in_depth.distance, 1.44, 1e-12);
+  EXPECT_TRUE(set.poses[1].plane_in_camera.normal.isApprox(Eigen::Vector3d(0, -0.6, 0.8), 1e-12))
+      << set.poses[1].plane_in_camera.normal.transpose();
+  EXPECT_NEAR(set.poses[1].plane_in_camera.distance, 1.44, 1e-12);
   // Written back, the planes are in the depth frame.
   EXPECT_NE(FormatCorrespondences(set).find("frame_plane: depth"), std::string::npos);
   const std::string stray = Replace(
@@ -104,7 +104,8 @@ TEST(ParseCorrespondences, RoundTripsExactly) {
   ASSERT_EQ(back.poses.size(), set.poses.size());
   for (size_t j = 0; j < set.poses.size(); ++j) {
     EXPECT_EQ(back.poses[j].points_in_laser, set.poses[j].points_in_laser);
-    EXPECT_NEAR(back.poses[j].plane_in_depth.distance, set.poses[j].plane_in_depth.distance, 1e-15);
+    EXPECT_NEAR(back.poses[j].plane_in_camera.distance, set.poses[j].plane_in_camera.distance,
+                1e-15);
   }
   EXPECT_EQ(FormatCorrespondences(back), text);
 }

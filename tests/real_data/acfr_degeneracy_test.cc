@@ -95,7 +95,7 @@ TEST(AcfrRealData, BoardTurningAboutTheVerticalIsRefusedAsDegenerate) {
     ASSERT_TRUE(plane.has_value()) << images[j] << ": chessboard not found";
     PoseObservation pose;
     pose.id = static_cast<int>(j);
-    pose.plane_in_depth = *plane;
+    pose.plane_in_camera = *plane;
     pose.points_in_laser = WallPoints(scans[j]);
     ASSERT_GT(pose.points_in_laser.size(), 20u) << scans[j];
     observations.push_back(pose);

@@ -91,8 +91,8 @@ SolverResult SolveRotationTranslation(const std::string& method,
   for (const PoseObservation& pose : observations) {
     if (options.loss.enabled()) {
       for (const Eigen::Vector2d& point : pose.points_in_laser) {
-        const Eigen::Vector3d& n = pose.plane_in_depth.normal;
-        const double d = pose.plane_in_depth.distance;
+        const Eigen::Vector3d& n = pose.plane_in_camera.normal;
+        const double d = pose.plane_in_camera.distance;
         ceres::CostFunction* cost = metric == PoseMetric::kOrthogonal
                                         ? OrthogonalResidual::Create(n, d, point)
                                         : BeamResidual::Create(n, d, point);
@@ -107,7 +107,7 @@ SolverResult SolveRotationTranslation(const std::string& method,
       constant += compressed.constant;
       cost = OrthogonalPoseResidual::Create(compressed);
     } else {
-      cost = BeamPoseResidual::Create(pose.plane_in_depth.normal, pose.plane_in_depth.distance,
+      cost = BeamPoseResidual::Create(pose.plane_in_camera.normal, pose.plane_in_camera.distance,
                                       pose.points_in_laser);
     }
     problem.AddResidualBlock(cost, nullptr, rotation.coeffs().data(), translation.data());

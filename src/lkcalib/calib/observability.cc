@@ -55,7 +55,7 @@ ObservabilityReport CheckObservability(const std::vector<PoseObservation>& obser
   }
 
   Eigen::MatrixX3d normals(m, 3);
-  for (int j = 0; j < m; ++j) normals.row(j) = observations[j].plane_in_depth.normal.transpose();
+  for (int j = 0; j < m; ++j) normals.row(j) = observations[j].plane_in_camera.normal.transpose();
   const Eigen::JacobiSVD<Eigen::MatrixX3d> svd(normals, Eigen::ComputeFullV);
   ObservabilityReport report;
   report.normal_singular_values = svd.singularValues() / std::sqrt(static_cast<double>(m));

@@ -20,8 +20,8 @@ CompressedPose CompressPose(const PoseObservation& pose) {
   Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
   ones.applyOnTheLeft(qr.householderQ().transpose());
   compressed.projected_ones.head(rows) = ones.head(rows);
-  compressed.normal = pose.plane_in_depth.normal;
-  compressed.distance = pose.plane_in_depth.distance;
+  compressed.normal = pose.plane_in_camera.normal;
+  compressed.distance = pose.plane_in_camera.distance;
   const double d = compressed.distance;
   compressed.constant =
       std::max(0.0, d * d * (static_cast<double>(n) - compressed.projected_ones.squaredNorm()));

@@ -42,8 +42,8 @@ std::vector<double> PoseModelEstimator::Residuals(const std::vector<Sample>& pos
     double sum = 0.0;
     for (const Eigen::Vector2d& point : pose.points_in_laser) {
       const double e =
-          OrthogonalDistance<double>(model.rotation, model.translation, pose.plane_in_depth.normal,
-                                     pose.plane_in_depth.distance, point);
+          OrthogonalDistance<double>(model.rotation, model.translation, pose.plane_in_camera.normal,
+                                     pose.plane_in_camera.distance, point);
       sum += e * e;
     }
     rms.push_back(pose.points_in_laser.empty()

@@ -48,7 +48,7 @@ std::vector<PoseObservation> CorrectedObservations(const std::vector<PoseObserva
   if (!result.depth_correction) return corrected;
   const DepthUnitResult& unit = *result.depth_correction;
   for (PoseObservation& pose : corrected) {
-    pose.plane_in_depth = CorrectPlane(pose.plane_in_depth, unit.correction, unit.baseline_focal);
+    pose.plane_in_camera = CorrectPlane(pose.plane_in_camera, unit.correction, unit.baseline_focal);
   }
   return corrected;
 }

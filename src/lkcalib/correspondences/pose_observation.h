@@ -1,5 +1,7 @@
-// One observation per target pose, the data every later stage shares: the plane seen by
-// the depth camera and the laser points on the target (the n points p~_L of Eq. 4).
+// One observation per target pose, the data every later stage shares: the target's plane
+// in the camera's frame (the depth camera's, or a colour camera's: the correspondence
+// set names which, io/correspondences.h) and the laser points on the target (the n points
+// p~_L of Eq. 4).
 #pragma once
 
 #include <Eigen/Core>
@@ -11,7 +13,7 @@ namespace lkcalib {
 
 struct PoseObservation {
   int id = 0;
-  Plane plane_in_depth;
+  Plane plane_in_camera;                         // n . p_camera = d, d >= 0
   std::vector<Eigen::Vector2d> points_in_laser;  // on the scan plane z = 0, metres
 };
 

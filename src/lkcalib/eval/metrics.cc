@@ -18,10 +18,10 @@ std::vector<PointError> ComputePointErrors(const std::vector<PoseObservation>& o
       error.point_index = static_cast<int>(i);
       const Eigen::Vector2d& point = pose.points_in_laser[i];
       error.orthogonal = OrthogonalDistance<double>(
-          depth_from_laser.rotation, depth_from_laser.translation, pose.plane_in_depth.normal,
-          pose.plane_in_depth.distance, point);
+          depth_from_laser.rotation, depth_from_laser.translation, pose.plane_in_camera.normal,
+          pose.plane_in_camera.distance, point);
       if (!BeamDistance<double>(depth_from_laser.rotation, depth_from_laser.translation,
-                                pose.plane_in_depth.normal, pose.plane_in_depth.distance, point,
+                                pose.plane_in_camera.normal, pose.plane_in_camera.distance, point,
                                 &error.beam)) {
         error.beam = std::numeric_limits<double>::infinity();
       }

@@ -52,7 +52,7 @@ PoseExtraction ExtractPose(int id, const DepthImage& depth, const DepthIntrinsic
   extraction.line = *line;
   extraction.ok = true;
   extraction.observation.id = id;
-  extraction.observation.plane_in_depth = plane->plane_in_depth;
+  extraction.observation.plane_in_camera = plane->plane_in_depth;
   extraction.observation.points_in_laser = line->points;
   return extraction;
 }

@@ -22,7 +22,7 @@ PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContex
   pose.id = at_index.Integer(at_index.Require(node, "", "id"), "id");
   const YamlContext context = file.At("pose " + std::to_string(pose.id));
 
-  pose.plane_in_depth = ParsePlane(context.Require(node, "", "plane"), context, "plane");
+  pose.plane_in_camera = ParsePlane(context.Require(node, "", "plane"), context, "plane");
 
   const YAML::Node points = context.Require(node, "", "laser_points");
   if (!points.IsSequence()) context.Fail("laser_points", "a list of [x, y] points", points);
@@ -109,8 +109,8 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
     if (set.camera_from_depth) {
       // n_c . (R p_depth + t) = d_c  <=>  (R^T n_c) . p_depth = d_c - n_c . t
       const RigidTransform& camera_from_depth = *set.camera_from_depth;
-      const Plane& in_camera = pose.plane_in_depth;
-      pose.plane_in_depth =
+      const Plane& in_camera = pose.plane_in_camera;
+      pose.plane_in_camera =
           Plane{camera_from_depth.rotation.transpose() * in_camera.normal,
                 in_camera.distance - in_camera.normal.dot(camera_from_depth.translation)}
               .Canonical();
@@ -138,7 +138,7 @@ std::string FormatCorrespondences(const CorrespondenceSet& set) {
   out << "poses:\n";
   for (const PoseObservation& pose : set.poses) {
     out << "  - id: " << pose.id << "\n";
-    out << "    plane: " << FormatPlane(pose.plane_in_depth) << "\n";
+    out << "    plane: " << FormatPlane(pose.plane_in_camera) << "\n";
     out << "    laser_points: [";
     for (size_t i = 0; i < pose.points_in_laser.size(); ++i) {
       out << (i ? ", " : "") << "[" << pose.points_in_laser[i].x() << ", "

@@ -119,7 +119,7 @@ SyntheticScene GenerateSyntheticCorrespondences(const SyntheticOptions& options)
           observed.normal;
       observed.distance = observed.normal.dot(centre) + options.bad_pose_offset;
     }
-    observation.plane_in_depth = observed.Canonical();
+    observation.plane_in_camera = observed.Canonical();
     scene.observations.push_back(std::move(observation));
   }
   return scene;

@@ -20,7 +20,7 @@ constexpr double kBaselineFocal = 0.075 * 575.8157;
 SyntheticScene SceneSeenByUnit(const DepthCorrection& unit, SyntheticOptions options) {
   SyntheticScene scene = GenerateSyntheticCorrespondences(options);
   for (size_t j = 0; j < scene.observations.size(); ++j)
-    scene.observations[j].plane_in_depth =
+    scene.observations[j].plane_in_camera =
         MeasuredPlane(scene.true_planes[j], unit, kBaselineFocal);
   return scene;
 }
@@ -80,8 +80,8 @@ TEST(RotationTranslationDepth, RecoversTheUnitErrorAndTheExtrinsicThatRtMisses) 
   // Its own planes, corrected, are what its transform fits: the corrected residual is
   // the noise, the measured planes' is not.
   const std::vector<PoseObservation> corrected = CorrectedObservations(scene.observations, result);
-  EXPECT_NE(corrected[0].plane_in_depth.distance, scene.observations[0].plane_in_depth.distance);
-  EXPECT_NEAR(corrected[0].plane_in_depth.distance, scene.true_planes[0].Canonical().distance,
+  EXPECT_NE(corrected[0].plane_in_camera.distance, scene.observations[0].plane_in_camera.distance);
+  EXPECT_NEAR(corrected[0].plane_in_camera.distance, scene.true_planes[0].Canonical().distance,
               0.005);
 }
 

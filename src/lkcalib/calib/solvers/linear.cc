@@ -90,7 +90,7 @@ SolverOutcome LinearSolver::Solve(const std::vector<PoseObservation>& observatio
     for (const Eigen::Vector2d& point : pose.points_in_laser) {
       const Eigen::Vector3d homogeneous(point.x(), point.y(), 1.0);  // p~ of Eq. (4)
       const double residual =
-          pose.plane_in_depth.normal.dot(h_matrix * homogeneous) - pose.plane_in_depth.distance;
+          pose.plane_in_camera.normal.dot(h_matrix * homogeneous) - pose.plane_in_camera.distance;
       sum_squares += residual * residual;
     }
   }

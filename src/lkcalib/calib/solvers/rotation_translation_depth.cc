@@ -124,7 +124,7 @@ std::string DescribeCapture(const std::vector<PoseObservation>& observations) {
   double nearest = 1e300, farthest = 0.0;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const PoseObservation& pose : observations) {
-    const Plane plane = pose.plane_in_depth.Canonical();
+    const Plane plane = pose.plane_in_camera.Canonical();
     nearest = std::min(nearest, plane.distance);
     farthest = std::max(farthest, plane.distance);
     mean += plane.normal;
@@ -132,7 +132,8 @@ std::string DescribeCapture(const std::vector<PoseObservation>& observations) {
   mean.normalize();
   double sum = 0.0;
   for (const PoseObservation& pose : observations) {
-    const double angle = std::acos(std::min(1.0, pose.plane_in_depth.Canonical().normal.dot(mean)));
+    const double angle =
+        std::acos(std::min(1.0, pose.plane_in_camera.Canonical().normal.dot(mean)));
     sum += angle * angle;
   }
   const double tilt_deg = std::sqrt(sum / static_cast<double>(observations.size())) * 180.0 / kPi;
@@ -162,13 +163,13 @@ bool RefineJointly(const std::vector<PoseObservation>& observations, double base
     if (options.loss.enabled()) {  // the loss must see each point
       using PerPoint = CorrectedPlaneResidual<Eigen::Dynamic>;
       auto* cost = new ceres::AutoDiffCostFunction<PerPoint, ceres::DYNAMIC, 4, 3, 2>(
-          new PerPoint(HomogeneousPoints(pose), pose.plane_in_depth, baseline_focal),
+          new PerPoint(HomogeneousPoints(pose), pose.plane_in_camera, baseline_focal),
           static_cast<int>(pose.points_in_laser.size()));
       problem->AddResidualBlock(cost, MakeLossFunction(options.loss), q, translation, joint->unit);
     } else {
       using Compressed = CorrectedPlaneResidual<3>;
       auto* cost = new ceres::AutoDiffCostFunction<Compressed, 3, 4, 3, 2>(
-          new Compressed(CompressPose(pose).r_factor, pose.plane_in_depth, baseline_focal));
+          new Compressed(CompressPose(pose).r_factor, pose.plane_in_camera, baseline_focal));
       problem->AddResidualBlock(cost, nullptr, q, translation, joint->unit);
     }
   }

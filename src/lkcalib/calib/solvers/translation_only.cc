@@ -19,7 +19,7 @@ SolverOutcome Solve(const std::vector<PoseObservation>& observations,
     if (options.loss.enabled()) {
       for (const Eigen::Vector2d& point : pose.points_in_laser) {
         problem.AddResidualBlock(OrthogonalTranslationResidual::Create(
-                                     pose.plane_in_depth.normal, pose.plane_in_depth.distance,
+                                     pose.plane_in_camera.normal, pose.plane_in_camera.distance,
                                      point, initial_depth_from_laser.rotation),
                                  MakeLossFunction(options.loss), translation.data());
       }
