@@ -41,9 +41,8 @@ PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContex
 }  // namespace
 
 CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source) {
-  const YAML::Node root = LoadYamlString(text, source);
+  const YAML::Node root = LoadYamlMap(text, source, "a map with format and poses");
   const YamlContext file(source, "");
-  if (!root.IsMap()) file.Fail("document", "a map with format and poses", root);
 
   const std::string format = file.String(file.Require(root, "", "format"), "format");
   if (format != kCorrespondenceFormat) {

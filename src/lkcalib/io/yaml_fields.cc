@@ -132,6 +132,13 @@ YAML::Node LoadYamlString(const std::string& text, const std::string& source) {
   }
 }
 
+YAML::Node LoadYamlMap(const std::string& text, const std::string& source,
+                       const std::string& what) {
+  const YAML::Node root = LoadYamlString(text, source);
+  if (!root.IsMap()) YamlContext(source, "").Fail("document", what, root);
+  return root;
+}
+
 YAML::Node LoadYamlFile(const std::string& path) {
   return LoadYamlString(ReadWholeFile(path, "file"), path);
 }

@@ -45,6 +45,8 @@ void RequireKnownKeys(const YAML::Node& map, const YamlContext& context, const s
 // Loads a YAML file; a missing file or a syntax error is an InputError naming the line.
 YAML::Node LoadYamlFile(const std::string& path);
 YAML::Node LoadYamlString(const std::string& text, const std::string& source);
+// The same, failing ("SOURCE: document: expected `what`") unless the document is a map.
+YAML::Node LoadYamlMap(const std::string& text, const std::string& source, const std::string& what);
 
 // `overlay` merged into `base` (Basalt-style overlays): maps merge key by key,
 // recursively; anything else in the overlay replaces what the base had. Both unchanged.
