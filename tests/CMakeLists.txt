@@ -31,7 +31,7 @@ lkcalib_test(sensor_test sensor/pinhole_camera_test.cc)
 target_link_libraries(sensor_test PRIVATE opencv_calib3d)
 lkcalib_test(extraction_test extraction/extraction_test.cc extraction/floor_plane_test.cc)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc
-             io/dataset_test.cc io/camera_info_yaml_test.cc
+             io/dataset_test.cc io/camera_info_yaml_test.cc io/target_test.cc
              io/calibration_export_test.cc)
 # The URDF export parsed back by urdfdom, the parser ROS uses (Debian liburdfdom-dev).
 find_package(urdfdom REQUIRED)
