@@ -31,11 +31,13 @@ lkcalib_test(sensor_test sensor/pinhole_camera_test.cc)
 target_link_libraries(sensor_test PRIVATE opencv_calib3d)
 lkcalib_test(extraction_test extraction/extraction_test.cc extraction/floor_plane_test.cc)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc
-             io/dataset_test.cc io/camera_info_yaml_test.cc io/target_test.cc
+             io/dataset_test.cc io/camera_info_yaml_test.cc io/target_test.cc io/color_png_test.cc
              io/calibration_export_test.cc)
 # The URDF export parsed back by urdfdom, the parser ROS uses (Debian liburdfdom-dev).
 find_package(urdfdom REQUIRED)
 target_link_libraries(io_test PRIVATE urdfdom::urdfdom_model)
+# Colour PNGs against OpenCV's decoder.
+target_link_libraries(io_test PRIVATE opencv_imgcodecs opencv_imgproc)
 lkcalib_test(cli_test cli/calibrate_command_test.cc cli/calibrate_camera_frame_test.cc)
 lkcalib_test(fusion_test fusion/fuse_scan_test.cc fusion/fusion_metrics_test.cc)
 target_link_libraries(fusion_test PRIVATE lkcalib_fusion)

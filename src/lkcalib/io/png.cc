@@ -30,7 +30,21 @@ void NoFlush(png_structp) {}
 
 }  // namespace
 
-GrayImage ReadGrayPng(const std::string& path) {
+namespace {
+
+// The rows of a PNG as `transform` asks libpng to deliver them: `transform` sees the
+// header (width, height, colour type, bit depth), sets libpng's transformations and
+// returns the bytes a delivered pixel has, or throws (through the caller) by returning 0
+// with `refusal` set. The size is checked here. The caller converts the rows.
+struct DecodedPng {
+  png_uint_32 width = 0, height = 0;
+  int color = 0, depth = 0;
+  size_t bytes_per_pixel = 0;
+  std::vector<unsigned char> buffer;  // height rows of width * bytes_per_pixel
+};
+
+template <typename Transform>
+DecodedPng DecodePng(const std::string& path, Transform&& transform) {
   std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
   if (!file) throw InputError(path + ": cannot open the PNG");
   unsigned char signature[8] = {0};
@@ -44,9 +58,9 @@ GrayImage ReadGrayPng(const std::string& path) {
     png_destroy_read_struct(&png, nullptr, nullptr);
     throw std::runtime_error("libpng: out of memory");
   }
-  GrayImage image;
+  DecodedPng decoded;
   std::vector<png_bytep> rows;
-  std::vector<unsigned char> buffer;
+  std::string refusal;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
     throw InputError(path + ": cannot read a PNG: " + error);
@@ -54,37 +68,81 @@ GrayImage ReadGrayPng(const std::string& path) {
   png_init_io(png, file.get());
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
-  const png_uint_32 width = png_get_image_width(png, info);
-  const png_uint_32 height = png_get_image_height(png, info);
-  const int color = png_get_color_type(png, info);
-  const int depth = png_get_bit_depth(png, info);
-  if (color != PNG_COLOR_TYPE_GRAY || (depth != 8 && depth != 16)) {
+  decoded.width = png_get_image_width(png, info);
+  decoded.height = png_get_image_height(png, info);
+  decoded.color = png_get_color_type(png, info);
+  decoded.depth = png_get_bit_depth(png, info);
+  decoded.bytes_per_pixel = transform(png, info, decoded, &refusal);
+  if (decoded.bytes_per_pixel == 0) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw InputError(path +
-                     ": expected a single-channel 8- or 16-bit grayscale PNG, got colour "
-                     "type " +
-                     std::to_string(color) + ", " + std::to_string(depth) + " bits");
+    throw InputError(path + ": " + refusal);
   }
-  if (width == 0 || height == 0 || width > 16384 || height > 16384) {
+  if (decoded.width == 0 || decoded.height == 0 || decoded.width > 16384 ||
+      decoded.height > 16384) {
     png_destroy_read_struct(&png, &info, nullptr);
     throw InputError(path + ": size: expected 1..16384 pixels a side");
   }
-  const size_t bytes_per_pixel = depth / 8;
-  buffer.resize(static_cast<size_t>(width) * height * bytes_per_pixel);
-  rows.resize(height);
-  for (png_uint_32 v = 0; v < height; ++v) rows[v] = buffer.data() + v * width * bytes_per_pixel;
+  png_read_update_info(png, info);
+  const size_t row_bytes = static_cast<size_t>(decoded.width) * decoded.bytes_per_pixel;
+  if (png_get_rowbytes(png, info) != row_bytes) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw InputError(path + ": cannot read a PNG: unexpected row size");
+  }
+  decoded.buffer.resize(row_bytes * decoded.height);
+  rows.resize(decoded.height);
+  for (png_uint_32 v = 0; v < decoded.height; ++v) rows[v] = decoded.buffer.data() + v * row_bytes;
   png_read_image(png, rows.data());
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
-  image.width = static_cast<int>(width);
-  image.height = static_cast<int>(height);
-  image.bit_depth = depth;
-  image.values.resize(static_cast<size_t>(width) * height);
+  return decoded;
+}
+
+}  // namespace
+
+GrayImage ReadGrayPng(const std::string& path) {
+  const DecodedPng decoded =
+      DecodePng(path, [](png_structp, png_infop, const DecodedPng& header, std::string* refusal) {
+        if (header.color != PNG_COLOR_TYPE_GRAY || (header.depth != 8 && header.depth != 16)) {
+          *refusal = "expected a single-channel 8- or 16-bit grayscale PNG, got colour type " +
+                     std::to_string(header.color) + ", " + std::to_string(header.depth) + " bits";
+          return size_t{0};
+        }
+        return static_cast<size_t>(header.depth / 8);
+      });
+  GrayImage image;
+  image.width = static_cast<int>(decoded.width);
+  image.height = static_cast<int>(decoded.height);
+  image.bit_depth = decoded.depth;
+  image.values.resize(static_cast<size_t>(decoded.width) * decoded.height);
+  const std::vector<unsigned char>& buffer = decoded.buffer;
   for (size_t i = 0; i < image.values.size(); ++i) {
-    image.values[i] = depth == 16
+    image.values[i] = decoded.depth == 16
                           ? static_cast<std::uint16_t>(buffer[2 * i] << 8 | buffer[2 * i + 1])
                           : buffer[i];
   }
+  return image;
+}
+
+ColorImage ReadColorPng(const std::string& path) {
+  const DecodedPng decoded =
+      DecodePng(path, [](png_structp png, png_infop info, const DecodedPng& header, std::string*) {
+        // Every PNG colour type and depth (PNG specification, 11.2.2) to 8-bit RGB: the
+        // palette and transparency expanded, grey copied to the three channels, alpha
+        // dropped (no compositing), 16-bit samples cut to their high byte.
+        if (header.color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+        if (header.color == PNG_COLOR_TYPE_GRAY && header.depth < 8)
+          png_set_expand_gray_1_2_4_to_8(png);
+        if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+        if (header.depth == 16) png_set_strip_16(png);  // the high byte, as OpenCV reads it
+        if (header.color == PNG_COLOR_TYPE_GRAY || header.color == PNG_COLOR_TYPE_GRAY_ALPHA)
+          png_set_gray_to_rgb(png);
+        png_set_strip_alpha(png);
+        return size_t{3};
+      });
+  ColorImage image;
+  image.width = static_cast<int>(decoded.width);
+  image.height = static_cast<int>(decoded.height);
+  image.rgb = decoded.buffer;
   return image;
 }
 
