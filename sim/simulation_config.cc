@@ -99,7 +99,7 @@ const YamlFieldTable<Furniture> kFurnitureSizes = {
 };
 
 Furniture ReadFurniture(const YAML::Node& node, const YamlContext& context, const std::string& name,
-                        YAML::Node resolved) {
+                        const YAML::Node& resolved) {
   const YamlSection item(node, context, name, KeysOf(kFurnitureSizes, {"kind"}), resolved);
   Furniture piece;
   item.Get("kind", &piece.kind);

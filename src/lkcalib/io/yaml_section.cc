@@ -5,7 +5,7 @@
 namespace lkcalib {
 
 YamlSection::YamlSection(const YAML::Node& node, const YamlContext& context, std::string name,
-                         const std::set<std::string>& keys, YAML::Node resolved)
+                         const std::set<std::string>& keys, const YAML::Node& resolved)
     : node_(node), context_(context), name_(std::move(name)), resolved_(resolved) {
   present_ = node_.IsDefined() && !node_.IsNull();
   if (!present_) return;

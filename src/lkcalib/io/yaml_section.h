@@ -42,7 +42,7 @@ class YamlSection {
   // `node` may be absent or null (every key takes its default); otherwise a map whose keys
   // are all in `keys`. `name` prefixes fields in errors ("laser.beams"); "" at the top.
   YamlSection(const YAML::Node& node, const YamlContext& context, std::string name,
-              const std::set<std::string>& keys, YAML::Node resolved);
+              const std::set<std::string>& keys, const YAML::Node& resolved);
 
   // Reads `key` into `value` when present (the one-line error otherwise), checks a number
   // against [min, max] ("expected MIN..MAX"), and records the value in `resolved`.
