@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/kinect_model.h"
 #include "lkcalib/synthetic/synthetic_correspondences.h"
 #include "lkcalib/synthetic/target_pose_sampler.h"
+#include "sim/kinect_model.h"
 #include "sim/targets.h"
 
 namespace lkcalib::sim {

@@ -40,8 +40,9 @@ class RecordCommand : public lkcalib::CliTest {
   // Starts the emulator on a pty serving `pose`'s scan; returns its /dev/pts path.
   std::string StartEmulator(const std::string& faults) {
     const std::string log = Path("emulator.txt");
-    const std::string command = kBuild + "/emulators/lkcalib-scip2-emulator --dataset " + Path("sim") +
-                                " --pose 0 " + faults + " > " + log + " 2>&1 & echo $!";
+    const std::string command = kBuild + "/emulators/lkcalib-scip2-emulator --dataset " +
+                                Path("sim") + " --pose 0 " + faults + " > " + log +
+                                " 2>&1 & echo $!";
     FILE* pipe = popen(command.c_str(), "r");
     char pid[32] = {0};
     if (fgets(pid, sizeof(pid), pipe) == nullptr) pid[0] = 0;
