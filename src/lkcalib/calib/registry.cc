@@ -178,8 +178,14 @@ MethodsOutcome RunMethods(const std::vector<PoseObservation>& observations,
                           OnFailure on_failure) {
   MethodsOutcome outcome;
   std::string error;
-  if (!options.Check(&error)) {
+  if (!options.Check(&error)) {  // no method runs: each run carries the refusal
     outcome.failure = "solver options: " + error;
+    for (const std::string& method : methods) {
+      MethodRun refused;
+      refused.method = method;
+      refused.failure = outcome.failure;
+      outcome.runs.push_back(refused);
+    }
     return outcome;
   }
   LinearStart linear(observations, options);

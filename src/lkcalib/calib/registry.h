@@ -56,7 +56,8 @@ struct MethodRun {
 
 struct MethodsOutcome {
   std::vector<SolverResult> results;  // the requested methods in table order; empty on failure
-  std::vector<MethodRun> runs;        // every method run, in the order requested
+  std::vector<MethodRun> runs;        // every method run, in the order requested (refused
+                                      // options: every method, each with the refusal)
   std::string failure;                // the first method that could not solve, and why
   std::string failed_method;          // its name; empty when the options were refused
   bool ok() const { return failure.empty(); }

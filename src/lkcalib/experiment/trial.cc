@@ -8,7 +8,6 @@
 
 #include "lkcalib/calib/cramer_rao_bound.h"
 #include "lkcalib/calib/registry.h"
-#include "lkcalib/calib/solvers/linear.h"
 #include "lkcalib/eval/metrics.h"
 #include "lkcalib/geometry/transform_error.h"
 #include "sim/laser_model.h"
@@ -45,15 +44,7 @@ std::vector<MethodTrial> SolveAll(const std::vector<PoseObservation>& observatio
                                   const std::vector<std::string>& methods,
                                   const SolverOptions& options) {
   std::vector<MethodTrial> trials;
-  MethodsOutcome outcome = RunMethods(observations, methods, options, OnFailure::kContinue);
-  if (outcome.runs.empty() && !outcome.failure.empty()) {  // the options were refused
-    for (const std::string& method : methods) {
-      MethodRun refused;
-      refused.method = method;
-      refused.failure = outcome.failure;
-      outcome.runs.push_back(refused);
-    }
-  }
+  const MethodsOutcome outcome = RunMethods(observations, methods, options, OnFailure::kContinue);
   for (const MethodRun& run : outcome.runs) {
     const std::string& method = run.method;
     const std::optional<SolverResult>& result = run.result;

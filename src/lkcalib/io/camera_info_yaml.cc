@@ -72,7 +72,8 @@ CameraInfoFile ParseCameraInfoYaml(const std::string& text, const std::string& s
     }
   } else {
     const bool fisheye = camera.distortion == LensDistortion::kEquidistant;
-    if (d.size() > (fisheye ? 4u : 5u) || (fisheye && d.size() != 4)) {
+    const size_t count = CoefficientCount(camera.distortion);
+    if (d.size() > count || (fisheye && d.size() != count)) {
       context.Fail("distortion_coefficients",
                    std::string("expected ") +
                        (fisheye ? "exactly 4 (k1..k4)" : "at most 5 (k1 k2 p1 p2 k3)") + " for " +
@@ -103,14 +104,17 @@ std::string FormatCameraInfoYaml(const std::string& camera_name, const PinholeCa
   const double k[9] = {camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1};
   const double r[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   const double p[12] = {camera.fx, 0, camera.cx, 0, 0, camera.fy, camera.cy, 0, 0, 0, 1, 0};
-  const bool fisheye = camera.distortion == LensDistortion::kEquidistant;
-  const int count = fisheye ? 4 : 5;
+  // No distortion is written as camera_calibration writes it: plumb_bob, all zero.
+  const LensDistortion model = camera.distortion == LensDistortion::kNone
+                                   ? LensDistortion::kBrownConrady
+                                   : camera.distortion;
+  const int count = CoefficientCount(model);
   std::ostringstream out;
   out << "image_width: " << camera.width << "\n"
       << "image_height: " << camera.height << "\n"
       << "camera_name: " << camera_name << "\n"
       << "camera_matrix:\n  rows: 3\n  cols: 3\n  data: [" << Row(k, 9) << "]\n"
-      << "distortion_model: " << (fisheye ? "equidistant" : "plumb_bob") << "\n"
+      << "distortion_model: " << ToString(model) << "\n"
       << "distortion_coefficients:\n  rows: 1\n  cols: " << count << "\n  data: ["
       << Row(camera.coefficients.data(), count) << "]\n"
       << "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: [" << Row(r, 9) << "]\n"

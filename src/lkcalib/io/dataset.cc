@@ -108,9 +108,7 @@ void ParseColor(const YAML::Node& node, const YamlContext& file, const std::stri
       file.Fail(field + ".distortion",
                 "expected none, plumb_bob or equidistant, got '" + name + "'");
     camera->distortion = *model;
-    const int count = *model == LensDistortion::kBrownConrady  ? 5
-                      : *model == LensDistortion::kEquidistant ? 4
-                                                               : 0;
+    const int count = CoefficientCount(*model);
     if (count > 0) {
       const std::vector<double> c = file.FiniteVector(file.Require(node, field, "coefficients"),
                                                       field + ".coefficients", count);
@@ -235,9 +233,7 @@ std::string FormatStream(const DatasetStream& stream) {
     const PinholeCamera& c = stream.camera;
     FormatPinhole(c, out);
     out << ", distortion: " << ToString(c.distortion);
-    const int count = c.distortion == LensDistortion::kBrownConrady  ? 5
-                      : c.distortion == LensDistortion::kEquidistant ? 4
-                                                                     : 0;
+    const int count = CoefficientCount(c.distortion);
     if (count > 0) {
       out << ", coefficients: [";
       for (int k = 0; k < count; ++k) out << (k ? ", " : "") << RoundTrip(c.coefficients[k]);

@@ -27,6 +27,10 @@ enum class LensDistortion {
 // "none", "plumb_bob", "equidistant" (camera_info's names); Parse is empty on another name.
 std::string ToString(LensDistortion model);
 std::optional<LensDistortion> ParseLensDistortion(const std::string& name);
+// The coefficients the model reads: 5, 4, or 0 for none.
+inline int CoefficientCount(LensDistortion model) {
+  return model == LensDistortion::kBrownConrady ? 5 : model == LensDistortion::kEquidistant ? 4 : 0;
+}
 
 struct PinholeCamera {
   int width = 640, height = 480;
@@ -48,9 +52,6 @@ struct PinholeCamera {
   // Undistort is.
   std::optional<Eigen::Vector3d> Unproject(const Eigen::Vector2d& pixel) const;
 
-  bool InImage(const Eigen::Vector2d& pixel) const {
-    return pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() <= width - 1 && pixel.y() <= height - 1;
-  }
   // Positive size (at most 16384) and focal lengths, finite principal point and
   // coefficients; `error` says which is not.
   bool Check(std::string* error) const;
