@@ -24,15 +24,17 @@ lkcalib_test(calib_test
   calib/cost_functions_test.cc
   calib/observability_test.cc
   calib/pose_rejection_test.cc
-  calib/registry_test.cc)
-lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wallis_test.cc)
+  calib/registry_test.cc
+  calib/solver_test.cc)
+lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wallis_test.cc
+  eval/calibration_report_test.cc)
 # The camera model against OpenCV's projections (the reference of both distortion models).
 lkcalib_test(sensor_test sensor/pinhole_camera_test.cc)
 target_link_libraries(sensor_test PRIVATE opencv_calib3d)
 lkcalib_test(extraction_test extraction/extraction_test.cc extraction/floor_plane_test.cc)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc
              io/dataset_test.cc io/camera_info_yaml_test.cc io/target_test.cc io/color_png_test.cc
-             io/calibration_export_test.cc)
+             io/calibration_export_test.cc io/yaml_section_test.cc)
 # The URDF export parsed back by urdfdom, the parser ROS uses (Debian liburdfdom-dev).
 find_package(urdfdom REQUIRED)
 target_link_libraries(io_test PRIVATE urdfdom::urdfdom_model)

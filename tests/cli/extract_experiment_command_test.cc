@@ -80,7 +80,7 @@ TEST_F(PipelineCommands, RtDepthFindsTheUnitAndExtractAppliesIt) {
   const CommandRun calibrate = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
                                        " --methods rt,rt-depth --output " + Path("cal.yaml"));
   ASSERT_EQ(calibrate.exit_code, 0) << calibrate.err;
-  EXPECT_NE(calibrate.out.find("depth unit: scale"), std::string::npos) << calibrate.out;
+  EXPECT_NE(calibrate.out.find("depth_correction: scale "), std::string::npos) << calibrate.out;
   const lkcalib::Dataset dataset = lkcalib::ReadDataset(Path("ds"));
   const YAML::Node methods = YAML::LoadFile(Path("cal.yaml"))["methods"];
   const YAML::Node unit = methods["rt-depth"]["depth_correction"];
@@ -177,6 +177,23 @@ TEST_F(PipelineCommands, BadExperimentConfigExits2) {
   EXPECT_NE(run.err.find("e.yaml: table3: expected names listed in targets, got 'b'"),
             std::string::npos)
       << run.err;
+  const std::string targets = "targets:\n  - name: a\n    simulate: x.yaml\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"format: lkcalib-experiment/2\n" + targets,
+       "e.yaml: format: expected 'lkcalib-experiment/1', got 'lkcalib-experiment/2'"},
+      {"format: lkcalib-experiment/1\n" + targets + "figure_pose: -2\n",
+       "e.yaml: figure_pose: expected 0..100000, got -2"},
+      {"format: lkcalib-experiment/1\n" + targets + "leave_one_pose_out: perhaps\n",
+       "e.yaml: leave_one_pose_out: expected"},
+      {"format: lkcalib-experiment/1\n" + targets + "figure_poses: 1\n",
+       "e.yaml: figure_poses: unknown key"},
+  };
+  for (const auto& [text, expected] : cases) {
+    std::ofstream(Path("e.yaml")) << text;
+    const CommandRun bad = Lkcalib("experiment " + Path("e.yaml") + " --out " + Path("out"));
+    EXPECT_EQ(bad.exit_code, 2) << text;
+    EXPECT_NE(bad.err.find(expected), std::string::npos) << bad.err;
+  }
 }
 
 // Each pipeline subcommand's help names the options the README documents for it.

@@ -170,6 +170,12 @@ TEST(FusionExperiment, ABadConfigNamesTheFileAndTheField) {
            "/experiments/sim/paper_rig.yaml}]\n",
        "scene.robot_height: expected > 0"},
       {header, "scenarios"},
+      {"format: lkcalib-fusion/2\n" + header.substr(header.find('\n') + 1) + table,
+       "format: expected 'lkcalib-fusion/1', got 'lkcalib-fusion/2'"},
+      {header + table + "detection_tolerance: 2\n", "detection_tolerance: expected 0-1 m"},
+      {header + table + "figure_pose: -1\n", "figure_pose: expected 0..100000, got -1"},
+      {header + table + "fusion: {pixel_stride: 0}\n", "fusion.pixel_stride: expected 1..16"},
+      {header + table + "fusion: {floor: tiles}\n", "fusion.floor: expected 'band' or 'ransac'"},
   };
   for (const Case& c : cases) {
     const fs::path config = out / "bad.yaml";

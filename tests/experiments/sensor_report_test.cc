@@ -112,6 +112,27 @@ TEST(SensorReport, ABadConfigNamesTheFileAndTheField) {
     EXPECT_NE(message.find("sensors.yaml"), std::string::npos) << message;
     EXPECT_NE(message.find("laser.scans"), std::string::npos) << message;
   }
+  // Each key of the field tables, checked where it is read.
+  const std::pair<std::pair<std::string, std::string>, std::string> cases[] = {
+      {{"  window_px: 60", "  window_px: 300"}, "depth.window_px: expected 4..200, got 300"},
+      {{"  distances: [0.85,", "  distances: [0.1,"},
+       "depth.distances: values in [0.3, 10], got 0.10000000000000001"},
+      {{"seed: 1\n", "seed: -1\n"}, "seed: expected 0..2147483647, got -1"},
+      {{"  erosion_px: 4", "  erosion_pix: 4"}, "captures.erosion_pix: unknown key"},
+      {{"  dropout_onset_fraction: 0.05", "  dropout_onset_fraction: 1.5"},
+       "laser.dropout_onset_fraction: expected a fraction in (0, 1)"},
+      {{"  dropout_anchor_deg: 30", "  dropout_anchor: 30"}, "laser.dropout_anchor: unknown key"},
+      {{"amplitude: 0.0576}", "amplitude: 0}"}, "laser.crenel_anchor: expected range > 0.3 m"},
+  };
+  for (const auto& [edit, expected] : cases) {
+    const std::string bad = EditedConfig("bad_field", {edit});
+    try {
+      BuildSensorReport(bad, "test");
+      ADD_FAILURE() << "accepted: " << edit.second;
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+    }
+  }
 }
 
 }  // namespace

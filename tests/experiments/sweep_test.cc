@@ -11,6 +11,7 @@
 
 #include "lkcalib/calib/cramer_rao_bound.h"
 #include "lkcalib/common/error.h"
+#include "lkcalib/experiment/sweep_store.h"
 #include "lkcalib/experiment/trial.h"
 #include "lkcalib/io/dataset.h"
 #include "lkcalib/io/yaml_fields.h"
@@ -146,6 +147,22 @@ TEST(Sweep, BadConfigsNameTheFileAndTheField) {
                                                "trials: 2\nseed: 1\n"))
                 .find("sweep.yaml"),
             std::string::npos);
+  // Each key of the field tables, checked where it is read.
+  const std::string factors = "factors:\n  - {key: poses, values: [8]}\n";
+  EXPECT_NE(ErrorOf(WriteConfig(folder, head + factors + "trials: 0\nseed: 1\n"))
+                .find("sweep.yaml: trials: expected 1..1000000, got 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(WriteConfig(folder, head + factors + "trials: 2\nseed: -3\n"))
+                .find("sweep.yaml: seed: expected 0..2147483647, got -3"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(WriteConfig(folder, "format: lkcalib-sweep/1\nbase:\n  generate: {poses: 2}\n" +
+                                            factors + "trials: 2\nseed: 1\n"))
+                .find("poses: expected 3..1000, got 2"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(WriteConfig(folder, "format: lkcalib-sweep/1\nbase:\n  generate: {pose: 8}\n" +
+                                            factors + "trials: 2\nseed: 1\n"))
+                .find("base.generate.pose: unknown key"),
+            std::string::npos);
 }
 
 TEST(Sweep, ResumingWithAnotherConfigIsRefusedAndTheStoreKept) {
@@ -174,6 +191,27 @@ TEST(Sweep, ResumingWithAnotherConfigIsRefusedAndTheStoreKept) {
 
 // A store written by an older lkcalib (another table layout) is refused by name on
 // --resume and by sweep-merge, never half-read.
+// The store keeps each method's extra-parameter errors by name and gives them back in the
+// order written, and none to a method that had none.
+TEST(Sweep, TheStoreKeepsEachMethodsExtraErrorsByName) {
+  const testing::TempFolder folder("sweep_store_extras");
+  SqliteDatabase db((folder.path() / "trials.sqlite").string());
+  CreateSweepSchema(&db);
+  StoredTrial trial;
+  trial.setting = 2;
+  trial.trial = 5;
+  trial.methods.resize(2);
+  trial.methods[0].method = "rt";
+  trial.methods[1].method = "rt-depth";
+  trial.methods[1].extra_errors = {{"scale", -0.00125}, {"disparity_offset_px", 0.0625}};
+  InsertTrial(&db, trial);
+  const std::vector<StoredTrial> read = ReadTrials(&db);
+  ASSERT_EQ(read.size(), 1u);
+  ASSERT_EQ(read[0].methods.size(), 2u);
+  EXPECT_TRUE(read[0].methods[0].extra_errors.empty());
+  EXPECT_EQ(read[0].methods[1].extra_errors, trial.methods[1].extra_errors);
+}
+
 TEST(Sweep, AStoreOfAnOlderLayoutIsRefused) {
   const fs::path folder = TempFolder("old_store");
   const std::string config =
@@ -200,8 +238,8 @@ TEST(Sweep, AStoreOfAnOlderLayoutIsRefused) {
       FAIL() << "expected an InputError";
     } catch (const InputError& error) {
       EXPECT_NE(std::string(error.what())
-                    .find("trials.sqlite: format: expected lkcalib-sweep-store/2, got "
-                          "lkcalib-sweep-store/1"),
+                    .find(std::string("trials.sqlite: format: expected ") + kSweepStoreFormat +
+                          ", got lkcalib-sweep-store/1"),
                 std::string::npos)
           << error.what();
     }

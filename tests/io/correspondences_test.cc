@@ -140,7 +140,12 @@ TEST(ParseCorrespondences, MalformedFilesNameFilePoseAndField) {
       {Replace(kValid, "units: m", "units: mm"), "c.yaml: units: expected 'm'"},
       {Replace(kValid, "frame_plane: depth", "frame_plane: world"),
        "c.yaml: frame_plane: expected 'depth' or 'camera'"},
-      {Replace(kValid, "poses:", "poses: 3\nx:"), "c.yaml: poses: expected a list of poses"},
+      {Replace(kValid, "poses:", "poses: 3\nposes_old:"), "c.yaml: poses_old: unknown key"},
+      {Replace(kValid, "units: m", "units: m\ndepth_camera: {fx: 575.8, fy: 575.8, cx: 320}"),
+       "c.yaml: depth_camera.cy: missing key 'cy'"},
+      {Replace(kValid, "units: m",
+               "units: m\ndepth_camera: {fx: 575.8, fy: 575.8, cx: 320, cy: 240, baseline: 0}"),
+       "c.yaml: depth_camera.baseline: expected > 0"},
       {"format: [unclosed", "c.yaml: line 1: YAML syntax error"},
       {"", "c.yaml: document: expected a map"},
   };

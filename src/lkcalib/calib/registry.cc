@@ -32,6 +32,20 @@ const std::vector<SolverSpec>& SolverTable() {
   return table;
 }
 
+std::vector<ExtraColumn> ExtraParameterColumns() {
+  std::vector<ExtraColumn> columns;
+  for (const SolverSpec& solver : SolverTable()) {
+    if (!solver.extras) continue;
+    bool seen = false;
+    for (const ExtraColumn& column : columns) seen = seen || column.spec == solver.extras;
+    if (seen) continue;
+    for (size_t p = 0; p < solver.extras->parameters.size(); ++p) {
+      columns.push_back({solver.extras, p});
+    }
+  }
+  return columns;
+}
+
 const SolverSpec* FindSolver(const std::string& name) {
   for (const SolverSpec& spec : SolverTable()) {
     if (spec.name == name) return &spec;

@@ -18,6 +18,15 @@ namespace lkcalib {
 const std::vector<SolverSpec>& SolverTable();
 // The table row of a method; null when there is none of that name.
 const SolverSpec* FindSolver(const std::string& name);
+
+// One extra parameter of a solver of the table (SolverSpec::extras): the columns the tables
+// and the sweeps give them, in the table's order, whether or not the solver runs.
+struct ExtraColumn {
+  const ExtraParametersSpec* spec;
+  size_t parameter;
+  const ExtraParameterSpec& declared() const { return spec->parameters[parameter]; }
+};
+std::vector<ExtraColumn> ExtraParameterColumns();
 // The methods built here, in table order.
 std::vector<std::string> AvailableMethodNames();
 // Every method of the table, "linear, t, ...", for help texts and messages.

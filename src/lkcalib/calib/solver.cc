@@ -1,5 +1,6 @@
 #include "lkcalib/calib/solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -45,12 +46,50 @@ std::optional<RobustLoss> RobustLoss::Parse(const std::string& text, std::string
 std::vector<PoseObservation> CorrectedObservations(const std::vector<PoseObservation>& observations,
                                                    const SolverResult& result) {
   std::vector<PoseObservation> corrected = observations;
-  if (!result.depth_correction) return corrected;
-  const DepthUnitResult& unit = *result.depth_correction;
-  for (PoseObservation& pose : corrected) {
-    pose.plane_in_camera = CorrectPlane(pose.plane_in_camera, unit.correction, unit.baseline_focal);
+  if (result.extras && result.extras->spec->correct) {
+    result.extras->spec->correct(*result.extras, &corrected);
   }
   return corrected;
+}
+
+std::string ExtraParametersSpec::ErrorColumn(size_t parameter, const std::string& suffix) const {
+  const ExtraParameterSpec& p = parameters.at(parameter);
+  return std::string(p.label) + "_err" + suffix + (*p.unit ? std::string("_") + p.unit : "");
+}
+
+void ExtraParameters::FillFromCovariance() {
+  static const char* const kExtrinsicNames[6] = {"rx", "ry", "rz", "tx", "ty", "tz"};
+  if (!covariance) return;
+  const Eigen::MatrixXd& c = *covariance;
+  for (size_t i = 0; i < estimates.size(); ++i) {
+    const int row = 6 + static_cast<int>(i);
+    ExtraEstimate& e = estimates[i];
+    e.std_dev = std::sqrt(std::max(0.0, c(row, row)));
+    e.max_correlation = 0.0;
+    e.correlated_with.clear();
+    if (!(e.std_dev > 0)) continue;
+    for (int k = 0; k < 6; ++k) {
+      const double sk = std::sqrt(std::max(0.0, c(k, k)));
+      if (!(sk > 0)) continue;
+      const double correlation = std::abs(c(row, k)) / (sk * e.std_dev);
+      if (correlation > e.max_correlation) {
+        e.max_correlation = correlation;
+        e.correlated_with = kExtrinsicNames[k];
+      }
+    }
+  }
+}
+
+ExtraTruth ExtraErrors(const ExtraParameters& extras, const ExtraTruth& truth) {
+  ExtraTruth errors;
+  for (size_t i = 0; i < extras.spec->parameters.size(); ++i) {
+    for (const auto& [name, value] : truth) {
+      if (name == extras.spec->parameters[i].name) {
+        errors.emplace_back(name, extras.estimates[i].value - value);
+      }
+    }
+  }
+  return errors;
 }
 
 bool SolverOptions::Check(std::string* error) const {

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "lkcalib/correspondences/pose_observation.h"
-#include "lkcalib/geometry/depth_correction.h"
 #include "lkcalib/geometry/rigid_transform.h"
 
 namespace lkcalib {
@@ -60,23 +59,68 @@ struct SolverOptions {
   bool Check(std::string* error) const;
 };
 
-// What `rt-depth` found about the depth camera itself (geometry/depth_correction.h).
-struct DepthUnitResult {
-  DepthCorrection correction;
-  double baseline_focal = 0.0;  // b f of the nominal constants the correction applies to
-  double scale_sd = 0.0, offset_sd_px = 0.0;  // from the 8x8 covariance (0 when not computed)
-  // Largest |correlation| of the scale and of the offset with one of the extrinsic's six
-  // parameters, and that parameter's name (rx, ry, rz, tx, ty, tz).
-  double scale_max_correlation = 0.0, offset_max_correlation = 0.0;
-  std::string scale_correlated_with, offset_correlated_with;
-  // Covariance of (rotation vector, t, scale, offset), in that order.
-  std::optional<Eigen::Matrix<double, 8, 8>> covariance;
-  // False when the scale's or the offset's standard deviation is above the spread of real
-  // units (SolverOptions::depth_unit): the extrinsic stands, the correction should not be
-  // applied; `warning` says why and what the capture lacks.
+struct ExtraParameters;
+
+// A parameter a solver estimates beside the extrinsic (rt-depth's unit scale and disparity
+// offset), declared by the solver (SolverSpec::extras): the calibration writer, the tables
+// and the sweeps carry it by these names without knowing the solver.
+struct ExtraParameterSpec {
+  const char* name;   // its key in the calibration file ("disparity_offset_px")
+  const char* label;  // in tables and prose ("offset"): columns LABEL_err[_UNIT]
+  const char* unit;   // "" or the unit of the label's columns and prose ("px")
+  int decimals;       // digits after the point in prose
+  const char* doc;    // "" or the comment after its value in the calibration file
+};
+
+// A solver's extra parameters as a whole, and where the calibration file keeps them.
+struct ExtraParametersSpec {
+  const char* key;      // the method's map that holds them ("depth_correction")
+  const char* doc;      // its comment there
+  const char* what;     // in prose, after "which estimates": "the depth unit's focal scale and ..."
+  const char* subject;  // in prose, the thing they describe: "the depth unit"
+  std::vector<ExtraParameterSpec> parameters;
+  // Fixed inputs the estimate refers to (rt-depth's nominal b fx), written beside it.
+  std::vector<ExtraParameterSpec> constants;
+  const char* determined_doc;  // the comment after `determined:`
+  const char* undetermined;    // in prose, when the capture did not determine them
+  // How a result sees the observations (rt-depth: the planes corrected by its unit); null
+  // when the parameters leave them as measured.
+  void (*correct)(const ExtraParameters& extras, std::vector<PoseObservation>* observations);
+  // Column names LABEL_err[_UNIT]; with `suffix` ("_rms") before the unit.
+  std::string ErrorColumn(size_t parameter, const std::string& suffix = "") const;
+};
+
+// One extra parameter as found.
+struct ExtraEstimate {
+  double value = 0.0;
+  double std_dev = 0.0;  // from the covariance (0 when not computed)
+  // Largest |correlation| with one of the extrinsic's six parameters, and its name (rx, ry,
+  // rz, tx, ty, tz; empty when there is none).
+  double max_correlation = 0.0;
+  std::string correlated_with;
+};
+
+// What a solver found of its extra parameters.
+struct ExtraParameters {
+  const ExtraParametersSpec* spec = nullptr;
+  std::vector<ExtraEstimate> estimates;  // in spec->parameters' order
+  std::vector<double> constants;         // in spec->constants' order
+  // Of (rotation vector, t, the parameters in order): (6 + n) x (6 + n).
+  std::optional<Eigen::MatrixXd> covariance;
+  // False when the capture leaves the parameters less certain than what is known of them
+  // without it: the extrinsic stands, the parameters should not be used; `warning` says
+  // why and what the capture lacks.
   bool determined = true;
   std::string warning;
+  // The standard deviations and correlations of `estimates` from `covariance`.
+  void FillFromCovariance();
 };
+
+// The true values of extra parameters by name (a simulated capture's), to compare with.
+using ExtraTruth = std::vector<std::pair<std::string, double>>;
+
+// found - true for each parameter of `extras` that `truth` names, by parameter name.
+ExtraTruth ExtraErrors(const ExtraParameters& extras, const ExtraTruth& truth);
 
 struct SolverResult {
   std::string method;
@@ -90,13 +134,13 @@ struct SolverResult {
   // Covariance of (rotation vector in the depth frame [rad], translation [m]), rows and
   // columns in that order; left empty by solvers that do not compute it.
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;
-  // Set by solvers that also estimate the depth camera's own error (rt-depth): the planes
-  // this transform fits are the measured ones corrected by it (CorrectedObservations).
-  std::optional<DepthUnitResult> depth_correction;
+  // Set by solvers that estimate more than the extrinsic (rt-depth: the depth unit's error,
+  // and the planes this transform fits are the measured ones corrected by it).
+  std::optional<ExtraParameters> extras;
 };
 
-// The observations as `result` sees them: the planes corrected by its depth correction,
-// when it has one (how every error of an rt-depth result is measured); otherwise a copy.
+// The observations as `result` sees them: corrected by its extra parameters when they
+// correct them (how every error of an rt-depth result is measured); otherwise a copy.
 std::vector<PoseObservation> CorrectedObservations(const std::vector<PoseObservation>& observations,
                                                    const SolverResult& result);
 
@@ -126,6 +170,7 @@ struct SolverSpec {
   bool needs_depth_camera;    // needs SolverOptions::depth_unit.baseline_focal (rt-depth)
   SolveFunction solve;        // null when the solver was not built
   const char* not_built_reason = "";
+  const ExtraParametersSpec* extras = nullptr;  // what it estimates beside the extrinsic
   bool available() const { return solve != nullptr; }
 };
 

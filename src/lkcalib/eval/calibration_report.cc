@@ -35,6 +35,44 @@ std::string Stats(const SummaryStatistics& stats) {
          ", min: " + RoundTrip(stats.min) + ", max: " + RoundTrip(stats.max) + "}";
 }
 
+std::string Commented(const char* doc) { return *doc ? std::string("   # ") + doc : ""; }
+
+// A solver's extra parameters under their key, as its spec names and documents them.
+std::string ExtraParametersYaml(const ExtraParameters& extras) {
+  const ExtraParametersSpec& spec = *extras.spec;
+  std::ostringstream out;
+  out << "    " << spec.key << ":" << Commented(spec.doc) << "\n";
+  for (size_t i = 0; i < extras.estimates.size(); ++i) {
+    out << "      " << spec.parameters[i].name << ": " << RoundTrip(extras.estimates[i].value)
+        << Commented(spec.parameters[i].doc) << "\n";
+  }
+  for (size_t i = 0; i < extras.constants.size(); ++i) {
+    out << "      " << spec.constants[i].name << ": " << RoundTrip(extras.constants[i])
+        << Commented(spec.constants[i].doc) << "\n";
+  }
+  out << "      determined: " << (extras.determined ? "true" : "false")
+      << Commented(spec.determined_doc) << "\n";
+  std::string std_dev, correlation, order = "rx, ry, rz, tx, ty, tz";
+  for (size_t i = 0; i < extras.estimates.size(); ++i) {
+    const ExtraEstimate& e = extras.estimates[i];
+    const std::string name = spec.parameters[i].name;
+    std_dev += (i ? ", " : "") + name + ": " + RoundTrip(e.std_dev);
+    correlation += (i ? ", " : "") + name + ": {value: " + RoundTrip(e.max_correlation) +
+                   ", parameter: " + (e.correlated_with.empty() ? "none" : e.correlated_with) + "}";
+    order += ", " + name;
+  }
+  out << "      std_dev: {" << std_dev << "}\n";
+  out << "      max_correlation_with_extrinsic: {" << correlation << "}\n";
+  if (extras.covariance) {
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> covariance =
+        *extras.covariance;
+    out << "      covariance_order: [" << order << "]\n";
+    out << "      covariance: "
+        << List(Eigen::Map<const Eigen::VectorXd>(covariance.data(), covariance.size())) << "\n";
+  }
+  return out.str();
+}
+
 }  // namespace
 
 CalibrationReport BuildCalibrationReport(const std::vector<PoseObservation>& all,
@@ -99,19 +137,29 @@ std::string FormatTable(const CalibrationReport& report) {
           << std::setprecision(1) << error.translation_mm() << " mm";
     }
     out << "\n";
-    if (r.depth_correction) {
-      const DepthUnitResult& unit = *r.depth_correction;
-      out << "         depth unit: scale " << std::setprecision(5) << unit.correction.scale
-          << " +- " << unit.scale_sd << " (focal " << std::setprecision(4)
-          << 100.0 * (unit.correction.scale - 1.0) << " % off nominal), disparity offset "
-          << std::setprecision(3) << unit.correction.disparity_offset_px << " +- "
-          << unit.offset_sd_px << " px; largest correlation with the extrinsic "
-          << std::setprecision(2) << unit.scale_max_correlation << " (scale, "
-          << unit.scale_correlated_with << ") and " << unit.offset_max_correlation << " (offset, "
-          << unit.offset_correlated_with << ")\n";
-      if (!unit.determined) {
-        out << "         WARNING: " << unit.warning
-            << ". Its extrinsic stands; its correction should not be applied.\n";
+    if (r.extras) {
+      const ExtraParameters& extras = *r.extras;
+      const ExtraParametersSpec& spec = *extras.spec;
+      out << "         " << spec.key << ":";
+      for (size_t i = 0; i < extras.estimates.size(); ++i) {
+        const ExtraParameterSpec& p = spec.parameters[i];
+        const ExtraEstimate& e = extras.estimates[i];
+        out << (i ? "," : "") << " " << p.label << " " << std::setprecision(p.decimals) << e.value
+            << " +- " << e.std_dev << (*p.unit ? " " : "") << p.unit;
+      }
+      out << "; largest correlation with the extrinsic" << std::setprecision(2);
+      for (size_t i = 0; i < extras.estimates.size(); ++i) {
+        const ExtraEstimate& e = extras.estimates[i];
+        out << (i == 0                             ? " "
+                : i + 1 == extras.estimates.size() ? " and "
+                                                   : ", ")
+            << e.max_correlation << " (" << spec.parameters[i].label << ", "
+            << (e.correlated_with.empty() ? "none" : e.correlated_with) << ")";
+      }
+      out << "\n";
+      if (!extras.determined) {
+        out << "         WARNING: " << extras.warning << ". Its extrinsic stands; its " << spec.key
+            << " should not be applied.\n";
       }
     }
   }
@@ -217,31 +265,7 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
           << List(Eigen::Map<const Eigen::Matrix<double, 36, 1>>(covariance.data())) << "\n";
       out << "    std_dev: " << List(std_dev) << "\n";
     }
-    if (r.depth_correction) {
-      const DepthUnitResult& unit = *r.depth_correction;
-      out << "    depth_correction:   # apply with extract --depth-correction\n";
-      out << "      scale: " << RoundTrip(unit.correction.scale) << "   # unit focal / nominal\n";
-      out << "      disparity_offset_px: " << RoundTrip(unit.correction.disparity_offset_px)
-          << "\n";
-      out << "      baseline_focal: " << RoundTrip(unit.baseline_focal)
-          << "   # nominal baseline x fx it applies to, m px\n";
-      out << "      determined: " << (unit.determined ? "true" : "false")
-          << "   # standard deviations within the spread of real units\n";
-      out << "      std_dev: {scale: " << RoundTrip(unit.scale_sd)
-          << ", disparity_offset_px: " << RoundTrip(unit.offset_sd_px) << "}\n";
-      out << "      max_correlation_with_extrinsic: {scale: {value: "
-          << RoundTrip(unit.scale_max_correlation) << ", parameter: "
-          << (unit.scale_correlated_with.empty() ? "none" : unit.scale_correlated_with)
-          << "}, disparity_offset_px: {value: " << RoundTrip(unit.offset_max_correlation)
-          << ", parameter: "
-          << (unit.offset_correlated_with.empty() ? "none" : unit.offset_correlated_with) << "}}\n";
-      if (unit.covariance) {
-        const Eigen::Matrix<double, 8, 8, Eigen::RowMajor> covariance = *unit.covariance;
-        out << "      covariance_order: [rx, ry, rz, tx, ty, tz, scale, disparity_offset_px]\n";
-        out << "      covariance: "
-            << List(Eigen::Map<const Eigen::Matrix<double, 64, 1>>(covariance.data())) << "\n";
-      }
-    }
+    if (r.extras) out << ExtraParametersYaml(*r.extras);
     out << "    per_pose_rms:\n";
     for (const PoseRms& pose : method.pose_rms) {
       out << "      - {id: " << pose.pose_id << ", orthogonal: " << RoundTrip(pose.orthogonal)

@@ -5,11 +5,22 @@
 
 #include "lkcalib/calib/registry.h"
 #include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/io/yaml_section.h"
 
 namespace lkcalib {
 namespace {
 
 namespace fs = std::filesystem;
+
+const YamlFieldTable<ExperimentConfig> kExperimentFields = {
+    {"leave_one_pose_out", &ExperimentConfig::leave_one_pose_out,
+     "also calibrate without each pose in turn (Table 2)"},
+    {"figure_pose", &ExperimentConfig::figure_pose, "the pose of Figures 1, 2 and 4", 0, 100000},
+    {"reference", &ExperimentConfig::reference,
+     "the paper's numbers (relative to this file), optional"},
+    {"findings_map", &ExperimentConfig::findings_map,
+     "where the findings are mapped beyond this setting (a sweep's results), optional"},
+};
 
 }  // namespace
 
@@ -56,18 +67,16 @@ ExperimentConfig ReadExperimentConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const YamlContext context(path, "");
   if (!root.IsMap()) context.Fail("document", "a map with format and targets", root);
-  static const std::set<std::string> kKeys = {
-      "format", "targets",     "methods",   "extraction", "leave_one_pose_out",
-      "table3", "figure_pose", "reference", "notes",      "findings_map"};
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    if (!kKeys.count(key)) context.Fail(key, "unknown key");
-  }
+  YAML::Node resolved(YAML::NodeType::Map);  // not kept: the run writes its own run.yaml
+  const YamlSection top(
+      root, context, "",
+      KeysOf(kExperimentFields, {"format", "targets", "methods", "extraction", "table3", "notes"}),
+      resolved);
   ExperimentConfig config;
   config.path = path;
-  const std::string format = context.String(context.Require(root, "", "format"), "format");
-  if (format != "lkcalib-experiment/1")
-    context.Fail("format", "expected 'lkcalib-experiment/1', got '" + format + "'");
+  top.RequireFormat("lkcalib-experiment/1");
+  top.Read(kExperimentFields, &config);
+  if (!config.reference.empty()) config.reference = ResolveConfigPath(path, config.reference);
   const YAML::Node targets = context.Require(root, "", "targets");
   if (!targets.IsSequence() || targets.size() == 0)
     context.Fail("targets", "a list of targets", targets);
@@ -93,9 +102,6 @@ ExperimentConfig ReadExperimentConfig(const std::string& path) {
   }
   config.methods = ParseMethods(root["methods"], context, path);
   config.extraction = ParseExtractionOptions(root["extraction"], context, "extraction");
-  if (root["leave_one_pose_out"])
-    config.leave_one_pose_out = context.Bool(root["leave_one_pose_out"], "leave_one_pose_out");
-  if (root["figure_pose"]) config.figure_pose = context.Integer(root["figure_pose"], "figure_pose");
   if (root["table3"]) {
     const YAML::Node t3 = root["table3"];
     if (!t3.IsSequence() || t3.size() != 2)
@@ -108,15 +114,11 @@ ExperimentConfig ReadExperimentConfig(const std::string& path) {
       config.table3_targets.push_back(name);
     }
   }
-  if (root["findings_map"])
-    config.findings_map = context.String(root["findings_map"], "findings_map");
   if (root["notes"]) {
     if (!root["notes"].IsSequence()) context.Fail("notes", "a list of paragraphs", root["notes"]);
     for (size_t i = 0; i < root["notes"].size(); ++i)
       config.notes.push_back(context.String(root["notes"][i], "notes[" + std::to_string(i) + "]"));
   }
-  if (root["reference"])
-    config.reference = ResolveConfigPath(path, context.String(root["reference"], "reference"));
   return config;
 }
 

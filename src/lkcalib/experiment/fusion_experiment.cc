@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "lkcalib/calib/solvers/rotation_translation_depth.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/eval/calibration_report.h"
@@ -17,6 +18,7 @@
 #include "lkcalib/fusion/fused_pose.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/io/yaml_section.h"
 #include "lkcalib/pipeline/fuse_dataset.h"
 #include "sim/simulator.h"
 
@@ -48,6 +50,21 @@ struct FusionConfig {
   std::vector<Perturbation> perturbations;
 };
 
+const YamlFieldTable<FusionConfig> kFusionConfigFields = {
+    {"detection_tolerance", &FusionConfig::tolerance,
+     "a beam is detected within this of the truth (m), in (0, 1)"},
+    {"figure_pose", &FusionConfig::figure_pose, "the pose drawn", 0, 100000},
+};
+const YamlFieldTable<FusionOptions> kFusionFields = {
+    {"min_height", &FusionOptions::min_height, "lowest depth point kept, laser frame z (m)"},
+    {"max_height", &FusionOptions::max_height, "highest, above min_height (the robot's height)"},
+    {"range_min", &FusionOptions::range_min, "nearest kept in the scan plane (m), >= 0"},
+    {"range_max", &FusionOptions::range_max, "farthest, above range_min (m)"},
+    {"pixel_stride", &FusionOptions::pixel_stride, "every n-th pixel in u and v", 1, 16},
+    {"floor_clearance", &FusionOptions::floor_clearance,
+     "points less than this above the RANSAC floor are dropped (m), [0, 2)"},
+};
+
 Eigen::Vector3d ParseVector3(const YAML::Node& node, const YamlContext& context,
                              const std::string& field) {
   if (!node.IsSequence() || node.size() != 3) context.Fail(field, "a list of 3 numbers", node);
@@ -74,14 +91,20 @@ FusionConfig ReadFusionConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const YamlContext context(path, "");
   if (!root.IsMap()) context.Fail("document", "a map with format, calibration and scenarios", root);
-  RequireKnownKeys(root, context, "",
-                   {"format", "description", "calibration", "methods", "extraction", "fusion",
-                    "detection_tolerance", "maps", "figure_pose", "perturbations", "scenarios"});
+  YAML::Node resolved(YAML::NodeType::Map);  // not kept: the run writes its own run.yaml
+  const YamlSection top(
+      root, context, "",
+      KeysOf(kFusionConfigFields, {"format", "description", "calibration", "methods", "extraction",
+                                   "fusion", "maps", "perturbations", "scenarios"}),
+      resolved);
   FusionConfig config;
   config.path = path;
-  const std::string format = context.String(context.Require(root, "", "format"), "format");
-  if (format != "lkcalib-fusion/1")
-    context.Fail("format", "expected 'lkcalib-fusion/1', got '" + format + "'");
+  top.RequireFormat("lkcalib-fusion/1");
+  std::string description;
+  top.Get("description", &description);
+  top.Read(kFusionConfigFields, &config);
+  if (!(config.tolerance > 0 && config.tolerance < 1))
+    context.Fail("detection_tolerance", "expected 0-1 m");
   config.calibration =
       ParseSpec(context.Require(root, "", "calibration"), context, path, "calibration", false);
   const YAML::Node scenarios = context.Require(root, "", "scenarios");
@@ -97,41 +120,21 @@ FusionConfig ReadFusionConfig(const std::string& path) {
   }
   config.methods = ParseMethods(root["methods"], context, path);
   config.extraction = ParseExtractionOptions(root["extraction"], context, "extraction");
-  if (root["fusion"]) {
-    const YAML::Node f = root["fusion"];
-    RequireKnownKeys(f, context, "fusion",
-                     {"min_height", "max_height", "range_min", "range_max", "pixel_stride", "floor",
-                      "floor_clearance"});
-    FusionOptions& o = config.fusion;
-    if (f["min_height"]) o.min_height = context.FiniteDouble(f["min_height"], "fusion.min_height");
-    if (f["max_height"]) o.max_height = context.FiniteDouble(f["max_height"], "fusion.max_height");
-    if (f["range_min"]) o.range_min = context.FiniteDouble(f["range_min"], "fusion.range_min");
-    if (f["range_max"]) o.range_max = context.FiniteDouble(f["range_max"], "fusion.range_max");
-    if (f["pixel_stride"])
-      o.pixel_stride = context.Integer(f["pixel_stride"], "fusion.pixel_stride");
-    if (!(o.max_height > o.min_height))
-      context.Fail("fusion.max_height", "expected above fusion.min_height");
-    if (!(o.range_min >= 0 && o.range_max > o.range_min))
-      context.Fail("fusion.range_max", "expected 0 <= range_min < range_max");
-    if (o.pixel_stride < 1 || o.pixel_stride > 16)
-      context.Fail("fusion.pixel_stride", "expected 1..16");
-    if (f["floor"]) {
-      const std::string floor = context.String(f["floor"], "fusion.floor");
-      if (floor != "band" && floor != "ransac")
-        context.Fail("fusion.floor", "expected 'band' or 'ransac', got '" + floor + "'");
-      config.ransac_floor = floor == "ransac";
-    }
-    if (f["floor_clearance"]) {
-      o.floor_clearance = context.FiniteDouble(f["floor_clearance"], "fusion.floor_clearance");
-      if (!(o.floor_clearance >= 0 && o.floor_clearance < 2))
-        context.Fail("fusion.floor_clearance", "expected 0-2 m");
-    }
-  }
-  if (root["detection_tolerance"]) {
-    config.tolerance = context.FiniteDouble(root["detection_tolerance"], "detection_tolerance");
-    if (!(config.tolerance > 0 && config.tolerance < 1))
-      context.Fail("detection_tolerance", "expected 0-1 m");
-  }
+  const YamlSection fusion(top.Child("fusion"), context, "fusion", KeysOf(kFusionFields, {"floor"}),
+                           resolved["fusion"]);
+  FusionOptions& o = config.fusion;
+  fusion.Read(kFusionFields, &o);
+  if (!(o.max_height > o.min_height))
+    context.Fail("fusion.max_height", "expected above fusion.min_height");
+  if (!(o.range_min >= 0 && o.range_max > o.range_min))
+    context.Fail("fusion.range_max", "expected 0 <= range_min < range_max");
+  if (!(o.floor_clearance >= 0 && o.floor_clearance < 2))
+    context.Fail("fusion.floor_clearance", "expected 0-2 m");
+  std::string floor = "band";
+  fusion.Get("floor", &floor);
+  if (floor != "band" && floor != "ransac")
+    context.Fail("fusion.floor", "expected 'band' or 'ransac', got '" + floor + "'");
+  config.ransac_floor = floor == "ransac";
   if (root["maps"]) {
     const YAML::Node maps = root["maps"];
     if (!maps.IsSequence()) context.Fail("maps", "a list of calibrations (truth or methods)", maps);
@@ -139,7 +142,6 @@ FusionConfig ReadFusionConfig(const std::string& path) {
       config.maps.push_back(context.String(maps[i], "maps"));  // checked below
     }
   }
-  if (root["figure_pose"]) config.figure_pose = context.Integer(root["figure_pose"], "figure_pose");
   if (root["perturbations"]) {
     const YAML::Node list = root["perturbations"];
     if (!list.IsSequence())
@@ -350,10 +352,7 @@ FusionExperimentResult RunFusionExperiment(const std::string& config_path,
   }
   for (const SolverResult& result : run.results) {
     Calibration c{result.method, result.depth_from_laser, std::nullopt};
-    if (result.depth_correction && result.depth_correction->determined) {
-      c.unit = DepthUnitCorrection{result.depth_correction->correction,
-                                   result.depth_correction->baseline_focal};
-    }
+    if (result.extras && result.extras->determined) c.unit = DepthUnitOf(result);
     calibrations.push_back(c);
   }
 

@@ -20,6 +20,13 @@ namespace {
 constexpr double kHiddenErrorFactor = 3.0;
 constexpr double kHiddenRotationDeg = 2.0;
 
+// "one" to "nine", then digits.
+std::string CountWord(size_t n) {
+  static const char* const kWords[] = {"zero", "one", "two",   "three", "four",
+                                       "five", "six", "seven", "eight", "nine"};
+  return n < 10 ? kWords[n] : std::to_string(n);
+}
+
 bool HidesError(const TransformError& error, double mean_residual) {
   return error.translation_m > kHiddenErrorFactor * mean_residual ||
          error.rotation_deg() > kHiddenRotationDeg;
@@ -140,20 +147,26 @@ ExperimentTables BuildTables(const std::vector<TargetRun>& runs, const Experimen
 std::string BuildGroundTruthErrors(const std::vector<TargetRun>& runs) {
   std::ostringstream out;
   bool any = false;
-  out << "target,method,rot_err_deg,trans_err_mm,scale_err,offset_err_px\n";
+  const std::vector<ExtraColumn> columns = ExtraParameterColumns();
+  out << "target,method,rot_err_deg,trans_err_mm";
+  for (const ExtraColumn& column : columns)
+    out << "," << column.spec->ErrorColumn(column.parameter);
+  out << "\n";
   for (const TargetRun& run : runs) {
     if (!run.ground_truth) continue;
     any = true;
     for (const SolverResult& result : run.results) {
       const TransformError error = ErrorBetween(result.depth_from_laser, *run.ground_truth);
       out << run.name << "," << result.method << "," << RoundTrip(error.rotation_deg()) << ","
-          << RoundTrip(error.translation_mm()) << ",";
-      if (result.depth_correction && run.true_depth_unit) {
-        const DepthCorrection& found = result.depth_correction->correction;
-        out << RoundTrip(found.scale - run.true_depth_unit->scale) << ","
-            << RoundTrip(found.disparity_offset_px - run.true_depth_unit->disparity_offset_px);
-      } else {
+          << RoundTrip(error.translation_mm());
+      const ExtraTruth errors =
+          result.extras ? ExtraErrors(*result.extras, run.true_extras) : ExtraTruth();
+      for (const ExtraColumn& column : columns) {
         out << ",";
+        if (!result.extras || result.extras->spec != column.spec) continue;
+        for (const auto& [name, value] : errors) {
+          if (name == column.declared().name) out << RoundTrip(value);
+        }
       }
       out << "\n";
     }
@@ -254,30 +267,34 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
     for (const TargetRun& run : runs) {
       if (!run.ground_truth) continue;
       for (const SolverResult& result : run.results) {
-        if (!result.depth_correction) continue;
+        if (!result.extras) continue;
         const TransformError error = ErrorBetween(result.depth_from_laser, *run.ground_truth);
-        const DepthUnitResult& unit = *result.depth_correction;
-        out << "\n- " << run.name << ": `" << result.method
-            << "`, which estimates the depth unit's focal scale and disparity offset with the "
-               "extrinsic, is "
-            << Fixed(error.rotation_deg(), 2) << "° and " << Fixed(error.translation_mm(), 1)
-            << " mm from the truth; it found a scale of " << Fixed(unit.correction.scale, 5)
-            << " ± " << Fixed(unit.scale_sd, 5) << " and an offset of "
-            << Fixed(unit.correction.disparity_offset_px, 3) << " ± " << Fixed(unit.offset_sd_px, 3)
-            << " px";
-        if (run.true_depth_unit) {
-          out << " (truth " << Fixed(run.true_depth_unit->scale, 5) << " and "
-              << Fixed(run.true_depth_unit->disparity_offset_px, 3) << " px)";
+        const ExtraParameters& extras = *result.extras;
+        const ExtraParametersSpec& spec = *extras.spec;
+        out << "\n- " << run.name << ": `" << result.method << "`, which estimates " << spec.what
+            << " with the extrinsic, is " << Fixed(error.rotation_deg(), 2) << "° and "
+            << Fixed(error.translation_mm(), 1) << " mm from the truth; it found ";
+        std::string truth;
+        size_t truths = 0;
+        for (size_t i = 0; i < extras.estimates.size(); ++i) {
+          const ExtraParameterSpec& p = spec.parameters[i];
+          const std::string unit = *p.unit ? std::string(" ") + p.unit : "";
+          const bool vowel = std::string("aeiou").find(p.label[0]) != std::string::npos;
+          out << (i ? " and " : "") << (vowel ? "an " : "a ") << p.label << " of "
+              << Fixed(extras.estimates[i].value, p.decimals) << " ± "
+              << Fixed(extras.estimates[i].std_dev, p.decimals) << unit;
+          for (const auto& [name, value] : run.true_extras) {
+            if (name != p.name) continue;
+            truth += (truths++ ? " and " : "") + Fixed(value, p.decimals) + unit;
+          }
         }
-        out << "; largest correlations with the extrinsic " << Fixed(unit.scale_max_correlation, 2)
-            << " (scale, " << unit.scale_correlated_with << ") and "
-            << Fixed(unit.offset_max_correlation, 2) << " (offset, " << unit.offset_correlated_with
-            << ")";
-        if (!unit.determined) {
-          out << ". The capture leaves the unit **undetermined** (standard deviations, from the "
-                 "jackknife over poses, above the spread of real units): the extrinsic stands, "
-                 "the correction should not be applied";
+        if (truths == extras.estimates.size()) out << " (truth " << truth << ")";
+        out << "; largest correlations with the extrinsic ";
+        for (size_t i = 0; i < extras.estimates.size(); ++i) {
+          out << (i ? " and " : "") << Fixed(extras.estimates[i].max_correlation, 2) << " ("
+              << spec.parameters[i].label << ", " << extras.estimates[i].correlated_with << ")";
         }
+        if (!extras.determined) out << ". " << spec.undetermined;
         out << ".";
       }
     }
@@ -405,9 +422,20 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
   }
   out << "## Files\n\n";
   if (any_truth) {
-    out << "- `ground_truth_errors.csv`: `target,method,rot_err_deg,trans_err_mm,scale_err,"
-           "offset_err_px`, each calibration against the simulator's truth (the last two for "
-           "methods that estimate the depth unit: found minus true).\n";
+    out << "- `ground_truth_errors.csv`: `target,method,rot_err_deg,trans_err_mm";
+    const std::vector<ExtraColumn> columns = ExtraParameterColumns();
+    for (const ExtraColumn& column : columns)
+      out << "," << column.spec->ErrorColumn(column.parameter);
+    out << "`, each calibration against the simulator's truth";
+    for (size_t c = 0; c < columns.size();) {
+      const ExtraParametersSpec* spec = columns[c].spec;
+      size_t n = 0;
+      while (c < columns.size() && columns[c].spec == spec) ++c, ++n;
+      out << (c == n ? " (" : "; ") << "the " << (c == columns.size() ? "last " : "")
+          << CountWord(n) << " for methods that estimate " << spec->subject;
+      if (c == columns.size()) out << ": found minus true)";
+    }
+    out << ".\n";
   }
   out << "- `errors.csv`: `target,method,metric,pose,point,error_m`, one row per laser "
          "point, "

@@ -5,6 +5,7 @@
 
 #include "lkcalib/calib/observability.h"
 #include "lkcalib/calib/registry.h"
+#include "lkcalib/calib/solvers/rotation_translation_depth.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/eval/metrics.h"
 #include "lkcalib/eval/summary.h"
@@ -49,7 +50,7 @@ TargetRun RunTarget(const TargetSpec& spec, const ExperimentConfig& config,
     const sim::SimulationConfig simulation =
         sim::ParseSimulationConfig(ResolvedSimConfig(spec), spec.simulate);
     run.unit_error = sim::DescribeUnitError(simulation.depth_camera);
-    run.true_depth_unit = sim::TrueDepthCorrection(simulation.depth_camera);
+    run.true_extras = DepthUnitTruth(sim::TrueDepthCorrection(simulation.depth_camera));
     run.resolved_sim_config = simulation.resolved;
     sim::Simulate(simulation, run.dataset_folder);
 #else

@@ -34,8 +34,9 @@ struct TargetRun {
   std::map<std::string, ErrorSample> lopo;       // per method
   std::optional<RigidTransform> ground_truth;
   std::string unit_error;  // the simulated depth camera's own calibration error, if any
-  // The same as the correction rt-depth should find (simulated targets).
-  std::optional<DepthCorrection> true_depth_unit;
+  // The true values of the solvers' extra parameters (simulated targets: the depth unit's
+  // error, which rt-depth should find).
+  ExtraTruth true_extras;
   YAML::Node resolved_sim_config;  // every key the simulator parsed (simulated targets)
   ExtractionResult extraction;     // the cloud kept for config.figure_pose
 };

@@ -1,45 +1,73 @@
 #include "lkcalib/experiment/sensor_report_config.h"
 
-#include "lkcalib/common/format.h"
+#include <algorithm>
+#include <limits>
+
 #include "lkcalib/experiment/config.h"
-#include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/io/yaml_section.h"
 
 namespace lkcalib {
 namespace {
 
-std::vector<double> PositiveList(const YamlContext& context, const YAML::Node& map,
-                                 const std::string& section, const std::string& key, double minimum,
-                                 double maximum) {
-  const std::string field = section + "." + key;
-  std::vector<double> values = context.FiniteVector(context.Require(map, section, key), field, -1);
-  if (values.empty()) context.Fail(field, "a non-empty list of numbers");
-  for (double v : values) {
-    if (v < minimum || v > maximum) {
-      context.Fail(field, "values in [" + Fixed(minimum, 2) + ", " + Fixed(maximum, 2) + "], got " +
-                              RoundTrip(v));
-    }
-  }
-  return values;
-}
+using Config = SensorReportConfig;
+constexpr double kIntMax = std::numeric_limits<int>::max();
+constexpr double kAny = std::numeric_limits<double>::infinity();
+
+const YamlFieldTable<Config> kTopFields = {
+    {"simulate", &Config::simulate,
+     "the sim config whose sensors are tested (relative to this file)", 0, 0, kRequired},
+    {"seed", &Config::seed, "seed of every random draw of the report", 0, kIntMax, kRequired},
+};
+const YamlFieldTable<Config> kDepthFields = {
+    {"distances", &Config::depth_distances, "distances of the flat wall (m)", 0.3, 10.0, kRequired},
+    {"incidences_deg", &Config::depth_incidences_deg, "its angles of incidence (deg)", 0.0, 70.0,
+     kRequired},
+    {"window_px", &Config::window_px, "side of the image window measured (px)", 4, 200, kRequired},
+};
+const YamlFieldTable<Config> kCaptureFields = {
+    {"erosion_px", &Config::erosion_px, "pixels taken off the target's edge in the ROI", 0, 50,
+     kRequired},
+};
+const YamlFieldTable<Config> kLaserFields = {
+    {"ranges", &Config::laser_ranges, "ranges of the flat wall (m)", 0.05, 30.0, kRequired},
+    {"scans", &Config::scans, "scans a setting", 10, 100000, kRequired},
+    {"crenel_ranges", &Config::crenel_ranges, "ranges of the chessboard (m)", 0.3, 10.0, kRequired},
+    {"crenel_incidences_deg", &Config::crenel_incidences_deg, "its angles of incidence (deg)", 0.0,
+     70.0, kRequired},
+    {"dropout_range", &Config::dropout_range, "range of the dropout scene (m), > 0.3", -kAny, kAny,
+     kRequired},
+    {"dropout_incidences_deg", &Config::dropout_incidences_deg, "incidences, increasing (deg)", 0.0,
+     80.0, kRequired},
+    {"dropout_onset_fraction", &Config::dropout_onset_fraction,
+     "dropout fraction that marks the onset, in (0, 1)", -kAny, kAny, kRequired},
+    {"dropout_anchor_deg", &Config::dropout_anchor_deg, "incidence of the literature's onset (deg)",
+     -kAny, kAny, kRequired},
+};
+const YamlFieldTable<Config> kCrenelAnchorFields = {
+    {"range", &Config::crenel_anchor_range, "range of the literature's crenel (m), > 0.3", -kAny,
+     kAny, kRequired},
+    {"incidence_deg", &Config::crenel_anchor_incidence_deg, "its incidence, 0..70 deg", -kAny, kAny,
+     kRequired},
+    {"amplitude", &Config::crenel_anchor_amplitude, "its amplitude (m), > 0", -kAny, kAny,
+     kRequired},
+};
 
 }  // namespace
 
 SensorReportConfig ReadSensorReportConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const YamlContext context(path, "");
-  RequireKnownKeys(
+  YAML::Node resolved(YAML::NodeType::Map);  // not kept: the report writes its own
+  if (!root.IsMap()) context.Fail("document", "a map", root);
+  const YamlSection top(
       root, context, "",
-      {"format", "simulate", "seed", "models", "depth", "captures", "laser", "tolerances"});
-  const std::string format = context.String(context.Require(root, "", "format"), "format");
-  if (format != "lkcalib-sensors/1")
-    context.Fail("format", "expected 'lkcalib-sensors/1', got '" + format + "'");
+      KeysOf(kTopFields, {"format", "models", "depth", "captures", "laser", "tolerances"}),
+      resolved);
+  top.RequireFormat("lkcalib-sensors/1");
   SensorReportConfig config;
   config.path = path;
-  config.simulate =
-      ResolveConfigPath(path, context.String(context.Require(root, "", "simulate"), "simulate"));
-  const int seed = context.Integer(context.Require(root, "", "seed"), "seed");
-  if (seed < 0) context.Fail("seed", "expected >= 0");
-  config.seed = static_cast<std::uint64_t>(seed);
+  top.Read(kTopFields, &config);
+  config.simulate = ResolveConfigPath(path, config.simulate);
 
   const YAML::Node models = context.Require(root, "", "models");
   if (!models.IsSequence() || models.size() == 0)
@@ -56,66 +84,35 @@ SensorReportConfig ReadSensorReportConfig(const std::string& path) {
     config.models.push_back(model);
   }
 
-  const YAML::Node depth = context.Require(root, "", "depth");
-  RequireKnownKeys(depth, context, "depth", {"distances", "incidences_deg", "window_px"});
-  config.depth_distances = PositiveList(context, depth, "depth", "distances", 0.3, 10.0);
-  config.depth_incidences_deg = PositiveList(context, depth, "depth", "incidences_deg", 0.0, 70.0);
-  config.window_px =
-      context.Integer(context.Require(depth, "depth", "window_px"), "depth.window_px");
-  if (config.window_px < 4 || config.window_px > 200)
-    context.Fail("depth.window_px", "expected 4..200");
+  YamlSection(context.Require(root, "", "depth"), context, "depth", KeysOf(kDepthFields),
+              resolved["depth"])
+      .Read(kDepthFields, &config);
 
-  const YAML::Node captures = context.Require(root, "", "captures");
-  RequireKnownKeys(captures, context, "captures", {"configs", "erosion_px"});
-  const YAML::Node capture_list = context.Require(captures, "captures", "configs");
+  const YamlSection captures(context.Require(root, "", "captures"), context, "captures",
+                             KeysOf(kCaptureFields, {"configs"}), resolved["captures"]);
+  captures.Read(kCaptureFields, &config);
+  const YAML::Node capture_list = context.Require(root["captures"], "captures", "configs");
   if (!capture_list.IsSequence())
     context.Fail("captures.configs", "a list of sim configs", capture_list);
   for (size_t i = 0; i < capture_list.size(); ++i)
     config.captures.push_back(
         ResolveConfigPath(path, context.String(capture_list[i], "captures.configs")));
-  config.erosion_px =
-      context.Integer(context.Require(captures, "captures", "erosion_px"), "captures.erosion_px");
-  if (config.erosion_px < 0 || config.erosion_px > 50)
-    context.Fail("captures.erosion_px", "expected 0..50");
 
-  const YAML::Node laser = context.Require(root, "", "laser");
-  RequireKnownKeys(
-      laser, context, "laser",
-      {"ranges", "scans", "crenel_ranges", "crenel_incidences_deg", "crenel_anchor",
-       "dropout_range", "dropout_incidences_deg", "dropout_onset_fraction", "dropout_anchor_deg"});
-  config.laser_ranges = PositiveList(context, laser, "laser", "ranges", 0.05, 30.0);
-  config.scans = context.Integer(context.Require(laser, "laser", "scans"), "laser.scans");
-  if (config.scans < 10 || config.scans > 100000)
-    context.Fail("laser.scans", "expected 10..100000");
-  config.crenel_ranges = PositiveList(context, laser, "laser", "crenel_ranges", 0.3, 10.0);
-  config.crenel_incidences_deg =
-      PositiveList(context, laser, "laser", "crenel_incidences_deg", 0.0, 70.0);
-  const YAML::Node anchor = context.Require(laser, "laser", "crenel_anchor");
-  RequireKnownKeys(anchor, context, "laser.crenel_anchor", {"range", "incidence_deg", "amplitude"});
-  config.crenel_anchor_range = context.FiniteDouble(
-      context.Require(anchor, "laser.crenel_anchor", "range"), "laser.crenel_anchor.range");
-  config.crenel_anchor_incidence_deg =
-      context.FiniteDouble(context.Require(anchor, "laser.crenel_anchor", "incidence_deg"),
-                           "laser.crenel_anchor.incidence_deg");
-  config.crenel_anchor_amplitude = context.FiniteDouble(
-      context.Require(anchor, "laser.crenel_anchor", "amplitude"), "laser.crenel_anchor.amplitude");
+  const YamlSection laser(context.Require(root, "", "laser"), context, "laser",
+                          KeysOf(kLaserFields, {"crenel_anchor"}), resolved["laser"]);
+  laser.Read(kLaserFields, &config);
+  YamlSection(context.Require(root["laser"], "laser", "crenel_anchor"), context,
+              "laser.crenel_anchor", KeysOf(kCrenelAnchorFields), resolved["crenel_anchor"])
+      .Read(kCrenelAnchorFields, &config);
   if (!(config.crenel_anchor_range > 0.3 && config.crenel_anchor_amplitude > 0 &&
         config.crenel_anchor_incidence_deg >= 0 && config.crenel_anchor_incidence_deg < 70))
     context.Fail("laser.crenel_anchor",
                  "expected range > 0.3 m, amplitude > 0, incidence 0..70 deg");
-  config.dropout_range =
-      context.FiniteDouble(context.Require(laser, "laser", "dropout_range"), "laser.dropout_range");
   if (!(config.dropout_range > 0.3)) context.Fail("laser.dropout_range", "expected > 0.3 m");
-  config.dropout_incidences_deg =
-      PositiveList(context, laser, "laser", "dropout_incidences_deg", 0.0, 80.0);
   if (!std::is_sorted(config.dropout_incidences_deg.begin(), config.dropout_incidences_deg.end()))
     context.Fail("laser.dropout_incidences_deg", "expected increasing values");
-  config.dropout_onset_fraction = context.FiniteDouble(
-      context.Require(laser, "laser", "dropout_onset_fraction"), "laser.dropout_onset_fraction");
   if (!(config.dropout_onset_fraction > 0 && config.dropout_onset_fraction < 1))
     context.Fail("laser.dropout_onset_fraction", "expected a fraction in (0, 1)");
-  config.dropout_anchor_deg = context.FiniteDouble(
-      context.Require(laser, "laser", "dropout_anchor_deg"), "laser.dropout_anchor_deg");
 
   const YAML::Node tolerances = context.Require(root, "", "tolerances");
   if (!tolerances.IsMap())

@@ -1,10 +1,12 @@
 #include "lkcalib/experiment/sweep_config.h"
 
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "lkcalib/calib/registry.h"
 #include "lkcalib/experiment/config.h"
+#include "lkcalib/io/yaml_section.h"
 #include "lkcalib/pipeline/extract_dataset.h"
 #include "sim/simulator.h"
 
@@ -12,21 +14,35 @@ namespace lkcalib {
 namespace {
 
 // `lkcalib generate`'s options under the names of its flags.
-YAML::Node GenerateDefaults() {
-  const SyntheticOptions o;
+const YamlFieldTable<SyntheticOptions> kGenerateFields = {
+    {"poses", &SyntheticOptions::num_poses, "board poses a trial", 3, 1000},
+    {"points", &SyntheticOptions::points_per_pose, "laser points a pose", 2, 100000},
+    {"min_distance", &SyntheticOptions::min_distance, "nearest board centre (m), > 0"},
+    {"max_distance", &SyntheticOptions::max_distance, "farthest board centre (m), >= min"},
+    {"max_tilt_deg", &SyntheticOptions::max_tilt_deg, "largest yaw and pitch (deg), [0, 60)"},
+    {"max_azimuth_deg", &SyntheticOptions::max_azimuth_deg, "largest direction off axis (deg)"},
+    {"target_size", &SyntheticOptions::target_size, "board side (m), > 0"},
+    {"range_noise", &SyntheticOptions::range_noise, "laser range sigma (m)", 0.0},
+    {"normal_noise_deg", &SyntheticOptions::normal_noise_deg, "plane normal sigma (deg)", 0.0},
+    {"distance_noise", &SyntheticOptions::distance_noise, "plane distance sigma (m)", 0.0},
+    {"rig_perturbation_deg", &SyntheticOptions::rig_perturbation_deg,
+     "random rotation of the paper's rig (deg)"},
+    {"rig_perturbation_m", &SyntheticOptions::rig_perturbation_m,
+     "random offset of its translation (m)"},
+};
+
+const YamlFieldTable<SweepConfig> kSweepFields = {
+    {"trials", &SweepConfig::trials, "Monte-Carlo trials a setting", 1, 1000000, kRequired},
+    {"seed", &SweepConfig::seed, "the sweep's seed; each trial's is drawn from it", 0,
+     std::numeric_limits<int>::max(), kRequired},
+};
+
+// Every key of kGenerateFields with its default.
+YAML::Node GenerateDefaults(const YamlContext& context) {
   YAML::Node node(YAML::NodeType::Map);
-  node["poses"] = o.num_poses;
-  node["points"] = o.points_per_pose;
-  node["min_distance"] = o.min_distance;
-  node["max_distance"] = o.max_distance;
-  node["max_tilt_deg"] = o.max_tilt_deg;
-  node["max_azimuth_deg"] = o.max_azimuth_deg;
-  node["target_size"] = o.target_size;
-  node["range_noise"] = o.range_noise;
-  node["normal_noise_deg"] = o.normal_noise_deg;
-  node["distance_noise"] = o.distance_noise;
-  node["rig_perturbation_deg"] = o.rig_perturbation_deg;
-  node["rig_perturbation_m"] = o.rig_perturbation_m;
+  SyntheticOptions defaults;
+  YamlSection(YAML::Node(), context, "base.generate", KeysOf(kGenerateFields), node)
+      .Read(kGenerateFields, &defaults);
   return node;
 }
 
@@ -61,27 +77,13 @@ std::string LastPart(const std::string& dotted) {
 SyntheticOptions ParseSweepGenerate(const YAML::Node& node, const YamlContext& context,
                                     const std::string& field) {
   SyntheticOptions o;
-  auto number = [&](const char* key) { return context.FiniteDouble(node[key], field + "." + key); };
-  auto integer = [&](const char* key) { return context.Integer(node[key], field + "." + key); };
-  o.num_poses = integer("poses");
-  o.points_per_pose = integer("points");
-  o.min_distance = number("min_distance");
-  o.max_distance = number("max_distance");
-  o.max_tilt_deg = number("max_tilt_deg");
-  o.max_azimuth_deg = number("max_azimuth_deg");
-  o.target_size = number("target_size");
-  o.range_noise = number("range_noise");
-  o.normal_noise_deg = number("normal_noise_deg");
-  o.distance_noise = number("distance_noise");
-  o.rig_perturbation_deg = number("rig_perturbation_deg");
-  o.rig_perturbation_m = number("rig_perturbation_m");
-  if (o.num_poses < 3 || o.num_poses > 1000 || o.points_per_pose < 2 ||
-      o.points_per_pose > 100000 || !(o.min_distance > 0) || !(o.max_distance >= o.min_distance) ||
-      !(o.range_noise >= 0) || !(o.normal_noise_deg >= 0) || !(o.distance_noise >= 0) ||
+  YAML::Node resolved(YAML::NodeType::Map);
+  YamlSection(node, context, field, KeysOf(kGenerateFields), resolved).Read(kGenerateFields, &o);
+  if (!(o.min_distance > 0) || !(o.max_distance >= o.min_distance) ||
       !(o.max_tilt_deg >= 0 && o.max_tilt_deg < 60) || !(o.target_size > 0)) {
     context.Fail(field,
-                 "expected 3 <= poses <= 1000, 2 <= points, 0 < min_distance <= max_distance, "
-                 "non-negative noise, max_tilt_deg in [0, 60), target_size > 0");
+                 "expected 0 < min_distance <= max_distance, max_tilt_deg in [0, 60), "
+                 "target_size > 0");
   }
   return o;
 }
@@ -117,12 +119,15 @@ std::uint64_t TrialSeed(std::uint64_t config_seed, int setting, int trial) {
 SweepConfig ReadSweepConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const YamlContext context(path, "");
-  RequireKnownKeys(root, context, "",
-                   {"format", "description", "base", "extraction", "factors", "trials", "methods",
-                    "seed", "loss"});
-  const std::string format = context.String(context.Require(root, "", "format"), "format");
-  if (format != kSweepFormat)
-    context.Fail("format", std::string("expected '") + kSweepFormat + "', got '" + format + "'");
+  if (!root.IsMap()) context.Fail("document", "a map", root);
+  YAML::Node resolved(YAML::NodeType::Map);  // the fingerprint below is what is kept
+  const YamlSection top(root, context, "",
+                        KeysOf(kSweepFields, {"format", "description", "base", "extraction",
+                                              "factors", "methods", "loss"}),
+                        resolved);
+  std::string description, loss;
+  top.RequireFormat(kSweepFormat);
+  top.Get("description", &description);
   SweepConfig config;
   config.path = path;
 
@@ -133,12 +138,9 @@ SweepConfig ReadSweepConfig(const std::string& path) {
       context.Fail("base", "either generate or simulate (with an overlay), not both");
     config.analytic = true;
     const YAML::Node generate = base["generate"];
-    YAML::Node tree = GenerateDefaults();
+    YAML::Node tree = GenerateDefaults(context);
     if (!generate.IsNull()) {
-      RequireKnownKeys(generate, context, "base.generate",
-                       {"poses", "points", "min_distance", "max_distance", "max_tilt_deg",
-                        "max_azimuth_deg", "target_size", "range_noise", "normal_noise_deg",
-                        "distance_noise", "rig_perturbation_deg", "rig_perturbation_m"});
+      RequireKnownKeys(generate, context, "base.generate", KeysOf(kGenerateFields));
       tree = MergeYaml(tree, generate);
     }
     ParseSweepGenerate(tree, context, "base.generate");
@@ -170,12 +172,12 @@ SweepConfig ReadSweepConfig(const std::string& path) {
   }
 
   config.extraction = ParseExtractionOptions(root["extraction"], context, "extraction");
-  if (root["loss"]) {
+  if (top.Has("loss")) {
+    top.Get("loss", &loss);
     std::string error;
-    const std::optional<RobustLoss> loss =
-        RobustLoss::Parse(context.String(root["loss"], "loss"), &error);
-    if (!loss) context.Fail("loss", error);
-    config.solver.loss = *loss;
+    const std::optional<RobustLoss> parsed = RobustLoss::Parse(loss, &error);
+    if (!parsed) context.Fail("loss", error);
+    config.solver.loss = *parsed;
   }
   config.solver.rt.compute_covariance = false;  // not used by the sweep
 
@@ -221,11 +223,7 @@ SweepConfig ReadSweepConfig(const std::string& path) {
     config.factors.push_back(factor);
   }
   if (config.Settings() > 100000) context.Fail("factors", "expected at most 100000 settings");
-  config.trials = context.Integer(context.Require(root, "", "trials"), "trials");
-  if (config.trials < 1 || config.trials > 1000000) context.Fail("trials", "expected 1..1000000");
-  const int seed = context.Integer(context.Require(root, "", "seed"), "seed");
-  if (seed < 0) context.Fail("seed", "expected a non-negative integer");
-  config.seed = static_cast<std::uint64_t>(seed);
+  top.Read(kSweepFields, &config);
   config.methods = ParseMethods(root["methods"], context, path);
   if (config.analytic) {
     // Analytic correspondences have no depth camera: "all" leaves out what needs one.

@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "lkcalib/calib/registry.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/common/version.h"
 #include "lkcalib/eval/summary.h"
@@ -35,23 +36,38 @@ double Rms(const std::vector<double>& values) {
   return values.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(values.size()));
 }
 
+// The error of `column`'s parameter in `method`'s row; null when it has none.
+const double* ExtraError(const StoredMethod& method, const ExtraColumn& column) {
+  for (const auto& [name, error] : method.extra_errors) {
+    if (name == column.declared().name) return &error;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting>& settings,
                        const std::vector<StoredTrial>& trials, const std::filesystem::path& out,
                        const std::string& command) {
+  const std::vector<ExtraColumn> columns = ExtraParameterColumns();
   std::ostringstream csv;
   csv << "setting" << FactorHeader(config)
-      << ",trial,method,rot_err_deg,trans_err_mm,reproj_mean_cm,converged,ok,poses_used,points,"
-         "scale_err,offset_err_px\n";
+      << ",trial,method,rot_err_deg,trans_err_mm,reproj_mean_cm,converged,ok,poses_used,points";
+  for (const ExtraColumn& column : columns)
+    csv << "," << column.spec->ErrorColumn(column.parameter);
+  csv << "\n";
   for (const StoredTrial& t : trials) {
     for (const StoredMethod& m : t.methods) {
       csv << t.setting << FactorValues(settings, t.setting) << "," << t.trial << "," << m.method
           << "," << Number(m.rot_err_deg) << "," << Number(m.trans_err_mm) << ","
           << Number(m.reproj_mean_cm) << "," << (m.converged ? 1 : 0) << "," << (m.ok ? 1 : 0)
-          << "," << t.poses_used << "," << t.points << ","
-          << (m.has_unit ? Number(m.scale_err) + "," + Number(m.offset_err_px) : std::string(","))
-          << "\n";
+          << "," << t.poses_used << "," << t.points;
+      for (const ExtraColumn& column : columns) {
+        csv << ",";
+        const double* error = ExtraError(m, column);
+        if (error) csv << Number(*error);
+      }
+      csv << "\n";
     }
   }
   WriteFileAtomically((out / "trials.csv").string(), csv.str());
@@ -59,8 +75,11 @@ void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting
   std::ostringstream summary, timing;
   summary << "setting" << FactorHeader(config)
           << ",method,trials,failed,rot_rmse_deg,trans_rmse_mm,rot_median_deg,trans_median_mm,"
-             "rot_crlb_deg,trans_crlb_mm,rot_efficiency,trans_efficiency,reproj_mean_cm,"
-             "scale_err_rms,offset_err_rms_px\n";
+             "rot_crlb_deg,trans_crlb_mm,rot_efficiency,trans_efficiency,reproj_mean_cm";
+  for (const ExtraColumn& column : columns) {
+    summary << "," << column.spec->ErrorColumn(column.parameter, "_rms");
+  }
+  summary << "\n";
   timing << "setting" << FactorHeader(config)
          << ",trials,render_s,extract_s,solve_s,trial_s   # means, wall time; not reproducible\n";
   for (const SweepSetting& setting : settings) {
@@ -89,7 +108,8 @@ void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting
     const double trans_crlb_mm = bounded ? std::sqrt(trans_bound / bounded) * 1e3 : 0.0;
     const std::vector<std::string> labels = config.Labels();
     for (size_t m = 0; m < labels.size(); ++m) {
-      std::vector<double> rot, trans, scale, offset;
+      std::vector<double> rot, trans;
+      std::vector<std::vector<double>> extra(columns.size());
       double reproj = 0;
       int failed = 0;
       for (const StoredTrial* t : of_setting) {
@@ -100,9 +120,9 @@ void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting
         rot.push_back(t->methods[m].rot_err_deg);
         trans.push_back(t->methods[m].trans_err_mm);
         reproj += t->methods[m].reproj_mean_cm;
-        if (t->methods[m].has_unit) {
-          scale.push_back(t->methods[m].scale_err);
-          offset.push_back(t->methods[m].offset_err_px);
+        for (size_t c = 0; c < columns.size(); ++c) {
+          const double* error = ExtraError(t->methods[m], columns[c]);
+          if (error) extra[c].push_back(*error);
         }
       }
       const double rot_rmse = Rms(rot), trans_rmse = Rms(trans);
@@ -112,9 +132,11 @@ void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting
               << "," << Number(rot_crlb_deg) << "," << Number(trans_crlb_mm) << ","
               << Number(rot_crlb_deg > 0 ? rot_rmse / rot_crlb_deg : 0.0) << ","
               << Number(trans_crlb_mm > 0 ? trans_rmse / trans_crlb_mm : 0.0) << ","
-              << Number(rot.empty() ? 0.0 : reproj / static_cast<double>(rot.size())) << ","
-              << (scale.empty() ? "" : Number(Rms(scale))) << ","
-              << (offset.empty() ? "" : Number(Rms(offset))) << "\n";
+              << Number(rot.empty() ? 0.0 : reproj / static_cast<double>(rot.size()));
+      for (const std::vector<double>& errors : extra) {
+        summary << "," << (errors.empty() ? "" : Number(Rms(errors)));
+      }
+      summary << "\n";
     }
   }
   WriteFileAtomically((out / "summary.csv").string(), summary.str());

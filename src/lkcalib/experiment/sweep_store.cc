@@ -16,8 +16,10 @@ void CreateSweepSchema(SqliteDatabase* db) {
       "CREATE TABLE IF NOT EXISTS methods(setting INTEGER NOT NULL, trial INTEGER NOT NULL,"
       " ordinal INTEGER NOT NULL, method TEXT NOT NULL, ok INTEGER, failure TEXT,"
       " rot_err_deg REAL, trans_err_mm REAL, reproj_mean_cm REAL, converged INTEGER,"
-      " solve_s REAL, has_unit INTEGER, scale_err REAL, offset_err_px REAL,"
-      " PRIMARY KEY(setting, trial, ordinal));"
+      " solve_s REAL, PRIMARY KEY(setting, trial, ordinal));"
+      "CREATE TABLE IF NOT EXISTS extras(setting INTEGER NOT NULL, trial INTEGER NOT NULL,"
+      " ordinal INTEGER NOT NULL, name TEXT NOT NULL, error REAL,"
+      " PRIMARY KEY(setting, trial, ordinal, name));"
       "CREATE TABLE IF NOT EXISTS findings(setting INTEGER NOT NULL, trial INTEGER NOT NULL,"
       " ordinal INTEGER NOT NULL, finding TEXT NOT NULL, holds INTEGER,"
       " PRIMARY KEY(setting, trial, ordinal));");
@@ -60,7 +62,8 @@ void InsertTrial(SqliteDatabase* db, const StoredTrial& trial) {
         .Bind(10, trial.solve_s);
     insert.Step();
     SqliteDatabase::Statement method(
-        db, "INSERT OR REPLACE INTO methods VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        db, "INSERT OR REPLACE INTO methods VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    SqliteDatabase::Statement extra(db, "INSERT OR REPLACE INTO extras VALUES(?, ?, ?, ?, ?)");
     for (size_t m = 0; m < trial.methods.size(); ++m) {
       const StoredMethod& r = trial.methods[m];
       method.Reset();
@@ -74,11 +77,17 @@ void InsertTrial(SqliteDatabase* db, const StoredTrial& trial) {
           .Bind(8, r.trans_err_mm)
           .Bind(9, r.reproj_mean_cm)
           .Bind(10, r.converged ? 1 : 0)
-          .Bind(11, r.solve_s)
-          .Bind(12, r.has_unit ? 1 : 0)
-          .Bind(13, r.scale_err)
-          .Bind(14, r.offset_err_px);
+          .Bind(11, r.solve_s);
       method.Step();
+      for (const auto& [name, error] : r.extra_errors) {
+        extra.Reset();
+        extra.Bind(1, trial.setting)
+            .Bind(2, trial.trial)
+            .Bind(3, static_cast<int>(m))
+            .Bind(4, name)
+            .Bind(5, error);
+        extra.Step();
+      }
     }
     SqliteDatabase::Statement finding(db, "INSERT OR REPLACE INTO findings VALUES(?, ?, ?, ?, ?)");
     for (size_t f = 0; f < trial.findings.size(); ++f) {
@@ -129,10 +138,18 @@ std::vector<StoredTrial> ReadTrials(SqliteDatabase* db) {
     m.reproj_mean_cm = methods.Double(8);
     m.converged = methods.Int(9) != 0;
     m.solve_s = methods.Double(10);
-    m.has_unit = methods.Int(11) != 0;
-    m.scale_err = methods.Double(12);
-    m.offset_err_px = methods.Double(13);
     trials[at->second].methods.push_back(m);
+  }
+  SqliteDatabase::Statement extras(db,
+                                   "SELECT * FROM extras ORDER BY setting, trial, ordinal, rowid");
+  while (extras.Step()) {
+    const auto at = index.find({extras.Int(0), extras.Int(1)});
+    if (at == index.end()) continue;
+    std::vector<StoredMethod>& methods_of = trials[at->second].methods;
+    const size_t ordinal = static_cast<size_t>(extras.Int(2));
+    if (ordinal < methods_of.size()) {
+      methods_of[ordinal].extra_errors.emplace_back(extras.Text(3), extras.Double(4));
+    }
   }
   SqliteDatabase::Statement findings(db, "SELECT * FROM findings ORDER BY setting, trial, ordinal");
   while (findings.Step()) {

@@ -13,9 +13,10 @@
 
 namespace lkcalib {
 
-// The store's own layout: /2 added the depth unit's errors (has_unit, scale_err,
-// offset_err_px) to `methods`. A store of another layout is refused, never half-read.
-inline constexpr char kSweepStoreFormat[] = "lkcalib-sweep-store/2";
+// The store's own layout: /2 added the depth unit's errors to `methods`; /3 keeps every
+// solver's extra parameters' errors in `extras`, a row a parameter. A store of another
+// layout is refused, never half-read.
+inline constexpr char kSweepStoreFormat[] = "lkcalib-sweep-store/3";
 
 // A method's row is the trial's own record, without the per-point errors.
 using StoredMethod = MethodTrial;

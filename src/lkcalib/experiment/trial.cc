@@ -8,6 +8,7 @@
 
 #include "lkcalib/calib/cramer_rao_bound.h"
 #include "lkcalib/calib/registry.h"
+#include "lkcalib/calib/solvers/rotation_translation_depth.h"
 #include "lkcalib/eval/metrics.h"
 #include "lkcalib/geometry/transform_error.h"
 #include "sim/laser_model.h"
@@ -36,11 +37,10 @@ PoseExtraction ExtractSimulatedPose(int j, const sim::SimulatedPose& simulated,
 }
 
 // Every method on the observations, each on its own (OnFailure::kContinue): one method's
-// failure leaves the others. `true_unit`: the depth unit's error, when the capture was
-// simulated.
+// failure leaves the others. `truth_extras`: the true values of the methods' extra
+// parameters, when the capture was simulated.
 std::vector<MethodTrial> SolveAll(const std::vector<PoseObservation>& observations,
-                                  const RigidTransform& truth,
-                                  const std::optional<DepthCorrection>& true_unit,
+                                  const RigidTransform& truth, const ExtraTruth& truth_extras,
                                   const std::vector<std::string>& methods,
                                   const SolverOptions& options) {
   std::vector<MethodTrial> trials;
@@ -59,11 +59,8 @@ std::vector<MethodTrial> SolveAll(const std::vector<PoseObservation>& observatio
       trial.rot_err_deg = trial.ok ? error.rotation_deg() : 0.0;
       trial.trans_err_mm = trial.ok ? error.translation_mm() : 0.0;
       trial.converged = result->converged;
-      if (trial.ok && result->depth_correction && true_unit) {
-        trial.has_unit = true;
-        trial.scale_err = result->depth_correction->correction.scale - true_unit->scale;
-        trial.offset_err_px = result->depth_correction->correction.disparity_offset_px -
-                              true_unit->disparity_offset_px;
+      if (trial.ok && result->extras) {
+        trial.extra_errors = ExtraErrors(*result->extras, truth_extras);
       }
       double sum = 0.0;
       const std::vector<PointError> errors = ComputePointErrors(
@@ -186,8 +183,9 @@ TrialOutcome RunSimulatedTrial(const sim::SimulationConfig& config,
   const Clock::time_point solve_start = Clock::now();
   SolverOptions options = solver_options;
   options.depth_unit.baseline_focal = intrinsics.baseline * intrinsics.fx;  // for rt-depth
-  outcome.methods = SolveAll(observations, truth, sim::TrueDepthCorrection(config.depth_camera),
-                             methods, options);
+  outcome.methods =
+      SolveAll(observations, truth, DepthUnitTruth(sim::TrueDepthCorrection(config.depth_camera)),
+               methods, options);
   outcome.solve_s = Seconds(solve_start);
   return outcome;
 }
@@ -218,7 +216,7 @@ TrialOutcome RunAnalyticTrial(const SyntheticOptions& options,
                   &outcome.rot_crlb_trace, &outcome.trans_crlb_trace);
   const Clock::time_point solve_start = Clock::now();
   outcome.methods =
-      SolveAll(scene.observations, scene.depth_from_laser, std::nullopt, methods, solver_options);
+      SolveAll(scene.observations, scene.depth_from_laser, {}, methods, solver_options);
   outcome.solve_s = Seconds(solve_start);
   return outcome;
 }

@@ -25,9 +25,9 @@ struct MethodTrial {
   double reproj_mean_cm = 0.0;  // mean absolute orthogonal error over the points
   bool converged = false;
   double solve_s = 0.0;  // wall time (not part of any byte-compared output)
-  // Methods that estimate the depth unit (rt-depth), when the truth is known: found - true.
-  bool has_unit = false;
-  double scale_err = 0.0, offset_err_px = 0.0;
+  // Methods that estimate extra parameters (rt-depth's unit), when their truth is known:
+  // found - true by parameter name (SolverSpec::extras).
+  ExtraTruth extra_errors;
   // Absolute reprojection errors (m), one a laser point, for the findings (not stored).
   std::vector<double> orthogonal_errors, beam_errors;
 };

@@ -2,14 +2,36 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/geometry_yaml.h"
 #include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/io/yaml_section.h"
 
 namespace lkcalib {
 namespace {
+
+constexpr double kAny = std::numeric_limits<double>::infinity();
+
+// rt-depth's `depth_correction` (calib/solvers/rotation_translation_depth.h, DepthUnitSpec):
+// what `extract --depth-correction` and `fuse` apply. The writer's statistics beside it
+// (std_dev, correlations, covariance) are allowed and not read.
+struct DepthCorrectionFields {
+  double scale = 1.0, disparity_offset_px = 0.0, baseline_focal = 0.0;
+  bool determined = true;
+};
+const YamlFieldTable<DepthCorrectionFields> kDepthCorrectionFields = {
+    {"scale", &DepthCorrectionFields::scale, "unit focal / nominal, in (0.5, 2)", -kAny, kAny,
+     kRequired},
+    {"disparity_offset_px", &DepthCorrectionFields::disparity_offset_px,
+     "the unit's disparity offset (px)", -kAny, kAny, kRequired},
+    {"baseline_focal", &DepthCorrectionFields::baseline_focal,
+     "nominal baseline x fx the correction applies to (m px), > 0", -kAny, kAny, kRequired},
+    {"determined", &DepthCorrectionFields::determined,
+     "false: the capture did not determine the unit (absent: true)"},
+};
 
 CalibrationFile ParseRoot(const YAML::Node& root, const std::string& source) {
   const YamlContext context(source, "");
@@ -46,24 +68,22 @@ CalibrationFile ParseRoot(const YAML::Node& root, const std::string& source) {
       const std::string unit_field = field + ".depth_correction";
       const YAML::Node unit = node["depth_correction"];
       if (!unit.IsMap()) context.Fail(unit_field, "a map {scale, disparity_offset_px, ...}", unit);
-      DepthCorrection correction;
-      correction.scale =
-          context.FiniteDouble(context.Require(unit, unit_field, "scale"), unit_field + ".scale");
-      correction.disparity_offset_px =
-          context.FiniteDouble(context.Require(unit, unit_field, "disparity_offset_px"),
-                               unit_field + ".disparity_offset_px");
-      method.baseline_focal = context.FiniteDouble(
-          context.Require(unit, unit_field, "baseline_focal"), unit_field + ".baseline_focal");
+      YAML::Node resolved(YAML::NodeType::Map);  // not kept
+      DepthCorrectionFields read;
+      YamlSection(unit, context, unit_field,
+                  KeysOf(kDepthCorrectionFields, {"std_dev", "max_correlation_with_extrinsic",
+                                                  "covariance_order", "covariance"}),
+                  resolved)
+          .Read(kDepthCorrectionFields, &read);
+      const DepthCorrection correction{read.scale, read.disparity_offset_px};
+      method.baseline_focal = read.baseline_focal;
+      method.depth_correction_determined = read.determined;
       if (!(correction.scale > 0.5 && correction.scale < 2.0)) {
         context.Fail(unit_field + ".scale", "a focal scale between 0.5 and 2", unit["scale"]);
       }
       if (!(method.baseline_focal > 0)) {
         context.Fail(unit_field + ".baseline_focal", "a positive b fx (m px)",
                      unit["baseline_focal"]);
-      }
-      if (unit["determined"]) {
-        method.depth_correction_determined =
-            context.Bool(unit["determined"], unit_field + ".determined");
       }
       method.depth_correction = correction;
     }

@@ -11,9 +11,34 @@
 #include "lkcalib/io/geometry_yaml.h"
 #include "lkcalib/io/read_file.h"
 #include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/io/yaml_section.h"
 
 namespace lkcalib {
 namespace {
+
+constexpr double kAny = std::numeric_limits<double>::infinity();
+
+// The nominal constants the planes' depth was converted with (rt-depth's b f).
+const YamlFieldTable<DepthIntrinsics> kDepthCameraFields = {
+    {"fx", &DepthIntrinsics::fx, "focal length (px), > 0", -kAny, kAny, kRequired},
+    {"fy", &DepthIntrinsics::fy, "focal length (px), > 0", -kAny, kAny, kRequired},
+    {"cx", &DepthIntrinsics::cx, "principal point (px)", -kAny, kAny, kRequired},
+    {"cy", &DepthIntrinsics::cy, "principal point (px)", -kAny, kAny, kRequired},
+    {"baseline", &DepthIntrinsics::baseline, "projector-camera baseline (m), > 0", -kAny, kAny,
+     kRequired},
+};
+
+// Top-level words: the format, and the frame of the planes.
+struct Header {
+  std::string format, units = "m", frame_plane = "depth";
+};
+const YamlFieldTable<Header> kHeaderFields = {
+    {"format", &Header::format, kCorrespondenceFormat, 0, 0, kRequired},
+    {"units", &Header::units, "of every length: m"},
+    {"frame_plane", &Header::frame_plane,
+     "frame of the planes: depth, or camera (a colour camera; with camera_from_depth, moved "
+     "into the depth frame)"},
+};
 
 PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContext& file) {
   const YamlContext at_index = file.At("poses[" + std::to_string(index) + "]");
@@ -43,22 +68,21 @@ PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContex
 CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source) {
   const YAML::Node root = LoadYamlMap(text, source, "a map with format and poses");
   const YamlContext file(source, "");
-
-  const std::string format = file.String(file.Require(root, "", "format"), "format");
-  if (format != kCorrespondenceFormat) {
+  YAML::Node resolved(YAML::NodeType::Map);  // not kept
+  const YamlSection top(root, file, "",
+                        KeysOf(kHeaderFields, {"poses", "depth_camera", "camera_from_depth"}),
+                        resolved);
+  Header header;
+  top.Read(kHeaderFields, &header);
+  if (header.format != kCorrespondenceFormat) {
     file.Fail("format",
-              std::string("expected '") + kCorrespondenceFormat + "', got '" + format + "'");
+              std::string("expected '") + kCorrespondenceFormat + "', got '" + header.format + "'");
   }
-  if (root["units"]) {
-    const std::string units = file.String(root["units"], "units");
-    if (units != "m") file.Fail("units", "expected 'm', got '" + units + "'");
-  }
+  if (header.units != "m") file.Fail("units", "expected 'm', got '" + header.units + "'");
   CorrespondenceSet set;
-  if (root["frame_plane"]) {
-    set.frame_plane = file.String(root["frame_plane"], "frame_plane");
-    if (set.frame_plane != "depth" && set.frame_plane != "camera") {
-      file.Fail("frame_plane", "expected 'depth' or 'camera', got '" + set.frame_plane + "'");
-    }
+  set.frame_plane = header.frame_plane;
+  if (set.frame_plane != "depth" && set.frame_plane != "camera") {
+    file.Fail("frame_plane", "expected 'depth' or 'camera', got '" + set.frame_plane + "'");
   }
   if (set.frame_plane == "camera") {
     // Without camera_from_depth, a camera-laser calibration: the planes stay where they are.
@@ -77,25 +101,14 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
   if (root["depth_camera"]) {
     const YAML::Node camera = root["depth_camera"];
     if (!camera.IsMap()) file.Fail("depth_camera", "a map {fx, fy, cx, cy, baseline}", camera);
-    for (const auto& entry : camera) {
-      const std::string key = entry.first.as<std::string>();
-      if (key != "fx" && key != "fy" && key != "cx" && key != "cy" && key != "baseline")
-        file.Fail("depth_camera." + key, "unknown key (expected fx, fy, cx, cy, baseline)");
-    }
     DepthIntrinsics intrinsics;
-    auto positive = [&](const char* key) {
-      const double value = file.FiniteDouble(file.Require(camera, "depth_camera", key),
-                                             std::string("depth_camera.") + key);
+    YamlSection(camera, file, "depth_camera", KeysOf(kDepthCameraFields), resolved["depth_camera"])
+        .Read(kDepthCameraFields, &intrinsics);
+    const std::pair<const char*, double> positive[] = {
+        {"fx", intrinsics.fx}, {"fy", intrinsics.fy}, {"baseline", intrinsics.baseline}};
+    for (const auto& [key, value] : positive) {
       if (!(value > 0)) file.Fail(std::string("depth_camera.") + key, "expected > 0");
-      return value;
-    };
-    intrinsics.fx = positive("fx");
-    intrinsics.fy = positive("fy");
-    intrinsics.baseline = positive("baseline");
-    intrinsics.cx =
-        file.FiniteDouble(file.Require(camera, "depth_camera", "cx"), "depth_camera.cx");
-    intrinsics.cy =
-        file.FiniteDouble(file.Require(camera, "depth_camera", "cy"), "depth_camera.cy");
+    }
     set.depth_camera = intrinsics;
   }
   std::set<int> ids;

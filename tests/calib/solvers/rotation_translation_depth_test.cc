@@ -40,6 +40,18 @@ SolverOptions WithIntrinsics() {
   return options;
 }
 
+// rt-depth's extras, read through its own names.
+struct UnitFound {
+  double scale, offset_px, scale_sd, offset_sd_px, baseline_focal;
+};
+UnitFound Found(const SolverResult& result) {
+  const ExtraParameters& extras = result.extras.value();
+  EXPECT_EQ(extras.spec, &DepthUnitSpec());
+  const DepthUnitCorrection unit = DepthUnitOf(extras);
+  return {unit.correction.scale, unit.correction.disparity_offset_px,
+          extras.estimates.at(0).std_dev, extras.estimates.at(1).std_dev, unit.baseline_focal};
+}
+
 SolverOutcome SolveFromLinear(const SyntheticScene& scene, const SolverOptions& options) {
   const SolverOutcome linear = LinearSolver::Solve(scene.observations, RigidTransform(), options);
   if (!linear.ok()) return linear;
@@ -55,11 +67,12 @@ TEST(RotationTranslationDepth, RecoversTheUnitErrorAndTheExtrinsicThatRtMisses) 
   const SolverResult& rt = both.results[0];
   const SolverResult& result = both.results[1];
   ASSERT_EQ(result.method, "rt-depth");
-  ASSERT_TRUE(result.depth_correction.has_value());
-  const DepthUnitResult& depth = *result.depth_correction;
-  EXPECT_NEAR(depth.correction.scale, unit.scale, 0.003);
-  EXPECT_NEAR(depth.correction.disparity_offset_px, unit.disparity_offset_px, 0.03);
+  ASSERT_TRUE(result.extras.has_value());
+  const UnitFound depth = Found(result);
+  EXPECT_NEAR(depth.scale, unit.scale, 0.003);
+  EXPECT_NEAR(depth.offset_px, unit.disparity_offset_px, 0.03);
   EXPECT_DOUBLE_EQ(depth.baseline_focal, kBaselineFocal);
+  EXPECT_FALSE(DepthUnitOf(rt).has_value());
   const TransformError error = ErrorBetween(result.depth_from_laser, scene.depth_from_laser);
   EXPECT_LT(error.rotation_deg(), 0.3);
   EXPECT_LT(error.translation_mm(), 5.0);
@@ -68,15 +81,15 @@ TEST(RotationTranslationDepth, RecoversTheUnitErrorAndTheExtrinsicThatRtMisses) 
             4 * error.translation_mm());
   // The standard deviations cover the error, and are not absurdly loose.
   EXPECT_GT(depth.scale_sd, 0.0);
-  EXPECT_LT(std::abs(depth.correction.scale - unit.scale), 4 * depth.scale_sd + 1e-4);
+  EXPECT_LT(std::abs(depth.scale - unit.scale), 4 * depth.scale_sd + 1e-4);
   EXPECT_LT(depth.scale_sd, 0.01);
   EXPECT_GT(depth.offset_sd_px, 0.0);
-  EXPECT_LT(std::abs(depth.correction.disparity_offset_px - unit.disparity_offset_px),
-            4 * depth.offset_sd_px + 1e-3);
-  EXPECT_LE(depth.scale_max_correlation, 1.0);
-  EXPECT_FALSE(depth.scale_correlated_with.empty());
-  ASSERT_TRUE(depth.covariance.has_value());
-  EXPECT_TRUE(result.covariance->isApprox(depth.covariance->topLeftCorner<6, 6>()));
+  EXPECT_LT(std::abs(depth.offset_px - unit.disparity_offset_px), 4 * depth.offset_sd_px + 1e-3);
+  EXPECT_LE(result.extras->estimates[0].max_correlation, 1.0);
+  EXPECT_FALSE(result.extras->estimates[0].correlated_with.empty());
+  ASSERT_TRUE(result.extras->covariance.has_value());
+  ASSERT_EQ(result.extras->covariance->rows(), 8);
+  EXPECT_TRUE(result.covariance->isApprox(result.extras->covariance->topLeftCorner<6, 6>()));
   // Its own planes, corrected, are what its transform fits: the corrected residual is
   // the noise, the measured planes' is not.
   const std::vector<PoseObservation> corrected = CorrectedObservations(scene.observations, result);
@@ -100,19 +113,17 @@ TEST(RotationTranslationDepth, CompressedAndPerPointCostsGiveTheSameSolution) {
       ErrorBetween(compressed.result->depth_from_laser, points.result->depth_from_laser);
   EXPECT_LT(apart.rotation_deg(), 1e-6);
   EXPECT_LT(apart.translation_mm(), 1e-5);
-  EXPECT_NEAR(compressed.result->depth_correction->correction.scale,
-              points.result->depth_correction->correction.scale, 1e-9);
-  EXPECT_NEAR(compressed.result->depth_correction->scale_sd,
-              points.result->depth_correction->scale_sd,
-              1e-6 * points.result->depth_correction->scale_sd);
+  EXPECT_NEAR(Found(*compressed.result).scale, Found(*points.result).scale, 1e-9);
+  EXPECT_NEAR(Found(*compressed.result).scale_sd, Found(*points.result).scale_sd,
+              1e-6 * Found(*points.result).scale_sd);
 }
 
 TEST(RotationTranslationDepth, NoUnitErrorLeavesScaleOneAndOffsetZero) {
   const SyntheticScene scene = SceneSeenByUnit(DepthCorrection{}, PaperLikeCapture(0.0));
   const SolverOutcome outcome = SolveFromLinear(scene, WithIntrinsics());
   ASSERT_TRUE(outcome.ok()) << outcome.failure;
-  EXPECT_NEAR(outcome.result->depth_correction->correction.scale, 1.0, 1e-6);
-  EXPECT_NEAR(outcome.result->depth_correction->correction.disparity_offset_px, 0.0, 1e-5);
+  EXPECT_NEAR(Found(*outcome.result).scale, 1.0, 1e-6);
+  EXPECT_NEAR(Found(*outcome.result).offset_px, 0.0, 1e-5);
   EXPECT_LT(ErrorBetween(outcome.result->depth_from_laser, scene.depth_from_laser).translation_mm(),
             1e-3);
 }
@@ -147,9 +158,11 @@ TEST(RotationTranslationDepth, FewNoisyPosesAtOneDistanceLeaveTheUnitUndetermine
   const SyntheticScene scene = SceneSeenByUnit(DepthCorrection{1.01, 0.2}, options);
   const SolverOutcome outcome = SolveFromLinear(scene, WithIntrinsics());
   ASSERT_TRUE(outcome.ok()) << outcome.failure;
-  const DepthUnitResult& unit = *outcome.result->depth_correction;
+  const ExtraParameters& unit = *outcome.result->extras;
   EXPECT_FALSE(unit.determined);
-  EXPECT_GT(std::max(unit.scale_sd / 0.0115, unit.offset_sd_px / 0.29), 1.0);
+  EXPECT_GT(std::max(Found(*outcome.result).scale_sd / 0.0115,
+                     Found(*outcome.result).offset_sd_px / 0.29),
+            1.0);
   EXPECT_NE(unit.warning.find("undetermined"), std::string::npos) << unit.warning;
   EXPECT_NE(unit.warning.find("least determined is"), std::string::npos) << unit.warning;
   EXPECT_NE(unit.warning.find("several distances"), std::string::npos) << unit.warning;
@@ -157,8 +170,8 @@ TEST(RotationTranslationDepth, FewNoisyPosesAtOneDistanceLeaveTheUnitUndetermine
   const SyntheticScene good = SceneSeenByUnit(DepthCorrection{1.01, 0.2}, PaperLikeCapture(0.01));
   const SolverOutcome sixteen = SolveFromLinear(good, WithIntrinsics());
   ASSERT_TRUE(sixteen.ok()) << sixteen.failure;
-  EXPECT_TRUE(sixteen.result->depth_correction->determined);
-  EXPECT_TRUE(sixteen.result->depth_correction->warning.empty());
+  EXPECT_TRUE(sixteen.result->extras->determined);
+  EXPECT_TRUE(sixteen.result->extras->warning.empty());
 }
 
 // Planes with the errors of a depth fit (0.3 deg, 3 mm) and a nearly exact laser: the
@@ -179,8 +192,8 @@ TEST(RotationTranslationDepth, TheStandardDeviationsCoverPlaneErrorsTheResiduals
     const SolverOutcome outcome = SolveFromLinear(SceneSeenByUnit(unit, options), WithIntrinsics());
     if (!outcome.ok()) continue;
     ++solved;
-    const DepthUnitResult& d = *outcome.result->depth_correction;
-    const double z = (d.correction.scale - unit.scale) / d.scale_sd;
+    const UnitFound d = Found(*outcome.result);
+    const double z = (d.scale - unit.scale) / d.scale_sd;
     covered += std::abs(z) <= 3.0;
     ratio2 += z * z;
   }

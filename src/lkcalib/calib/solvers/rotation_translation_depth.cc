@@ -270,9 +270,12 @@ SolverOutcome Solve(const std::vector<PoseObservation>& observations,
   result.depth_from_laser.translation = translation;
   FillFromSummary(summary, &result);
   result.loss = options.loss;
-  DepthUnitResult depth;
-  depth.correction = {unit[0], unit[1]};
-  depth.baseline_focal = baseline_focal;
+  ExtraParameters depth;
+  depth.spec = &DepthUnitSpec();
+  depth.estimates.resize(2);
+  depth.estimates[0].value = unit[0];
+  depth.estimates[1].value = unit[1];
+  depth.constants = {baseline_focal};
 
   {
     // Information in the eight parameters, normalised to unit diagonal so that its
@@ -295,38 +298,21 @@ SolverOutcome Solve(const std::vector<PoseObservation>& observations,
           "rt-depth: without one of the poses the depth unit is undetermined (" + capture +
           "): least determined is " + DescribeDirection(weakest) + advice);
     }
-    depth.covariance = covariance;
+    depth.covariance = Eigen::MatrixXd(covariance);
     result.covariance = covariance.topLeftCorner<6, 6>();
-    depth.scale_sd = std::sqrt(std::max(0.0, covariance(6, 6)));
-    depth.offset_sd_px = std::sqrt(std::max(0.0, covariance(7, 7)));
-    for (int k = 0; k < 6; ++k) {
-      const double sk = std::sqrt(std::max(0.0, covariance(k, k)));
-      if (!(sk > 0)) continue;
-      if (depth.scale_sd > 0) {
-        const double c = std::abs(covariance(6, k)) / (sk * depth.scale_sd);
-        if (c > depth.scale_max_correlation) {
-          depth.scale_max_correlation = c;
-          depth.scale_correlated_with = kParameterNames[k];
-        }
-      }
-      if (depth.offset_sd_px > 0) {
-        const double c = std::abs(covariance(7, k)) / (sk * depth.offset_sd_px);
-        if (c > depth.offset_max_correlation) {
-          depth.offset_max_correlation = c;
-          depth.offset_correlated_with = kParameterNames[k];
-        }
-      }
-    }
+    depth.FillFromCovariance();
+    const double scale_sd = depth.estimates[0].std_dev;
+    const double offset_sd_px = depth.estimates[1].std_dev;
     // Kept, but marked: the extrinsic may still be far better than rt's (the unit's error
     // is taken out of it), yet the correction itself is worth no more than the nominal one.
-    depth.determined = depth.scale_sd <= options.depth_unit.max_scale_sd &&
-                       depth.offset_sd_px <= options.depth_unit.max_offset_sd_px;
+    depth.determined = scale_sd <= options.depth_unit.max_scale_sd &&
+                       offset_sd_px <= options.depth_unit.max_offset_sd_px;
     if (!depth.determined) {
       std::ostringstream message;
       message << "the poses leave the depth unit undetermined (" << capture << "): scale sd "
-              << std::setprecision(3) << depth.scale_sd << " (limit "
-              << options.depth_unit.max_scale_sd << "), offset sd " << depth.offset_sd_px
-              << " px (limit " << options.depth_unit.max_offset_sd_px << "); least determined is "
+              << std::setprecision(3) << scale_sd << " (limit " << options.depth_unit.max_scale_sd
+              << "), offset sd " << offset_sd_px << " px (limit "
+              << options.depth_unit.max_offset_sd_px << "); least determined is "
               << DescribeDirection(weakest) << advice
               << "; with both, the laser points are biased differently from pose to pose (a "
                  "target whose colours bias the laser, like a chessboard's crenels): use one "
@@ -334,13 +320,49 @@ SolverOutcome Solve(const std::vector<PoseObservation>& observations,
       depth.warning = message.str();
     }
   }
-  result.depth_correction = depth;
+  result.extras = std::move(depth);
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return SolverOutcome::Success(std::move(result));
 }
 
 }  // namespace
+
+const ExtraParametersSpec& DepthUnitSpec() {
+  static const ExtraParametersSpec spec{
+      "depth_correction",
+      "apply with extract --depth-correction",
+      "the depth unit's focal scale and disparity offset",
+      "the depth unit",
+      {{"scale", "scale", "", 5, "unit focal / nominal"},
+       {"disparity_offset_px", "offset", "px", 3, ""}},
+      {{"baseline_focal", "baseline_focal", "", 3, "nominal baseline x fx it applies to, m px"}},
+      "standard deviations within the spread of real units",
+      "The capture leaves the unit **undetermined** (standard deviations, from the jackknife "
+      "over poses, above the spread of real units): the extrinsic stands, the correction "
+      "should not be applied",
+      [](const ExtraParameters& extras, std::vector<PoseObservation>* observations) {
+        const DepthUnitCorrection unit = DepthUnitOf(extras);
+        for (PoseObservation& pose : *observations) {
+          pose.plane_in_camera =
+              CorrectPlane(pose.plane_in_camera, unit.correction, unit.baseline_focal);
+        }
+      }};
+  return spec;
+}
+
+DepthUnitCorrection DepthUnitOf(const ExtraParameters& extras) {
+  return {{extras.estimates.at(0).value, extras.estimates.at(1).value}, extras.constants.at(0)};
+}
+
+std::optional<DepthUnitCorrection> DepthUnitOf(const SolverResult& result) {
+  if (!result.extras || result.extras->spec != &DepthUnitSpec()) return std::nullopt;
+  return DepthUnitOf(*result.extras);
+}
+
+ExtraTruth DepthUnitTruth(const DepthCorrection& unit) {
+  return {{"scale", unit.scale}, {"disparity_offset_px", unit.disparity_offset_px}};
+}
 
 SolverSpec RotationTranslationDepthSolverSpec() {
   return {
@@ -350,7 +372,9 @@ SolverSpec RotationTranslationDepthSolverSpec() {
       "8 unknowns (R, t, the unit's scale and offset); a laser line in a plane gives 2 equations",
       /*needs_initial=*/true,
       /*needs_depth_camera=*/true,
-      &Solve};
+      &Solve,
+      "",
+      &DepthUnitSpec()};
 }
 
 }  // namespace lkcalib

@@ -20,10 +20,22 @@
 // parameters is named, with the planes' distance and tilt spread and what to add.
 #pragma once
 
+#include <optional>
+
 #include "lkcalib/calib/solver.h"
+#include "lkcalib/geometry/depth_correction.h"
 
 namespace lkcalib {
 
 SolverSpec RotationTranslationDepthSolverSpec();  // "rt-depth"
+
+// rt-depth's extra parameters: the unit's focal scale and disparity offset, with the
+// nominal b f they apply to as a constant (the calibration file's `depth_correction`).
+const ExtraParametersSpec& DepthUnitSpec();
+// The unit of rt-depth's extras; none for a result without them.
+DepthUnitCorrection DepthUnitOf(const ExtraParameters& extras);
+std::optional<DepthUnitCorrection> DepthUnitOf(const SolverResult& result);
+// A simulated unit's error as the truth of those parameters.
+ExtraTruth DepthUnitTruth(const DepthCorrection& unit);
 
 }  // namespace lkcalib
