@@ -163,15 +163,19 @@ pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(ZLIB REQUIRED)
 find_package(BZip2 REQUIRED)
 find_package(roslz4 REQUIRED)
+# ROS 2 bags in rosbag2's sqlite3 storage (Debian libsqlite3-dev).
+find_package(SQLite3 REQUIRED)
 lkcalib_stage(lkcalib_import
   SOURCES lkcalib/import/ros_messages.cc lkcalib/import/pose_split.cc
           lkcalib/import/imported_dataset.cc lkcalib/import/stream_import.cc
           lkcalib/import/cdr.cc lkcalib/import/mcap_recording.cc lkcalib/import/ros1_bag.cc
+          lkcalib/import/rosbag2_sqlite.cc
           lkcalib/import/ros1_bag_check.cc
           lkcalib/import/file_import.cc lkcalib/import/pcd_scan.cc lkcalib/import/import_request.cc
   PUBLIC lkcalib_io
   PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES}
-          ${roslz4_LIBRARIES} PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB BZip2::BZip2)
+          ${roslz4_LIBRARIES} PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB BZip2::BZip2
+          SQLite::SQLite3)
 target_include_directories(lkcalib_import SYSTEM PRIVATE ${rosbag_storage_INCLUDE_DIRS}
                                                          ${roscpp_serialization_INCLUDE_DIRS}
                                                          ${roslz4_INCLUDE_DIRS}

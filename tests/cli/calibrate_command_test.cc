@@ -249,8 +249,8 @@ TEST_F(CalibrateCommand, HelpNamesEverySubcommandAndEveryDocumentedOption) {
        {"--dataset", "--calibration", "--method", "--out", "--min-height", "--max-height",
         "--floor", "--floor-clearance"}},
       {"import",
-       {"--bag", "--mcap", "--tum", "--laser-csv", "--pcd", "--out", "--poses-at", "--pose-gap",
-        "--baseline", "--intrinsics"}},
+       {"--bag", "--mcap", "--db3", "--tum", "--laser-csv", "--pcd", "--out", "--poses-at",
+        "--pose-gap", "--baseline", "--intrinsics"}},
       {"record", {"--kinect", "--laser", "--poses", "--average", "--trigger", "--out"}}};
   for (const auto& [sub, options] : documented) {
     const CommandRun run = Lkcalib(sub + " --help");

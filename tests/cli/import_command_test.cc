@@ -12,79 +12,19 @@
 #include <fstream>
 #include <iomanip>
 
-#include "cli/cli_test_fixture.h"
+#include "cli/import_test_fixture.h"
 #include "lkcalib/io/dataset.h"
 
 namespace {
 
-namespace fs = std::filesystem;
+using import_test::ExpectSameCapture;
+using import_test::HavePythonRosbag;
+using import_test::ImportCommand;
+using import_test::kReal;
+using import_test::kSource;
 using lkcalib::CommandRun;
 using lkcalib::Dataset;
-
-const std::string kSource = LKCALIB_SOURCE_DIR;
-const std::string kReal = kSource + "/../shared/data/real/";
-
-bool HavePythonRosbag() {
-  return std::system("/usr/bin/python3 -c 'import rosbag, sensor_msgs.msg, PIL' 2>/dev/null") == 0;
-}
-
-// The imported dataset holds the source's first `poses` poses: depth exactly, every range
-// within float precision (the messages carry float32), the same valid beams.
-void ExpectSameCapture(const std::string& source_folder, const std::string& imported_folder,
-                       const std::vector<int>& source_poses) {
-  const Dataset source = lkcalib::ReadDataset(source_folder);
-  const Dataset imported = lkcalib::ReadDataset(imported_folder);
-  ASSERT_EQ(imported.poses.size(), source_poses.size());
-  EXPECT_EQ(imported.Depth().depth.width, source.Depth().depth.width);
-  EXPECT_DOUBLE_EQ(imported.Depth().depth.fx, source.Depth().depth.fx);
-  EXPECT_DOUBLE_EQ(imported.Depth().depth.cy, source.Depth().depth.cy);
-  EXPECT_EQ(imported.Laser().laser.beams, source.Laser().laser.beams);
-  EXPECT_NEAR(imported.Laser().laser.angle_increment, source.Laser().laser.angle_increment, 1e-9);
-  for (size_t k = 0; k < source_poses.size(); ++k) {
-    SCOPED_TRACE("pose " + std::to_string(k));
-    const lkcalib::DatasetPose& from = source.poses[source_poses[k]];
-    const lkcalib::DatasetPose& to = imported.poses[k];
-    const auto a = lkcalib::ReadDepthPng(source.Path(from.File("depth")), source.Depth().depth);
-    const auto b = lkcalib::ReadDepthPng(imported.Path(to.File("depth")), imported.Depth().depth);
-    EXPECT_TRUE(a.values == b.values) << "depth differs";
-    const auto la = lkcalib::ReadLaserCsv(source.Path(from.File("laser")), source.Laser().laser);
-    const auto lb = lkcalib::ReadLaserCsv(imported.Path(to.File("laser")), imported.Laser().laser);
-    ASSERT_EQ(la.ranges.size(), lb.ranges.size());
-    int valid = 0;
-    for (size_t i = 0; i < la.ranges.size(); ++i) {
-      ASSERT_EQ(la.ranges[i].has_value(), lb.ranges[i].has_value()) << "beam " << i;
-      if (!la.ranges[i]) continue;
-      ++valid;
-      EXPECT_NEAR(*lb.ranges[i], *la.ranges[i], 6e-8 * *la.ranges[i] + 1e-12) << "beam " << i;
-    }
-    EXPECT_GT(valid, 100);
-  }
-}
-
-class ImportCommand : public lkcalib::CliTest {
- protected:
-  static void SetUpTestSuite() {
-    // The capture the MCAP fixtures were made from (the simulator is deterministic).
-    source_ = (fs::temp_directory_path() / ("lkcalib_import_source_" + std::to_string(getpid())))
-                  .string();
-    fs::remove_all(source_);
-    const std::string command = std::string(LKCALIB_BINARY) + " simulate --config " + kSource +
-                                "/tests/data/mcap/sim.yaml --out " + source_ + " > /dev/null";
-    ASSERT_EQ(std::system(command.c_str()), 0);
-  }
-  static void TearDownTestSuite() { fs::remove_all(source_); }
-
-  std::string WriteBag(const std::string& name, const std::string& options) {
-    const std::string bag = Path(name);
-    const std::string command = "/usr/bin/python3 " + kSource + "/tests/import/write_ros1_bag.py " +
-                                source_ + " " + bag + " " + options;
-    EXPECT_EQ(std::system(command.c_str()), 0) << command;
-    return bag;
-  }
-
-  static std::string source_;
-};
-std::string ImportCommand::source_;
+namespace fs = std::filesystem;
 
 TEST_F(ImportCommand, Python3RosbagBagsImportAsTheSimulatedCapture) {
   if (!HavePythonRosbag()) GTEST_SKIP() << "python3-rosbag / python3-sensor-msgs absent";
@@ -146,6 +86,41 @@ TEST_F(ImportCommand, McapFixturesImportAsTheSimulatedCapture) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     ExpectSameCapture(source_, out, c.poses);
   }
+}
+
+// The same capture as a rosbag2 sqlite3 bag (split in two files, each message zstd-compressed,
+// written by Python's sqlite3 from the MCAP's CDR: tests/data/rosbag2/make_db3_fixtures.py)
+// imports to the MCAP's dataset file for file: only the manifest's source line differs.
+TEST_F(ImportCommand, ASqliteBagImportsAsItsMcapDoes) {
+  const CommandRun db3 = Lkcalib("import --db3 " + kSource + "/tests/data/rosbag2/capture" +
+                                 " --depth-topic /camera/depth/image_raw --out " + Path("db3"));
+  ASSERT_EQ(db3.exit_code, 0) << db3.err;
+  ExpectSameCapture(source_, Path("db3"), {0, 1});
+  const CommandRun mcap =
+      Lkcalib("import --mcap " + kSource + "/tests/data/mcap/capture_unchunked.mcap" +
+              " --depth-topic /camera/depth/image_raw --out " + Path("mcap"));
+  ASSERT_EQ(mcap.exit_code, 0) << mcap.err;
+  for (const auto& entry : fs::recursive_directory_iterator(Path("mcap"))) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path relative = fs::relative(entry.path(), Path("mcap"));
+    std::string a = lkcalib::testing::Slurp(entry.path().string());
+    std::string b = lkcalib::testing::Slurp((fs::path(Path("db3")) / relative).string());
+    if (relative == "dataset.yaml") {
+      a = a.substr(a.find('\n', a.find("source:")));
+      b = b.substr(b.find('\n', b.find("source:")));
+    }
+    EXPECT_EQ(a, b) << relative;
+  }
+  // rosbag2's own test bags hold no sensor messages: the import says so and lists them.
+  const std::string talker = kReal + "rosbag2_sqlite3/talker.db3";
+  if (!fs::exists(talker)) GTEST_SKIP() << talker << " absent";
+  const CommandRun real = Lkcalib("import --db3 " + talker + " --out " + Path("talker"));
+  EXPECT_EQ(real.exit_code, 2);
+  EXPECT_NE(real.err.find("the recording has /rosout (rcl_interfaces/Log), /parameter_events "
+                          "(rcl_interfaces/ParameterEvent), /topic (std_msgs/String)"),
+            std::string::npos)
+      << real.err;
+  EXPECT_FALSE(fs::exists(Path("talker")));
 }
 
 TEST_F(ImportCommand, TopicsAreChosenByTypeOrNamedAndAWrongNameListsThem) {

@@ -11,6 +11,12 @@ as NaN, +inf and range_max + 1 in turn.
 
 Usage: write_ros1_bag.py DATASET OUT.bag [--compression none|bz2|lz4]
                          [--encoding 16UC1|32FC1] [--gap SECONDS] [--frames N] [--scans N]
+                         [--publishers N] [--reverse] [--empty] [--laser-only]
+
+--publishers 2 records each topic through two connections (two caller ids, alternating),
+as a bag of a restarted or duplicated node has them; --reverse writes the poses last to
+first, so the chunks are out of time order (small chunks: one a pose or less); --empty
+closes the bag without a message; --laser-only writes the scans alone.
 """
 import argparse
 import math
@@ -35,7 +41,14 @@ def main():
     parser.add_argument("--gap", type=float, default=3.0)
     parser.add_argument("--frames", type=int, default=15, help="depth frames a pose (30 Hz)")
     parser.add_argument("--scans", type=int, default=5, help="laser scans a pose (10 Hz), at most 5")
+    parser.add_argument("--publishers", type=int, default=1)
+    parser.add_argument("--reverse", action="store_true")
+    parser.add_argument("--empty", action="store_true")
+    parser.add_argument("--laser-only", action="store_true")
     args = parser.parse_args()
+    if args.empty:
+        rosbag.Bag(args.out, "w").close()
+        return
     with open(os.path.join(args.dataset, "dataset.yaml")) as f:
         manifest = yaml.safe_load(f)
     # lkcalib-dataset/2: the streams by name, each of a kind; a pose's files by stream.
@@ -44,8 +57,22 @@ def main():
     laser_name = next(name for name, s in streams.items() if s["kind"] == "laser")
     cam, laser = streams[depth_name], streams[laser_name]
     t0 = 1700000000.0
-    with rosbag.Bag(args.out, "w", compression=args.compression) as bag:
-        for k, pose in enumerate(manifest["poses"]):
+    written = [0]
+
+    def write(bag, topic, message, t):
+        caller = "/recorder_%d" % (written[0] % args.publishers)
+        written[0] += 1
+        header = {"callerid": caller, "topic": topic, "type": message._type,
+                  "md5sum": message._md5sum, "message_definition": message._full_text}
+        bag.write(topic, message, t, connection_header=header)
+
+    poses = list(enumerate(manifest["poses"]))
+    if args.reverse:
+        poses.reverse()
+    threshold = 256 * 1024 if args.reverse else 768 * 1024
+    with rosbag.Bag(args.out, "w", compression=args.compression,
+                    chunk_threshold=threshold) as bag:
+        for k, pose in poses:
             start = t0 + k * (0.5 + args.gap)
             depth = numpy.array(PilImage.open(os.path.join(args.dataset, pose["files"][depth_name])),
                                 dtype=numpy.uint16)
@@ -55,7 +82,7 @@ def main():
                 for line in f:
                     fields = line.rstrip("\n").split(",")
                     ranges.append(float(fields[2]) if fields[2] else None)
-            for frame in range(args.frames):
+            for frame in range(0 if args.laser_only else args.frames):
                 t = genpy.Time.from_sec(start + frame / 30.0)
                 info = CameraInfo()
                 info.header.stamp = t
@@ -67,7 +94,7 @@ def main():
                 info.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
                 info.P = [cam["fx"], 0.0, cam["cx"], 0.0, 0.0, cam["fy"], cam["cy"], 0.0,
                           0.0, 0.0, 1.0, 0.0]
-                bag.write("/camera/depth/camera_info", info, t)
+                write(bag, "/camera/depth/camera_info", info, t)
                 image = Image()
                 image.header = info.header
                 image.height, image.width = depth.shape
@@ -81,7 +108,7 @@ def main():
                     metres[depth == 0] = numpy.nan
                     image.step = 4 * image.width
                     image.data = metres.astype("<f4").tobytes()
-                bag.write("/camera/depth/image_raw", image, t)
+                write(bag, "/camera/depth/image_raw", image, t)
             for s, offset in enumerate(OFFSETS[:args.scans]):
                 t = genpy.Time.from_sec(start + 0.05 + s * 0.1)
                 scan = LaserScan()
@@ -98,13 +125,14 @@ def main():
                 scan.ranges = [r + offset if r is not None else invalid[i % 3]
                                for i, r in enumerate(ranges)]
                 scan.intensities = [100.0] * len(ranges)
-                bag.write("/scan", scan, t)
+                write(bag, "/scan", scan, t)
             # Another image topic a user's bag would have, to be told apart by name.
             rgb = Image()
             rgb.header.stamp = genpy.Time.from_sec(start)
             rgb.height, rgb.width, rgb.encoding, rgb.step = 1, 1, "rgb8", 3
             rgb.data = b"\x00\x00\x00"
-            bag.write("/camera/rgb/image_raw", rgb, genpy.Time.from_sec(start))
+            if not args.laser_only:
+                write(bag, "/camera/rgb/image_raw", rgb, genpy.Time.from_sec(start))
 
 
 if __name__ == "__main__":

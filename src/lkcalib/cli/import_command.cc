@@ -1,4 +1,4 @@
-// `lkcalib import` (import/import_request.h): a ROS 1 bag, a ROS 2 MCAP file, or TUM,
+// `lkcalib import` (import/import_request.h): a ROS 1 bag, a ROS 2 MCAP or sqlite3 bag, or TUM,
 // rostopic CSV and PCD files into a lkcalib-dataset/2 folder; flags to ImportRequest.
 #include <iostream>
 #include <memory>
@@ -12,6 +12,8 @@ CommandRunner AddImportCommand(CLI::App* app) {
   auto args = std::make_shared<ImportRequest>();
   app->add_option("--bag", args->bag, "ROS1 bag (LaserScan, Image, CameraInfo)");
   app->add_option("--mcap", args->mcap, "ROS 2 MCAP file (CDR LaserScan, Image, CameraInfo)");
+  app->add_option("--db3", args->db3,
+                  "ROS 2 sqlite3 bag: a .db3 file, or the bag folder with its metadata.yaml");
   app->add_option("--tum", args->tum, "TUM RGB-D folder (depth.txt, 16-bit PNG at 5000/m)");
   app->add_option("--laser-csv", args->laser_csv,
                   "`rostopic echo -p` LaserScan CSV files (each row a scan)");

@@ -9,6 +9,7 @@
 #include "lkcalib/import/file_import.h"
 #include "lkcalib/import/mcap_recording.h"
 #include "lkcalib/import/ros1_bag.h"
+#include "lkcalib/import/rosbag2_sqlite.h"
 
 namespace lkcalib {
 namespace {
@@ -55,11 +56,11 @@ void PrintPoses(const Dataset& dataset, const std::vector<ImportedPose>& poses, 
 }  // namespace
 
 void ImportToDataset(ImportRequest request, std::ostream& log, std::ostream& notes) {
-  const int recordings = !request.bag.empty() + !request.mcap.empty();
+  const int recordings = !request.bag.empty() + !request.mcap.empty() + !request.db3.empty();
   const bool files = !request.tum.empty() || !request.laser_csv.empty() || !request.pcd.empty();
   if (recordings + (files ? 1 : 0) != 1)
     throw InputError(
-        "input: expected one of --bag, --mcap, or files (--tum with --laser-csv "
+        "input: expected one of --bag, --mcap, --db3, or files (--tum with --laser-csv "
         "or --pcd, or one of them)");
   const std::vector<double> poses_at = ParseTimes(request.poses_at, "--poses-at", 0);
   if (recordings == 1) {
@@ -69,8 +70,10 @@ void ImportToDataset(ImportRequest request, std::ostream& log, std::ostream& not
     std::unique_ptr<Recording> recording;
     if (!request.bag.empty()) {
       recording = std::make_unique<Ros1Bag>(request.bag);
-    } else {
+    } else if (!request.mcap.empty()) {
       recording = std::make_unique<McapRecording>(request.mcap);
+    } else {
+      recording = std::make_unique<Rosbag2Sqlite>(request.db3);
     }
     const StreamImport result = ImportRecording(*recording, request.stream, request.out);
     log << "scan " << result.scan_topic << ", depth " << result.depth_topic << ", camera info "

@@ -1,5 +1,6 @@
 // `lkcalib import`: a recording or plain files into a lkcalib-dataset/2 folder. One source
-// of both devices (--bag: ros1_bag.h, --mcap: mcap_recording.h, through stream_import.h), or
+// of both devices (--bag: ros1_bag.h, --mcap: mcap_recording.h, --db3: rosbag2_sqlite.h,
+// through stream_import.h), or
 // files of one device each (--tum for depth; --laser-csv or --pcd for the laser), paired by
 // time (file_import.h). The output folder must be new or empty; nothing is written before
 // the input is decoded and checked.
@@ -14,7 +15,7 @@
 namespace lkcalib {
 
 struct ImportRequest {
-  std::string bag, mcap;               // a recording of both devices
+  std::string bag, mcap, db3;          // a recording (db3: a .db3 file or a rosbag2 folder)
   std::string tum, pcd;                // or files: a TUM RGB-D folder, a folder of PCD scans
   std::vector<std::string> laser_csv;  // `rostopic echo -p` LaserScan CSV files
   std::string out;

@@ -82,11 +82,21 @@ class BagChecker {
     record.op = static_cast<std::uint8_t>(op->second[0]);
     if (size - header_end < 4) Fail(header_end, context, "data_len: expected 4 bytes");
     record.data_len = U32(bytes + header_end);
-    if (record.data_len > size - header_end - 4)
+    std::uint64_t extent = record.data_len;
+    const auto count = record.fields.find("count");
+    if (record.op == kIndexData && count != record.fields.end() && count->second.size() == 4) {
+      // rosbag reads an index record's 12 x count bytes and ignores its data_len, which
+      // early rosbag wrote as 20 x count (quirk 1, ros1_bag_check.h): follow count.
+      extent = std::uint64_t{12} * U32(reinterpret_cast<const std::uint8_t*>(count->second.data()));
+      if (extent > size - header_end - 4)
+        Fail(header_end, context,
+             "count: " + std::to_string(extent / 12) + " index entries run past the end");
+    } else if (record.data_len > size - header_end - 4) {
       Fail(header_end, context,
            "data_len: " + std::to_string(record.data_len) + " bytes run past the end");
+    }
     record.data = bytes + header_end + 4;
-    record.end = header_end + 4 + record.data_len;
+    record.end = header_end + 4 + extent;
     return record;
   }
 
@@ -245,9 +255,7 @@ class BagChecker {
         case kIndexData: {
           if (Field32(r, "ver", "") != 1) Fail(at, "", "ver: expected index data version 1");
           const std::uint32_t conn = Field32(r, "conn", "");
-          const std::uint32_t count = Field32(r, "count", "");
-          if (std::uint64_t{count} * 12 != r.data_len)
-            Fail(at, "", "count: expected data_len = 12 x count");
+          const std::uint32_t count = Field32(r, "count", "");  // the extent: ReadRecord
           for (std::uint32_t k = 0; k < count; ++k) {
             const std::uint32_t offset = U32(r.data + size_t{12} * k + 8);
             const auto message = chunk_message_conn.find(offset);
@@ -284,6 +292,9 @@ class BagChecker {
     if (records.empty()) Fail(line, "", "expected the bag header record");
     // What rosbag reads from index_pos: conn_count connections, then chunk_count infos.
     if (index_pos == 0) Fail(line, "", "index_pos: 0, an unindexed bag (rosbag reindex it)");
+    // A bag closed without a message: its index (no connections, no chunks) is at the end
+    // of the file, where rosbag reads nothing (quirk 2).
+    if (index_pos == size && conn_count == 0 && chunk_count == 0) return;
     auto it = records.find(index_pos);
     if (it == records.end())
       Fail(line, "", "index_pos: " + std::to_string(index_pos) + " is not at a record");

@@ -15,6 +15,18 @@
 //   - every message on a sensor_msgs/LaserScan, Image or CameraInfo connection holding
 //     the arrays and strings its lengths claim (ROS1 serialisation), so the generated
 //     deserialisers never size a vector from a corrupt count.
+// What rosbag accepts is accepted, so the writers' quirks that rosbag reads past are not
+// refusals here (rosbag_storage's bag.cpp is the reference: what it reads, how far):
+//   1. Index records (op 4) whose data_len is 20 x count, not 12 x count: rosbag of 2010
+//      (ROS C Turtle/Diamondback) wrote it so, e.g. CCNYRoboticsLab/scan_tools'
+//      laser_scan_matcher/demo/demo.bag (commit e2c9571). rosbag's
+//      readConnectionIndexRecord200 reads 12 x count bytes and ignores data_len, so the
+//      next record starts there: the walk follows count too.
+//   2. A bag closed without a message: conn_count and chunk_count 0, index_pos at the end
+//      of the file (rosbag reads no index records there, and 0 messages).
+//   3. Several connections on one topic (publishers with different caller ids, or the same
+//      one restarted) and chunks out of time order (a bag merged or written by a tool):
+//      rosbag's View joins and sorts them; nothing here depends on either.
 #pragma once
 
 #include <string>

@@ -59,6 +59,8 @@ StreamImport ImportRecording(Recording& recording, const StreamImportOptions& op
   RequireEmptyOutput(out);
   const std::string& path = recording.Path();
   const std::vector<TopicInfo> topics = recording.Topics();
+  if (topics.empty())
+    throw InputError(path + ": no messages: the recording has no topics to import");
   StreamImport result;
   result.scan_topic =
       ChooseTopic(recording, topics, options.scan_topic, kLaserScanType, "scan topic");
