@@ -47,6 +47,7 @@ lkcalib_stage(lkcalib_geometry SOURCES lkcalib/geometry/rigid_transform.cc
 lkcalib_stage(lkcalib_correspondences SOURCES lkcalib/correspondences/pose_observation.cc
               PUBLIC lkcalib_geometry)
 lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc lkcalib/sensor/laser_scan.cc
+              lkcalib/sensor/laser_noise.cc
               lkcalib/sensor/pinhole_camera.cc PUBLIC lkcalib_common Eigen3::Eigen)
 # Exact plane-line correspondences of a simulated rig with stated noise, and the one
 # target pose sampler (no Embree): tests, benchmarks, sweeps and `lkcalib generate`.
@@ -105,6 +106,7 @@ target_include_directories(lkcalib_experiment SYSTEM PRIVATE ${PCL_INCLUDE_DIRS}
 lkcalib_stage(lkcalib_pipeline
   SOURCES lkcalib/pipeline/extract_dataset.cc lkcalib/pipeline/calibrate_correspondences.cc
           lkcalib/pipeline/fuse_dataset.cc lkcalib/pipeline/record_session.cc
+          lkcalib/pipeline/laser_noise_dataset.cc
   PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction lkcalib_fusion lkcalib_capture)
 target_include_directories(lkcalib_pipeline SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 if(LKCALIB_HAVE_EMBREE)
@@ -191,6 +193,7 @@ add_executable(lkcalib
   lkcalib/cli/export_command.cc
   lkcalib/cli/import_command.cc
   lkcalib/cli/fuse_command.cc
+  lkcalib/cli/laser_noise_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_pipeline lkcalib_synthetic lkcalib_capture

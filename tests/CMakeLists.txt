@@ -29,7 +29,7 @@ lkcalib_test(calib_test
 lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wallis_test.cc
   eval/calibration_report_test.cc)
 # The camera model against OpenCV's projections (the reference of both distortion models).
-lkcalib_test(sensor_test sensor/pinhole_camera_test.cc)
+lkcalib_test(sensor_test sensor/pinhole_camera_test.cc sensor/laser_noise_test.cc)
 target_link_libraries(sensor_test PRIVATE opencv_calib3d)
 lkcalib_test(extraction_test extraction/extraction_test.cc extraction/floor_plane_test.cc)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc

@@ -124,8 +124,10 @@ TEST(Dataset, BadStreamsAreRefusedNamingTheField) {
       {head + "  urg: {kind: radar}\n" + pose, "streams.urg.kind: expected depth, laser or color"},
       {head + laser + "poses:\n  - id: 0\n    files: {lidar: laser/000.csv}\n",
        "pose 0: files.lidar: expected the name of one of the streams"},
-      {head + laser + depth + pose + "    raw: {urg: laser/000_raw.png}\n",
-       "pose 0: raw.urg: expected a depth stream"},
+      {head + laser +
+           "  rgb: {kind: color, width: 640, height: 480, fx: 500, fy: 500, cx: 320, cy: 240}\n" +
+           pose + "    raw: {rgb: rgb/000_raw.png}\n",
+       "pose 0: raw.rgb: expected a depth stream (its raw disparity) or a laser stream"},
       {head + laser + "poses:\n  - id: 0\n", "pose 0: files: expected the file of at least one"},
       {head + laser + pose + "    roi: {box: [0, 0, 10, 10]}\n",
        "pose 0: roi: expected a depth stream"},

@@ -17,6 +17,7 @@ CommandRunner AddRecordCommand(CLI::App* app);
 CommandRunner AddExportCommand(CLI::App* app);
 CommandRunner AddImportCommand(CLI::App* app);
 CommandRunner AddFuseCommand(CLI::App* app);
+CommandRunner AddLaserNoiseCommand(CLI::App* app);
 #ifdef LKCALIB_HAVE_EMBREE
 CommandRunner AddSimulateCommand(CLI::App* app);
 CommandRunner AddSweepCommand(CLI::App* app);

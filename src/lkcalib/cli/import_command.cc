@@ -25,6 +25,9 @@ CommandRunner AddImportCommand(CLI::App* app) {
                   "Depth Image topic, 16UC1 or 32FC1 (default: the one Image topic)");
   app->add_option("--camera-info-topic", args->stream.camera_info_topic,
                   "CameraInfo topic (default: the depth topic's sibling camera_info)");
+  app->add_flag("--no-depth", args->stream.no_depth,
+                "Import the laser alone (poses from the scans' gaps or --poses-at)");
+  app->add_flag("--no-laser", args->stream.no_laser, "Import the depth camera alone");
   app->add_option("--pose-gap", args->stream.pose_gap,
                   "A new pose starts when depth frames are more than this apart, s")
       ->capture_default_str();

@@ -30,8 +30,12 @@ int Run(int argc, char** argv) {
       "Run an experiment config: simulate, extract, calibrate, tables (paper Tables 1-3)",
       &lkcalib::AddExperimentCommand);
   add("import",
-      "Import a ROS1 bag, a ROS 2 MCAP file, TUM RGB-D depth, PCD or laser CSV scans as a dataset",
+      "Import a ROS1 bag, a ROS 2 MCAP or sqlite3 bag, TUM RGB-D depth, PCD or laser CSV scans "
+      "as a dataset",
       &lkcalib::AddImportCommand);
+  add("laser-noise",
+      "Measure a laser's random range error per beam and by range from a static recording",
+      &lkcalib::AddLaserNoiseCommand);
   add("fuse",
       "Fuse each pose's depth frame into its laser scan with a calibration (paper Section 4)",
       &lkcalib::AddFuseCommand);

@@ -76,8 +76,10 @@ void ImportToDataset(ImportRequest request, std::ostream& log, std::ostream& not
       recording = std::make_unique<Rosbag2Sqlite>(request.db3);
     }
     const StreamImport result = ImportRecording(*recording, request.stream, request.out);
-    log << "scan " << result.scan_topic << ", depth " << result.depth_topic << ", camera info "
-        << result.camera_info_topic << "\n";
+    notes << result.note;
+    auto named = [](const std::string& topic) { return topic.empty() ? std::string("-") : topic; };
+    log << "scan " << named(result.scan_topic) << ", depth " << named(result.depth_topic)
+        << ", camera info " << named(result.camera_info_topic) << "\n";
     PrintPoses(result.dataset, result.poses, log);
     return;
   }

@@ -43,6 +43,11 @@ Dataset WriteImportedDataset(const std::string& out, Dataset header,
       const std::string& file = entry.files[header.Laser().name] =
           std::string("laser/") + name + ".csv";
       WriteFileAtomically(header.Path(file), FormatLaserCsv(*pose.laser));
+      if (!pose.all_scans.scans.empty()) {
+        const std::string& raw = entry.raw[header.Laser().name] =
+            std::string("laser/") + name + "_scans.csv";
+        WriteFileAtomically(header.Path(raw), FormatLaserScansCsv(pose.all_scans));
+      }
     }
     header.poses.push_back(entry);
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lkcalib/io/dataset.h"
+#include "lkcalib/io/dataset_files.h"
 #include "lkcalib/sensor/depth_image.h"
 #include "lkcalib/sensor/laser_scan.h"
 
@@ -18,10 +19,13 @@ struct ImportedPose {
   std::optional<LaserScanRecord> laser;  // the dataset's laser geometry
   double time = 0.0;                     // s from the recording's start, for the summary
   int scans = 0;                         // laser scans merged into `laser` (per-beam median)
+  // Those scans and their times, written as the laser stream's raw file when not empty.
+  LaserScanSeries all_scans;
 };
 
 // Refuses (InputError) an `out` folder that exists and is not empty, and a pose with
-// neither device; writes depth/NNN.png, laser/NNN.csv and the manifest last. `header`
+// neither device; writes depth/NNN.png, laser/NNN.csv (and laser/NNN_scans.csv, every scan,
+// when the pose keeps them) and the manifest last. `header`
 // gives source, depth_camera and laser; its poses are ignored.
 Dataset WriteImportedDataset(const std::string& out, Dataset header,
                              const std::vector<ImportedPose>& poses);

@@ -1,6 +1,8 @@
-// A recording (ROS1 bag, ROS2 MCAP) into a dataset: the laser, depth and camera-info
-// topics chosen by name or by type, the stream split into static poses, and per pose the
-// first depth image and the per-beam median of the laser scans within it.
+// A recording (ROS1 bag, ROS2 MCAP or sqlite3 bag) into a dataset: the laser, depth and
+// camera-info topics chosen by name or by type, the stream split into static poses, and per
+// pose the first depth image and the per-beam median of the laser scans within it, with
+// every one of those scans kept beside it (the laser stream's raw file). A recording of
+// one device gives a dataset of that device: poses then split on its own gaps.
 //
 // Times are recording times (ROS1 bag record time, MCAP log_time); poses are split as
 // pose_split.h says.
@@ -23,12 +25,17 @@ struct StreamImportOptions {
   std::vector<double> poses_at;  // s from the start; empty: split on gaps
   // CameraInfo has no stereo baseline; the Kinect's (used only by rt-depth's prior).
   double baseline = 0.075;
+  // One device only: leave the depth (or the laser) out even when the recording has it.
+  // Without these, a recording with no Image (no LaserScan) topic is imported laser-only
+  // (depth-only) and says so.
+  bool no_depth = false, no_laser = false;
 };
 
 struct StreamImport {
   Dataset dataset;                  // as written (folder = out)
   std::vector<ImportedPose> poses;  // times and scan counts, for the summary (no pixels)
-  std::string scan_topic, depth_topic, camera_info_topic;
+  std::string scan_topic, depth_topic, camera_info_topic;  // "" for a device left out
+  std::string note;  // why a device was left out, when it was not asked for
 };
 
 StreamImport ImportRecording(Recording& recording, const StreamImportOptions& options,

@@ -189,7 +189,7 @@ void ParsePoseFiles(const YAML::Node& node, const YamlContext& context, bool ver
       file.Fail("laser", "expected the laser's block: the pose has a laser scan");
     return;
   }
-  auto read_map = [&](const char* key, std::map<std::string, std::string>* out, bool depth_only) {
+  auto read_map = [&](const char* key, std::map<std::string, std::string>* out, bool raw) {
     const YAML::Node map = node[key];
     if (!map) return;
     if (!map.IsMap()) context.Fail(key, "a map from stream name to file", map);
@@ -199,8 +199,10 @@ void ParsePoseFiles(const YAML::Node& node, const YamlContext& context, bool ver
       const DatasetStream* known = nullptr;
       for (const DatasetStream& s : dataset.streams) known = s.name == stream ? &s : known;
       if (known == nullptr) context.Fail(field, "expected the name of one of the streams");
-      if (depth_only && known->kind != StreamKind::kDepth)
-        context.Fail(field, "expected a depth stream (raw disparity is a depth camera's)");
+      if (raw && known->kind == StreamKind::kColor)
+        context.Fail(field,
+                     "expected a depth stream (its raw disparity) or a laser stream (every scan "
+                     "of the pose)");
       (*out)[stream] = context.String(entry.second, field);
     }
   };

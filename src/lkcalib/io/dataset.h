@@ -57,7 +57,8 @@ struct DatasetPose {
   // Per stream name, the relative path of this pose's frame; a pose need not have a frame
   // of every stream (a recording with one device), never of none.
   std::map<std::string, std::string> files;
-  // Per depth stream, the raw 11-bit disparity PNG beside the depth (optional).
+  // Optional, per stream: a depth stream's raw 11-bit disparity PNG beside the depth; a
+  // laser stream's every scan of the pose (its file the per-beam median), io/dataset_files.h.
   std::map<std::string, std::string> raw;
   // The Kinect's accelerometer when the pose was taken (m/s^2, libfreenect's axes,
   // freenect_get_mks_accel): the gravity's direction, up to the sign of each axis.

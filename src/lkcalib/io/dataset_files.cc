@@ -95,6 +95,71 @@ std::string FormatLaserCsv(const LaserScanRecord& scan) { return FormatScanCsv(s
 
 std::string FormatRangesCsv(const LaserScanRecord& scan) { return FormatScanCsv(scan, false); }
 
+std::string FormatLaserScansCsv(const LaserScanSeries& series) {
+  std::ostringstream out;
+  out << std::setprecision(std::numeric_limits<double>::max_digits10);
+  out << "time";
+  const size_t beams = series.scans.empty() ? 0 : series.scans.front().ranges.size();
+  for (size_t b = 0; b < beams; ++b) out << "," << b;
+  out << "\n";
+  for (size_t s = 0; s < series.scans.size(); ++s) {
+    out << series.times.at(s);
+    for (const std::optional<double>& range : series.scans[s].ranges) {
+      out << ",";
+      if (range) out << *range;
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+LaserScanSeries ReadLaserScansCsv(const std::string& path, const LaserGeometry& geometry) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the laser scans file");
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("time", 0) != 0)
+    throw InputError(path + ": header: expected time,0,1,... (one column a beam)");
+  LaserScanSeries series;
+  int line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string where = path + ": line " + std::to_string(line_number) + ": ";
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ',')) fields.push_back(field);
+    if (line.back() == ',') fields.emplace_back();
+    if (fields.size() != static_cast<size_t>(geometry.beams) + 1)
+      throw InputError(where + "expected a time and " + std::to_string(geometry.beams) +
+                       " ranges, got " + std::to_string(fields.size()) + " fields");
+    auto number = [&](const std::string& text, const std::string& name) {
+      size_t used = 0;
+      double value = 0.0;
+      try {
+        value = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || !std::isfinite(value))
+        throw InputError(where + name + ": expected a finite number, got '" + text + "'");
+      return value;
+    };
+    series.times.push_back(number(fields[0], "time"));
+    LaserScanRecord scan;
+    for (int b = 0; b < geometry.beams; ++b) {
+      scan.angles.push_back(geometry.angle_min + b * geometry.angle_increment);
+      const std::string& text = fields[static_cast<size_t>(b) + 1];
+      scan.ranges.push_back(text.empty() ? std::nullopt
+                                         : std::optional<double>(number(text, std::to_string(b))));
+      scan.intensities.emplace_back();
+    }
+    series.scans.push_back(std::move(scan));
+  }
+  return series;
+}
+
 DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics) {
   GrayImage image = ReadGrayPng(path);
   if (image.bit_depth != 16)

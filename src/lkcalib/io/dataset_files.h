@@ -19,6 +19,12 @@ std::string FormatLaserCsv(const LaserScanRecord& scan);
 // simulated pose. ReadLaserCsv reads it back (intensities then all empty).
 std::string FormatRangesCsv(const LaserScanRecord& scan);
 
+// Every scan of a pose (a laser stream's raw file, datasets/README.md): header
+// `time,0,1,...,N-1`, then one row a scan: its time (s from the recording's start) and
+// each beam's range (m, empty when invalid).
+LaserScanSeries ReadLaserScansCsv(const std::string& path, const LaserGeometry& geometry);
+std::string FormatLaserScansCsv(const LaserScanSeries& series);
+
 // 16-bit depth PNG (0 = invalid); throws InputError on a bad file.
 DepthImage ReadDepthPng(const std::string& path, const DepthIntrinsics& intrinsics);
 void WritePng16(const std::string& path, int width, int height,

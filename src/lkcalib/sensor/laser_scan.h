@@ -21,6 +21,12 @@ struct LaserScanRecord {
   std::vector<std::optional<double>> intensities;
 };
 
+// A static pose's every scan with its time (s from the recording's start).
+struct LaserScanSeries {
+  std::vector<double> times;
+  std::vector<LaserScanRecord> scans;
+};
+
 // The per-beam median of the valid ranges of `scans` (same beam count; empty where no
 // scan has a valid range) with no intensities: a static pose's repeated scans as one.
 LaserScanRecord MedianScan(const std::vector<LaserScanRecord>& scans);
