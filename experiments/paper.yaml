@@ -31,6 +31,15 @@ reference: paper/reference.yaml   # the paper's Table 1, set beside ours in the 
 findings_map: results/sweeps/findings/   # where each finding holds (experiments/sweeps/findings.yaml)
 notes:
   - >-
+    **Laser noise measured on a real URG-04LX (issue 23).** Until commit 7807a24 the
+    simulated laser's random error read the datasheet's accuracy as 2 sigma (5 mm to 1 m,
+    0.5 % of range beyond: 10 mm at 2 m). It is now what `lkcalib laser-noise` measures on a
+    real URG-04LX recording (`results/sensors/urg04lx_noise/`): 3 mm to 1 m, 0.33 % of range
+    beyond, at most 4.6 mm, within 2 % of the recording at 0.5-3 m
+    (`results/sensors/sensor_fidelity.csv`); the datasheet's reading is
+    `experiments/sim/overlays/urg04lx_datasheet.yaml`. Every number below that depends on
+    laser noise moved with it.
+  - >-
     **Kinect noise anchored (issue 8).** Until commit 828b3f7 the simulated Kinect used
     simkinect's noise (1/6 px of disparity noise, 0.5 px shifting the whole ray), whose random
     error about a plane is 2.8 times what Khoshelham & Oude Elberink measured on real Kinects.

@@ -31,9 +31,17 @@ laser:
   dropout_incidences_deg: [0, 5, 10, 15, 20, 25, 28, 30, 32, 35, 40, 45, 50, 55, 60]
   dropout_onset_fraction: 0.05  # "drop out" = 5 % of the segment's returns lost
   dropout_anchor_deg: 30        # the paper: from about 30 deg
+  # The random error of a real URG-04LX (hokuyo_node, 2010): CCNYRoboticsLab/scan_tools'
+  # laser_scan_matcher/demo/demo.bag as laser_scan_matcher_demo.bag, its static start
+  # measured by `lkcalib laser-noise` (scripts/reproduce; results/sensors/urg04lx_noise/).
+  sigma_anchor:
+    file: ../results/sensors/urg04lx_noise/ranges.csv
+    from: 0.5
+    to: 3.0
+    source: "real Hokuyo URG-04LX: laser_scan_matcher_demo.bag (CCNYRoboticsLab/scan_tools laser_scan_matcher/demo/demo.bag, 2010), static start, lkcalib laser-noise (results/sensors/urg04lx_noise/ranges.csv)"
 tolerances:                     # |model / anchor - 1| allowed, by property
   depth_sigma: 0.20             # the issue's +-20 % from 1 to 4 m, to 45 deg
   depth_sigma_capture: 0.20     # and at every pose of both captures
-  laser_range_sigma: 0.20
+  laser_range_sigma: 0.25       # against the real URG-04LX's (issue 23: +-25 % at 0.5-3 m)
   crenel_amplitude: 0.20
   dropout_onset_deg: 0.20       # +-6 deg around "about 30 deg"

@@ -26,8 +26,9 @@ bool LaserConfig::Check(std::string* error) const {
     *error = "laser.range_min/range_max: expected 0 <= min < max";
     return false;
   }
-  if (!(noise_sigma_near >= 0 && noise_fraction_far >= 0 && noise_near_limit > 0)) {
-    *error = "laser: expected non-negative noise and noise_near_limit > 0";
+  if (!(noise_sigma_near >= 0 && noise_fraction_far >= 0 && noise_near_limit > 0 &&
+        noise_sigma_max >= 0)) {
+    *error = "laser: expected non-negative noise (and noise_sigma_max) and noise_near_limit > 0";
     return false;
   }
   if (!(bias_reference_range > 0 && albedo_white > albedo_black && dropout_max >= 0 &&
@@ -41,8 +42,9 @@ bool LaserConfig::Check(std::string* error) const {
 }
 
 double RangeSigma(const LaserConfig& config, double range) {
-  return range <= config.noise_near_limit ? config.noise_sigma_near
-                                          : config.noise_fraction_far * range;
+  const double sigma = range <= config.noise_near_limit ? config.noise_sigma_near
+                                                        : config.noise_fraction_far * range;
+  return config.noise_sigma_max > 0 ? std::min(sigma, config.noise_sigma_max) : sigma;
 }
 
 double RangeBias(const LaserConfig& config, double albedo, double incidence, double range) {

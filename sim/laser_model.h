@@ -1,6 +1,8 @@
 // 2-D laser range finder model, URG-04LX class (docs/sensors.md, "Hokuyo URG-04LX"): 682
-// beams of 360/1024 deg, range 0.02-5.6 m, Gaussian range noise from the spec (+-10 mm to
-// 1 m, +-1 % of range beyond, read as 2-sigma bounds), a range bias that grows with the darkness
+// beams of 360/1024 deg, range 0.02-5.6 m, Gaussian range noise measured on a real URG-04LX
+// recording (`lkcalib laser-noise`, results/sensors/urg04lx_noise/: 3 mm to 1 m, rising to a
+// 4.6 mm plateau; the datasheet's accuracy read as 2 sigma is the overlay
+// experiments/sim/overlays/urg04lx_datasheet.yaml), a range bias that grows with the darkness
 // of the surface (albedo at the hit), with incidence and with distance — the paper's
 // "crenels" on a chessboard — and dropouts that rise with incidence on dark surfaces
 // (the paper sees losses from about 30 deg). Optional mixed pixels at depth edges. Error
@@ -20,9 +22,12 @@ struct LaserConfig {
   double angle_increment = 0.0061359;        // rad, 2 pi / 1024
   int beams = 682;                           // steps 44..725
   double range_min = 0.02, range_max = 5.6;  // m
-  double noise_sigma_near = 0.005;           // m, up to noise_near_limit (spec +-10 mm as 2 sigma)
-  double noise_near_limit = 1.0;             // m
-  double noise_fraction_far = 0.005;         // of range, beyond (spec +-1 % as 2 sigma)
+  // Range sigma: noise_sigma_near up to noise_near_limit, noise_fraction_far x range beyond,
+  // at most noise_sigma_max (0: no cap). Defaults: the real URG-04LX (above).
+  double noise_sigma_near = 0.003;    // m
+  double noise_near_limit = 1.0;      // m
+  double noise_fraction_far = 0.0033;  // of range
+  double noise_sigma_max = 0.0046;     // m
   // Bias: bias_black * darkness * (1 + bias_incidence_gain (1/cos(theta) - 1)) *
   // (range / bias_reference_range)^bias_range_exponent, darkness = 1 on the black print and
   // 0 on the white paper. Defaults give a 5.76 cm crenel at 2 m and 30 deg (the paper's

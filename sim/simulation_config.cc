@@ -44,6 +44,8 @@ const YamlFieldTable<LaserConfig> kLaserFields = {
     {"noise_sigma_near", &LaserConfig::noise_sigma_near, "range sigma up to noise_near_limit, m"},
     {"noise_near_limit", &LaserConfig::noise_near_limit, "where the far noise starts, m"},
     {"noise_fraction_far", &LaserConfig::noise_fraction_far, "range sigma beyond, of the range"},
+    {"noise_sigma_max", &LaserConfig::noise_sigma_max, "range sigma at most this, m (0: no cap)",
+     0.0},
     {"bias_black", &LaserConfig::bias_black, "range bias on the black print, m"},
     {"bias_incidence_gain", &LaserConfig::bias_incidence_gain, "bias growth with 1/cos - 1"},
     {"bias_reference_range", &LaserConfig::bias_reference_range, "range of bias_black, m"},

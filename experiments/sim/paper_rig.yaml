@@ -39,14 +39,17 @@ laser:
   beams: 682
   range_min: 0.02       # A: 20-5600 mm
   range_max: 5.6
-  # Random error (checked by results/sensors/, laser_range_sigma). Kneip et al. (ICRA 2009)
-  # and Okubo, Ye & Borenstein (SPIE 2009) measured the URG-04LX's standard deviation, but
-  # their tables were not reachable from here: the values below read the datasheet's
-  # accuracy (+-10 mm to 1 m, +-1 % of range beyond) as a 2-sigma bound (uncertain; an
-  # accuracy bound also holds the bias, so the true sigma is likely smaller).
-  noise_sigma_near: 0.005
+  # Random error (checked by results/sensors/, laser_range_sigma): measured on a real
+  # URG-04LX recording, CCNYRoboticsLab/scan_tools' laser_scan_matcher/demo/demo.bag (2010,
+  # hokuyo_node; its first 3 s before the robot drives off), with `lkcalib laser-noise`:
+  # results/sensors/urg04lx_noise/ranges.csv, 3.0 mm at 0.5-1 m, 4.2 at 1-1.5, 4.5 at 1.5-2,
+  # 4.7 at 2-3 m. Fitted: 3 mm to 1 m, 0.33 % of range beyond, at most 4.6 mm (beyond 3 m
+  # not measured: held). The datasheet's accuracy read as 2 sigma (+-10 mm to 1 m, +-1 %
+  # beyond; 2-5 times larger) is experiments/sim/overlays/urg04lx_datasheet.yaml.
+  noise_sigma_near: 0.003
   noise_near_limit: 1.0
-  noise_fraction_far: 0.005
+  noise_fraction_far: 0.0033
+  noise_sigma_max: 0.0046
   # Colour bias (crenels, checked against P Figure 4's 5.76 cm): black reads 3.25 cm long
   # at 2 m and 0 deg, x (1 + 5 (1/cos - 1)), x range / 2 m: 5.76 cm at 2 m and 30 deg for
   # a single beam; measured along a board (median black - white, incidences spread by the

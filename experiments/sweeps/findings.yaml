@@ -20,7 +20,7 @@ extraction:                   # as experiments/paper.yaml
   project_onto_line: true
 factors:
   - name: laser_noise
-    scale: [laser.noise_sigma_near, laser.noise_fraction_far]
+    scale: [laser.noise_sigma_near, laser.noise_fraction_far, laser.noise_sigma_max]
     values: [0.5, 1, 2, 4]
   - name: board_width         # m: about 25 beams a pose at 0.5 m wide, 40 at 0.8 m (2 m away)
     key: target.width

@@ -8,7 +8,8 @@ base:
 extraction: {plane_threshold: 0.02, ransac_iterations: 1000, laser_line_threshold: 0.07, project_onto_line: true}
 factors:
   - name: noise
-    scale: [laser.noise_sigma_near, laser.noise_fraction_far, depth_camera.disparity_noise_px]
+    scale: [laser.noise_sigma_near, laser.noise_fraction_far, laser.noise_sigma_max,
+            depth_camera.disparity_noise_px]
     values: [0.25, 0.5, 1, 2, 4]
 trials: 10
 methods: all

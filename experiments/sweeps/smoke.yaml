@@ -12,7 +12,8 @@ extraction:                   # as experiments/paper.yaml
   project_onto_line: true
 factors:
   - name: noise               # laser and depth random error, x the anchored ("x1") value
-    scale: [laser.noise_sigma_near, laser.noise_fraction_far, depth_camera.disparity_noise_px]
+    scale: [laser.noise_sigma_near, laser.noise_fraction_far, laser.noise_sigma_max,
+            depth_camera.disparity_noise_px]
     values: [1, 2]
 trials: 6
 methods: all

@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper_ideal_unit.yaml --out results/paper_ideal_unit"
-date: 2026-12-15T08:06:04Z
+date: 2026-12-17T07:05:49Z
 lkcalib_version: 0.1.0
-git_revision: 659e7ff6b68a7fc26da7aecd3cb14be8a4bf5564   # of the source tree when the build was configured
+git_revision: 7807a244ee247c53d6befa43317554d59707b5bf   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1
@@ -11,7 +11,7 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
   table3: [chessboard, modified]
   figure_pose: 3
   reference: "experiments/paper/reference.yaml"
-  notes: 5   # paragraphs, in README.md
+  notes: 6   # paragraphs, in README.md
   findings_map: "results/sweeps/findings/"
   targets:
     - name: chessboard
@@ -52,9 +52,10 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           beams: 682
           range_min: 0.02
           range_max: 5.5999999999999996
-          noise_sigma_near: 0.0050000000000000001
+          noise_sigma_near: 0.0030000000000000001
           noise_near_limit: 1
-          noise_fraction_far: 0.0050000000000000001
+          noise_fraction_far: 0.0033
+          noise_sigma_max: 0.0045999999999999999
           bias_black: 0.032500000000000001
           bias_incidence_gain: 5
           bias_reference_range: 2
@@ -128,9 +129,10 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           beams: 682
           range_min: 0.02
           range_max: 5.5999999999999996
-          noise_sigma_near: 0.0050000000000000001
+          noise_sigma_near: 0.0030000000000000001
           noise_near_limit: 1
-          noise_fraction_far: 0.0050000000000000001
+          noise_fraction_far: 0.0033
+          noise_sigma_max: 0.0045999999999999999
           bias_black: 0.032500000000000001
           bias_incidence_gain: 5
           bias_reference_range: 2

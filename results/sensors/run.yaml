@@ -1,6 +1,6 @@
 # How this folder was made; the only file that changes from run to run.
 command: lkcalib experiment experiments/sensors.yaml --out results/sensors
-lkcalib: lkcalib 0.1.0 (git e05bc76e181e09d3b362c5b0329e83d656ab42ce)
+lkcalib: lkcalib 0.1.0 (git 7807a244ee247c53d6befa43317554d59707b5bf)
 libraries: Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5
 config:
   format: lkcalib-sensors/1
@@ -29,10 +29,15 @@ config:
     dropout_incidences_deg: [0, 5, 10, 15, 20, 25, 28, 30, 32, 35, 40, 45, 50, 55, 60]
     dropout_onset_fraction: 0.05
     dropout_anchor_deg: 30
+    sigma_anchor:
+      file: ../results/sensors/urg04lx_noise/ranges.csv
+      from: 0.5
+      to: 3.0
+      source: "real Hokuyo URG-04LX: laser_scan_matcher_demo.bag (CCNYRoboticsLab/scan_tools laser_scan_matcher/demo/demo.bag, 2010), static start, lkcalib laser-noise (results/sensors/urg04lx_noise/ranges.csv)"
   tolerances:
     depth_sigma: 0.20
     depth_sigma_capture: 0.20
-    laser_range_sigma: 0.20
+    laser_range_sigma: 0.25
     crenel_amplitude: 0.20
     dropout_onset_deg: 0.20
 resolved_sensors:
@@ -80,9 +85,10 @@ resolved_sensors:
     beams: 682
     range_min: 0.02
     range_max: 5.5999999999999996
-    noise_sigma_near: 0.0050000000000000001
+    noise_sigma_near: 0.0030000000000000001
     noise_near_limit: 1
-    noise_fraction_far: 0.0050000000000000001
+    noise_fraction_far: 0.0033
+    noise_sigma_max: 0.0045999999999999999
     bias_black: 0.032500000000000001
     bias_incidence_gain: 5
     bias_reference_range: 2

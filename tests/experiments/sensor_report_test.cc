@@ -42,7 +42,12 @@ TEST(SensorReport, HoldsItsTolerancesReproducesTheIssueAndMatchesTheCommittedRes
   // Every property of the issue is measured and checked.
   EXPECT_GE(checked["depth_sigma"], 27);          // 1-4 m, faced and tilted to 45 deg
   EXPECT_EQ(checked["depth_sigma_capture"], 32);  // every pose of both captures
-  EXPECT_GE(checked["laser_range_sigma"], 5);
+  // The laser against the real URG-04LX: every interval of 0.5-3 m, each naming the file.
+  EXPECT_EQ(checked["laser_range_sigma"], 4);
+  for (const FidelityRow& row : ShippedReport().rows) {
+    if (row.property == "laser_range_sigma")
+      EXPECT_NE(row.source.find("laser_scan_matcher_demo.bag"), std::string::npos) << row.source;
+  }
   EXPECT_EQ(checked["crenel_amplitude"], 1);
   EXPECT_EQ(checked["dropout_onset_deg"], 1);
 
@@ -77,6 +82,10 @@ std::string EditedConfig(const std::string& name,
   const fs::path folder = testing::FreshFolder("lkcalib_sensor_report_" + name);
   fs::copy(kSource + "/experiments/sim", folder / "sim", fs::copy_options::recursive);
   std::string text = testing::Slurp(kSource + "/experiments/sensors.yaml");
+  // The laser's anchor is a result of the repository's, not of the copy.
+  const size_t anchor = text.find("file: ../results/");
+  EXPECT_NE(anchor, std::string::npos);
+  if (anchor != std::string::npos) text.replace(anchor, 17, "file: " + kSource + "/results/");
   for (const auto& [from, to] : edits) {
     const size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;

@@ -98,10 +98,17 @@ TEST(LaserModel, DarkSurfacesDropOutFromAbout30Degrees) {
   EXPECT_EQ(DropoutProbability(laser, laser.albedo_white, 60 * kDegree), 0.0);
 }
 
-TEST(LaserModel, NoiseFollowsTheSpecAndErrorReturnsAreInvalid) {
-  LaserConfig laser;
-  EXPECT_DOUBLE_EQ(RangeSigma(laser, 0.5), 0.005);
-  EXPECT_DOUBLE_EQ(RangeSigma(laser, 3.0), 0.015);
+TEST(LaserModel, NoiseFollowsTheMeasuredUnitAndErrorReturnsAreInvalid) {
+  LaserConfig laser;  // the real URG-04LX's: 3 mm to 1 m, 0.33 % beyond, at most 4.6 mm
+  EXPECT_DOUBLE_EQ(RangeSigma(laser, 0.5), 0.003);
+  EXPECT_DOUBLE_EQ(RangeSigma(laser, 1.25), 0.0033 * 1.25);
+  EXPECT_DOUBLE_EQ(RangeSigma(laser, 3.0), 0.0046);
+  LaserConfig datasheet = laser;  // experiments/sim/overlays/urg04lx_datasheet.yaml
+  datasheet.noise_sigma_near = 0.005;
+  datasheet.noise_fraction_far = 0.005;
+  datasheet.noise_sigma_max = 0.0;
+  EXPECT_DOUBLE_EQ(RangeSigma(datasheet, 0.5), 0.005);
+  EXPECT_DOUBLE_EQ(RangeSigma(datasheet, 3.0), 0.015);
   // Nothing within range: every beam invalid.
   Scene scene;
   Rectangle far_wall;

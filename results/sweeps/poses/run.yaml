@@ -1,6 +1,6 @@
 # How this folder was made; timing.csv and this file change from run to run.
 command: lkcalib sweep experiments/sweeps/poses.yaml --out results/sweeps/poses
-lkcalib: lkcalib 0.1.0 (git 659e7ff6b68a7fc26da7aecd3cb14be8a4bf5564)
+lkcalib: lkcalib 0.1.0 (git 7807a244ee247c53d6befa43317554d59707b5bf)
 libraries: Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5
 config:
   format: lkcalib-sweep/1
@@ -39,9 +39,10 @@ config:
       beams: 682
       range_min: 0.02
       range_max: 5.5999999999999996
-      noise_sigma_near: 0.0050000000000000001
+      noise_sigma_near: 0.0030000000000000001
       noise_near_limit: 1
-      noise_fraction_far: 0.0050000000000000001
+      noise_fraction_far: 0.0033
+      noise_sigma_max: 0.0045999999999999999
       bias_black: 0.032500000000000001
       bias_incidence_gain: 5
       bias_reference_range: 2

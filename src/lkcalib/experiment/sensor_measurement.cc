@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
+#include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/eval/summary.h"
 #include "lkcalib/experiment/config.h"
@@ -26,9 +29,9 @@ constexpr char kKhoshelham[] =
 constexpr char kNguyen[] =
     "Nguyen, Izadi & Lovell 2012: sigma_z = 0.0012 + 0.0019 (z - 0.4)^2, 10-60 deg "
     "(docs/sensors.md)";
-constexpr char kLaserSigma[] =
-    "URG-04LX datasheet +-10 mm to 1 m / +-1 % beyond, read as 2 sigma (uncertain: Kneip et "
-    "al. 2009 and Okubo et al. 2009 measured it; their tables were not reachable)";
+constexpr char kLaserSigmaDatasheet[] =
+    "URG-04LX datasheet +-10 mm to 1 m / +-1 % beyond, read as 2 sigma (not checked: an "
+    "accuracy bound, the bias in it)";
 constexpr char kCrenel[] =
     "Devaux et al. 2014 Figure 4: 5.76 cm crenels (distance and incidence of that pose not "
     "given; 2 m and 30 deg assumed, uncertain)";
@@ -270,6 +273,45 @@ ExactBeams CastExact(const sim::Scene& scene, const sim::LaserConfig& laser, con
   return beams;
 }
 
+struct LaserSigmaInterval {
+  double from = 0, to = 0, sigma = 0;
+  int beams = 0;
+};
+
+// A `lkcalib laser-noise` ranges.csv, its columns by name (sensor/laser_noise.h).
+std::vector<LaserSigmaInterval> ReadLaserSigmaAnchor(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the laser's sigma anchor (laser.sigma_anchor)");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream names(line);
+  for (std::string name; std::getline(names, name, ',');) header.push_back(name);
+  auto column = [&](const std::string& name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    if (at == header.end()) throw InputError(path + ": header: expected a column " + name);
+    return static_cast<size_t>(at - header.begin());
+  };
+  const size_t from = column("from_m"), to = column("to_m"), beams = column("beams"),
+               sigma = column("sigma_m");
+  std::vector<LaserSigmaInterval> intervals;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+    try {
+      if (fields.size() < header.size()) throw std::invalid_argument("short");
+      intervals.push_back({std::stod(fields[from]), std::stod(fields[to]), std::stod(fields[sigma]),
+                           std::stoi(fields[beams])});
+    } catch (const std::exception&) {
+      throw InputError(path + ": line " + std::to_string(number) + ": expected " +
+                       std::to_string(header.size()) + " numbers");
+    }
+  }
+  return intervals;
+}
+
 }  // namespace
 
 void MeasureLaser(const SensorReportConfig& config, const sim::SimulationConfig& base,
@@ -278,7 +320,7 @@ void MeasureLaser(const SensorReportConfig& config, const sim::SimulationConfig&
   const sim::LaserConfig& laser = base.laser;
   std::uint64_t stream = 1000000;
   // Random error: a white wall at normal incidence, the beams within 10 deg of the front.
-  for (double range : config.laser_ranges) {
+  auto sigma_at = [&](double range) {
     sim::Scene scene;
     const Board wall = AddBoard(base.target, true, range, 0.0, &scene);
     const ExactBeams exact = CastExact(scene, laser, wall);
@@ -300,11 +342,28 @@ void MeasureLaser(const SensorReportConfig& config, const sim::SimulationConfig&
       variance += sd * sd;
       ++used;
     }
-    if (used == 0) continue;
-    const double sigma = std::sqrt(variance / used);
+    return used == 0 ? -1.0 : std::sqrt(variance / used);
+  };
+  // Checked against the real recording, at each measured interval's middle.
+  for (const LaserSigmaInterval& interval : ReadLaserSigmaAnchor(config.sigma_anchor)) {
+    if (interval.from < config.sigma_anchor_from - 1e-9 ||
+        interval.to > config.sigma_anchor_to + 1e-9 || interval.beams == 0)
+      continue;
+    const double range = 0.5 * (interval.from + interval.to);
+    const double sigma = sigma_at(range);
+    if (sigma < 0) continue;
+    rows->Add("laser", true, "laser_range_sigma",
+              "white wall, range " + Metres(range) + " (real: " + Metres(interval.from) + "-" +
+                  Metres(interval.to) + ", " + std::to_string(interval.beams) + " beams)",
+              sigma, interval.sigma, config.sigma_anchor_source);
+  }
+  // Beside the datasheet's accuracy, read as 2 sigma, for comparison (not checked).
+  for (double range : config.laser_ranges) {
+    const double sigma = sigma_at(range);
+    if (sigma < 0) continue;
     const double bound = range <= 1.0 ? 0.010 : 0.01 * range;  // the datasheet's accuracy
-    rows->Add("laser", true, "laser_range_sigma", "white wall, range " + Metres(range), sigma,
-              0.5 * bound, kLaserSigma);
+    rows->Add("laser", false, "laser_range_sigma_datasheet", "white wall, range " + Metres(range),
+              sigma, 0.5 * bound, kLaserSigmaDatasheet);
     *sigma_curve << Fixed(range, 3) << "," << Fixed(sigma, 6) << "," << Fixed(0.5 * bound, 6)
                  << "\n";
   }

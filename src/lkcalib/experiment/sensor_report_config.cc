@@ -43,6 +43,13 @@ const YamlFieldTable<Config> kLaserFields = {
     {"dropout_anchor_deg", &Config::dropout_anchor_deg, "incidence of the literature's onset (deg)",
      -kAny, kAny, kRequired},
 };
+const YamlFieldTable<Config> kSigmaAnchorFields = {
+    {"file", &Config::sigma_anchor, "a `lkcalib laser-noise` ranges.csv (relative to this file)",
+     0, 0, kRequired},
+    {"from", &Config::sigma_anchor_from, "its intervals checked from (m)", 0.0, 30.0},
+    {"to", &Config::sigma_anchor_to, "to (m)", 0.0, 30.0},
+    {"source", &Config::sigma_anchor_source, "the recording it measured", 0, 0, kRequired},
+};
 const YamlFieldTable<Config> kCrenelAnchorFields = {
     {"range", &Config::crenel_anchor_range, "range of the literature's crenel (m), > 0.3", -kAny,
      kAny, kRequired},
@@ -99,11 +106,18 @@ SensorReportConfig ReadSensorReportConfig(const std::string& path) {
         ResolveConfigPath(path, context.String(capture_list[i], "captures.configs")));
 
   const YamlSection laser(context.Require(root, "", "laser"), context, "laser",
-                          KeysOf(kLaserFields, {"crenel_anchor"}), resolved["laser"]);
+                          KeysOf(kLaserFields, {"crenel_anchor", "sigma_anchor"}),
+                          resolved["laser"]);
   laser.Read(kLaserFields, &config);
   YamlSection(context.Require(root["laser"], "laser", "crenel_anchor"), context,
               "laser.crenel_anchor", KeysOf(kCrenelAnchorFields), resolved["crenel_anchor"])
       .Read(kCrenelAnchorFields, &config);
+  YamlSection(context.Require(root["laser"], "laser", "sigma_anchor"), context,
+              "laser.sigma_anchor", KeysOf(kSigmaAnchorFields), resolved["sigma_anchor"])
+      .Read(kSigmaAnchorFields, &config);
+  config.sigma_anchor = ResolveConfigPath(path, config.sigma_anchor);
+  if (!(config.sigma_anchor_to > config.sigma_anchor_from))
+    context.Fail("laser.sigma_anchor.to", "expected more than from");
   if (!(config.crenel_anchor_range > 0.3 && config.crenel_anchor_amplitude > 0 &&
         config.crenel_anchor_incidence_deg >= 0 && config.crenel_anchor_incidence_deg < 70))
     context.Fail("laser.crenel_anchor",

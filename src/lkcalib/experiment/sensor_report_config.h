@@ -37,6 +37,12 @@ struct SensorReportConfig {
   std::vector<double> dropout_incidences_deg;
   double dropout_onset_fraction = 0.05;
   double dropout_anchor_deg = 30.0;
+  // The laser's random error measured on a real recording: a `lkcalib laser-noise`
+  // ranges.csv (relative to the config), its intervals within [from, to] m checked, and
+  // the recording it measured, named in every row.
+  std::string sigma_anchor;
+  double sigma_anchor_from = 0.5, sigma_anchor_to = 3.0;
+  std::string sigma_anchor_source;
   std::map<std::string, double> tolerances;
 };
 

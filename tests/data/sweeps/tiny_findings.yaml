@@ -9,7 +9,7 @@ base:
 extraction: {plane_threshold: 0.02, ransac_iterations: 200, laser_line_threshold: 0.07}
 factors:
   - name: laser_noise
-    scale: [laser.noise_sigma_near, laser.noise_fraction_far]
+    scale: [laser.noise_sigma_near, laser.noise_fraction_far, laser.noise_sigma_max]
     values: [1, 4]
 trials: 2
 methods: all

@@ -7,7 +7,8 @@ base:
 extraction: {plane_threshold: 0.02, ransac_iterations: 200, laser_line_threshold: 0.07}
 factors:
   - name: noise
-    scale: [laser.noise_sigma_near, laser.noise_fraction_far, depth_camera.disparity_noise_px]
+    scale: [laser.noise_sigma_near, laser.noise_fraction_far, laser.noise_sigma_max,
+            depth_camera.disparity_noise_px]
     values: [1, 2]
 trials: 2
 methods: all
