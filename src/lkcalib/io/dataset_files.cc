@@ -143,7 +143,11 @@ LaserScanSeries ReadLaserScansCsv(const std::string& path, const LaserGeometry& 
         used = 0;
       }
       if (used != text.size() || !std::isfinite(value))
-        throw InputError(where + name + ": expected a finite number, got '" + text + "'");
+        throw InputError(std::string(where)
+                             .append(name)
+                             .append(": expected a finite number, got '")
+                             .append(text)
+                             .append("'"));
       return value;
     };
     series.times.push_back(number(fields[0], "time"));

@@ -27,7 +27,7 @@ LaserNoise MeasureDatasetLaserNoise(const std::string& dataset_folder, int pose,
                      ": missing (every scan of the pose; `lkcalib import` writes it)");
   const std::string file = dataset.Path(raw->second);
   const LaserScanSeries series = ReadLaserScansCsv(file, laser->laser);
-  const LaserNoise noise = MeasureLaserNoise(series, options, file);
+  LaserNoise noise = MeasureLaserNoise(series, options, file);
   log << file << ": " << series.scans.size() << " scans; static span " << noise.first_scan << ".."
       << noise.last_scan << " ("
       << (noise.span_found
