@@ -11,6 +11,7 @@
 #include "lkcalib/common/format.h"
 #include "lkcalib/eval/summary.h"
 #include "lkcalib/experiment/config.h"
+#include "lkcalib/io/csv.h"
 #include "sim/kinect_model.h"
 #include "sim/laser_model.h"
 #include "sim/pose_sampler.h"
@@ -284,9 +285,7 @@ std::vector<LaserSigmaInterval> ReadLaserSigmaAnchor(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open the laser's sigma anchor (laser.sigma_anchor)");
   std::string line;
   std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream names(line);
-  for (std::string name; std::getline(names, name, ',');) header.push_back(name);
+  const std::vector<std::string> header = SplitCsvLine(line);
   auto column = [&](const std::string& name) {
     const auto at = std::find(header.begin(), header.end(), name);
     if (at == header.end()) throw InputError(path + ": header: expected a column " + name);
@@ -295,20 +294,13 @@ std::vector<LaserSigmaInterval> ReadLaserSigmaAnchor(const std::string& path) {
   const size_t from = column("from_m"), to = column("to_m"), beams = column("beams"),
                sigma = column("sigma_m");
   std::vector<LaserSigmaInterval> intervals;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::stringstream row(line);
-    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
-    try {
-      if (fields.size() < header.size()) throw std::invalid_argument("short");
-      intervals.push_back({std::stod(fields[from]), std::stod(fields[to]), std::stod(fields[sigma]),
-                           std::stoi(fields[beams])});
-    } catch (const std::exception&) {
-      throw InputError(path + ": line " + std::to_string(number) + ": expected " +
-                       std::to_string(header.size()) + " numbers");
-    }
-  }
+  ForEachCsvRow(in, [&](const std::vector<std::string>& fields, int number) {
+    const std::string where = path + ": line " + std::to_string(number) + ": ";
+    if (fields.size() != header.size())
+      throw InputError(where + "expected " + std::to_string(header.size()) + " fields");
+    auto value = [&](size_t k) { return *ParseCsvNumber(fields[k], where, header[k], false); };
+    intervals.push_back({value(from), value(to), value(sigma), static_cast<int>(value(beams))});
+  });
   return intervals;
 }
 

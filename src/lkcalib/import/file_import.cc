@@ -11,6 +11,7 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/median.h"
 #include "lkcalib/import/pcd_scan.h"
+#include "lkcalib/io/csv.h"
 #include "lkcalib/io/png.h"
 #include "lkcalib/io/read_file.h"
 
@@ -19,15 +20,6 @@ namespace lkcalib {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::stringstream stream(line);
-  while (std::getline(stream, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
 
 // A number as rostopic prints it (Python repr: 1.5, inf, -inf, nan); nullopt otherwise.
 std::optional<double> ParseNumber(const std::string& text) {
@@ -55,7 +47,7 @@ RostopicScans ParseRostopicLaserCsv(const std::string& text, const std::string& 
     throw InputError(path +
                      ": header: expected the `rostopic echo -p` header line, got an empty file");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  const std::vector<std::string> header = SplitCsv(line);
+  const std::vector<std::string> header = SplitCsvLine(line);
   std::map<std::string, size_t> column;
   for (size_t i = 0; i < header.size(); ++i) column.emplace(header[i], i);
   auto require = [&](const std::string& name) {
@@ -86,12 +78,7 @@ RostopicScans ParseRostopicLaserCsv(const std::string& text, const std::string& 
   if (intensities.size() != ranges.size()) intensities.clear();
 
   RostopicScans result;
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::vector<std::string> fields = SplitCsv(line);
+  ForEachCsvRow(in, [&](const std::vector<std::string>& fields, int line_number) {
     const std::string where = path + ": line " + std::to_string(line_number);
     if (fields.size() != header.size())
       throw InputError(where + ": expected " + std::to_string(header.size()) +
@@ -144,7 +131,7 @@ RostopicScans ParseRostopicLaserCsv(const std::string& text, const std::string& 
     }
     result.scans.push_back(std::move(scan));
     result.times.push_back(time);
-  }
+  });
   if (result.scans.empty()) throw InputError(path + ": expected at least one scan row");
   return result;
 }

@@ -12,7 +12,7 @@
 #include <cstring>
 
 #include "lkcalib/common/error.h"
-#include "lkcalib/import/cdr.h"
+#include "lkcalib/import/cdr_message.h"
 
 namespace lkcalib {
 
@@ -64,46 +64,6 @@ class Fields {
   const std::uint8_t* bytes_;
   std::uint64_t position_, end_;
   std::string where_;
-};
-
-class McapMessage : public RecordedMessage {
- public:
-  McapMessage(const std::string& topic, const std::string& encoding, std::int64_t time,
-              std::string where, const std::uint8_t* data, size_t size)
-      : topic_(topic),
-        encoding_(encoding),
-        time_(time),
-        where_(std::move(where)),
-        data_(data),
-        size_(size) {}
-  const std::string& Topic() const override { return topic_; }
-  std::int64_t TimeNs() const override { return time_; }
-  std::string Where() const override { return where_; }
-  LaserScanMessage Scan() const override {
-    CheckEncoding();
-    return DecodeCdrLaserScan(data_, size_, where_);
-  }
-  ImageMessage Image() const override {
-    CheckEncoding();
-    return DecodeCdrImage(data_, size_, where_);
-  }
-  CameraInfoMessage CameraInfo() const override {
-    CheckEncoding();
-    return DecodeCdrCameraInfo(data_, size_, where_);
-  }
-
- private:
-  void CheckEncoding() const {
-    if (encoding_ != "cdr")
-      throw InputError(where_ + ": channel message_encoding: expected \"cdr\" (ROS 2), got \"" +
-                       EscapeNonPrintable(encoding_) + "\"");
-  }
-  const std::string& topic_;
-  const std::string& encoding_;
-  std::int64_t time_;
-  std::string where_;
-  const std::uint8_t* data_;
-  size_t size_;
 };
 
 std::vector<std::uint8_t> Decompress(const std::string& compression, const std::uint8_t* in,
@@ -291,8 +251,8 @@ void McapRecording::ParseRecords(const std::uint8_t* bytes, std::uint64_t begin,
                            std::to_string(channel_id));
         if (std::find(topics->begin(), topics->end(), channel->second.topic) == topics->end())
           break;
-        const McapMessage message(
-            channel->second.topic, channel->second.message_encoding,
+        const CdrMessage message(
+            channel->second.topic, channel->second.message_encoding, "channel message_encoding",
             static_cast<std::int64_t>(log_time), where + " (" + channel->second.topic + ")",
             bytes + fields.position(), static_cast<size_t>(fields.remaining()));
         (*visit)(message);

@@ -10,7 +10,7 @@
 #include <map>
 
 #include "lkcalib/common/error.h"
-#include "lkcalib/import/cdr.h"
+#include "lkcalib/import/cdr_message.h"
 #include "lkcalib/io/yaml_fields.h"
 
 namespace lkcalib {
@@ -109,46 +109,6 @@ std::vector<std::uint8_t> DecompressZstd(const void* data, size_t size, const st
   out.resize(output.pos);
   return out;
 }
-
-class SqliteMessage : public RecordedMessage {
- public:
-  SqliteMessage(const std::string& topic, const std::string& format, std::int64_t time,
-                std::string where, const std::uint8_t* data, size_t size)
-      : topic_(topic),
-        format_(format),
-        time_(time),
-        where_(std::move(where)),
-        data_(data),
-        size_(size) {}
-  const std::string& Topic() const override { return topic_; }
-  std::int64_t TimeNs() const override { return time_; }
-  std::string Where() const override { return where_; }
-  LaserScanMessage Scan() const override {
-    CheckFormat();
-    return DecodeCdrLaserScan(data_, size_, where_);
-  }
-  ImageMessage Image() const override {
-    CheckFormat();
-    return DecodeCdrImage(data_, size_, where_);
-  }
-  CameraInfoMessage CameraInfo() const override {
-    CheckFormat();
-    return DecodeCdrCameraInfo(data_, size_, where_);
-  }
-
- private:
-  void CheckFormat() const {
-    if (format_ != "cdr")
-      throw InputError(where_ + ": topic serialization_format: expected cdr, got '" + format_ +
-                       "'");
-  }
-  const std::string& topic_;
-  const std::string& format_;
-  std::int64_t time_;
-  std::string where_;
-  const std::uint8_t* data_;
-  size_t size_;
-};
 
 struct TopicRow {
   std::string name, type, format;
@@ -374,7 +334,8 @@ void Rosbag2Sqlite::Visit(const std::vector<std::string>& topics,
         data_size = decompressed.size();
       }
       static const std::uint8_t kEmpty = 0;
-      visit(SqliteMessage(topic.name, topic.format, time, where, data ? data : &kEmpty, data_size));
+      visit(CdrMessage(topic.name, topic.format, "topic serialization_format", time, where,
+                       data ? data : &kEmpty, data_size));
     }
   }
 }

@@ -8,6 +8,7 @@
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/csv.h"
 #include "lkcalib/io/png.h"
 
 namespace lkcalib {
@@ -19,36 +20,11 @@ LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geome
   if (!std::getline(in, line))
     throw InputError(path + ": header: expected a header line, got an empty file");
   LaserScanRecord scan;
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::stringstream stream(line);
-    std::string field;
-    while (std::getline(stream, field, ',')) fields.push_back(field);
-    if (line.back() == ',') fields.emplace_back();
+  ForEachCsvRow(in, [&](const std::vector<std::string>& fields, int line_number) {
     const std::string where = path + ": line " + std::to_string(line_number) + ": ";
     if (fields.size() < 3) throw InputError(where + "expected index,angle,range[,intensity]");
-    auto parse = [&](const std::string& text, const char* name) -> std::optional<double> {
-      if (text.empty()) return std::nullopt;
-      size_t used = 0;
-      double value = 0.0;
-      try {
-        value = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || !std::isfinite(value)) {
-        std::string message = where;
-        message.append(name)
-            .append(": expected a finite number or empty, got '")
-            .append(text)
-            .append("'");
-        throw InputError(message);
-      }
-      return value;
+    auto parse = [&](const std::string& text, const char* name) {
+      return ParseCsvNumber(text, where, name, true);
     };
     const std::optional<double> index = parse(fields[0], "index");
     if (!index || *index != static_cast<double>(scan.angles.size())) {
@@ -62,7 +38,7 @@ LaserScanRecord ReadLaserCsv(const std::string& path, const LaserGeometry& geome
     scan.angles.push_back(*angle);
     scan.ranges.push_back(range);
     scan.intensities.push_back(fields.size() > 3 ? parse(fields[3], "intensity") : std::nullopt);
-  }
+  });
   if (static_cast<int>(scan.angles.size()) != geometry.beams) {
     throw InputError(path + ": beams: expected " + std::to_string(geometry.beams) +
                      " rows (laser.beams), got " + std::to_string(scan.angles.size()));
@@ -120,47 +96,21 @@ LaserScanSeries ReadLaserScansCsv(const std::string& path, const LaserGeometry& 
   if (!std::getline(in, line) || line.rfind("time", 0) != 0)
     throw InputError(path + ": header: expected time,0,1,... (one column a beam)");
   LaserScanSeries series;
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
+  ForEachCsvRow(in, [&](const std::vector<std::string>& fields, int line_number) {
     const std::string where = path + ": line " + std::to_string(line_number) + ": ";
-    std::vector<std::string> fields;
-    std::stringstream stream(line);
-    std::string field;
-    while (std::getline(stream, field, ',')) fields.push_back(field);
-    if (line.back() == ',') fields.emplace_back();
     if (fields.size() != static_cast<size_t>(geometry.beams) + 1)
       throw InputError(where + "expected a time and " + std::to_string(geometry.beams) +
                        " ranges, got " + std::to_string(fields.size()) + " fields");
-    auto number = [&](const std::string& text, const std::string& name) {
-      size_t used = 0;
-      double value = 0.0;
-      try {
-        value = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || !std::isfinite(value))
-        throw InputError(std::string(where)
-                             .append(name)
-                             .append(": expected a finite number, got '")
-                             .append(text)
-                             .append("'"));
-      return value;
-    };
-    series.times.push_back(number(fields[0], "time"));
+    series.times.push_back(*ParseCsvNumber(fields[0], where, "time", false));
     LaserScanRecord scan;
     for (int b = 0; b < geometry.beams; ++b) {
       scan.angles.push_back(geometry.angle_min + b * geometry.angle_increment);
-      const std::string& text = fields[static_cast<size_t>(b) + 1];
-      scan.ranges.push_back(text.empty() ? std::nullopt
-                                         : std::optional<double>(number(text, std::to_string(b))));
+      scan.ranges.push_back(
+          ParseCsvNumber(fields[static_cast<size_t>(b) + 1], where, std::to_string(b), true));
       scan.intensities.emplace_back();
     }
     series.scans.push_back(std::move(scan));
-  }
+  });
   return series;
 }
 
