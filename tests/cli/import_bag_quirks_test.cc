@@ -129,6 +129,14 @@ TEST_F(ImportCommand, ARecordingOfOneDeviceImportsThatDevice) {
         dataset.Path(dataset.poses[k].raw.at("laser")), dataset.Laser().laser);
     EXPECT_EQ(every.scans.size(), 5u);  // the median's five scans, each kept
   }
+  // Without depth, --poses-at picks the scans around each time: poses 1 and 3 again.
+  const CommandRun at =
+      Lkcalib("import --bag " + laser_bag + " --poses-at 3.75,10.75 --out " + Path("at"));
+  ASSERT_EQ(at.exit_code, 0) << at.err;
+  EXPECT_EQ(lkcalib::testing::Slurp(Path("at/laser/000.csv")),
+            lkcalib::testing::Slurp(Path("laser/laser/001.csv")));
+  EXPECT_EQ(lkcalib::testing::Slurp(Path("at/laser/001.csv")),
+            lkcalib::testing::Slurp(Path("laser/laser/003.csv")));
   // The same bag with a camera, told to leave it out, gives the same laser files; told to
   // leave the laser out, the depth files of the full import.
   const std::string full = WriteBag("full.bag", "");
