@@ -38,7 +38,7 @@ notes:
     beyond, at most 4.6 mm, within 2 % of the recording at 0.5-3 m
     (`results/sensors/sensor_fidelity.csv`); the datasheet's reading is
     `experiments/sim/overlays/urg04lx_datasheet.yaml`. Every number below that depends on
-    laser noise moved with it.
+    laser noise moved with it; every finding holds or fails as before.
   - >-
     **Kinect noise anchored (issue 8).** Until commit 828b3f7 the simulated Kinect used
     simkinect's noise (1/6 px of disparity noise, 0.5 px shifting the whole ray), whose random

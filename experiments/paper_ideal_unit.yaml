@@ -27,7 +27,12 @@ notes:
     beyond, at most 4.6 mm, within 2 % of the recording at 0.5-3 m
     (`results/sensors/sensor_fidelity.csv`); the datasheet's reading is
     `experiments/sim/overlays/urg04lx_datasheet.yaml`. Every number below that depends on
-    laser noise moved with it.
+    laser noise moved with it. With an ideal unit and less laser noise, every method's
+    residual on the modified target falls to the depth camera's own: two findings there no
+    longer hold (linear worse than every nonlinear method at p < 1e-6, and no significant
+    difference among the nonlinear methods: `t` now differs from `rt`; "The paper's findings,
+    checked" gives the p-values). With the paper's real unit (`results/paper/`) every finding
+    is as before. Reported as measured, not tuned.
   - >-
     **Kinect noise anchored (issue 8).** Until commit 828b3f7 the simulated Kinect used
     simkinect's noise, 2.8 times the random error Khoshelham & Oude Elberink measured on real
@@ -43,9 +48,9 @@ notes:
     modified linear 0.65 -> 0.16, t 0.33 -> 0.11, rt 0.29 -> 0.11, beam 0.30 -> 0.11. With an
     ideal unit the depth noise is most of the residual, so it falls by a third or more; `rt`
     against the truth: chessboard 1.15 deg / 21.9 mm -> 1.00 deg / 25.7 mm, modified
-    0.27 deg / 7.4 mm -> 0.23 deg / 2.4 mm. On the modified target the nonlinear methods no
-    longer differ significantly (Table 2, smallest p 0.84); on the chessboard they still do
-    (t against rt p 0.0006). This is a consequence of the anchored noise, not a tuning to the
+    0.27 deg / 7.4 mm -> 0.23 deg / 2.4 mm. At 1d4e0ec the nonlinear methods on the modified
+    target did not differ significantly (Table 2, smallest p 0.84), on the chessboard they did
+    (t against rt p 0.0006); the laser noise of issue 23 changed the first (above). This is a consequence of the anchored noise, not a tuning to the
     paper's p-value; `results/sweeps/findings/` maps where each finding holds.
   - >-
     **`rt-depth` (issue 10)** on a unit without error, what its two extra parameters cost: on
