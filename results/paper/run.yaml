@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper.yaml --out results/paper"
-date: 2026-12-17T07:21:45Z
+date: 2026-12-17T07:26:27Z
 lkcalib_version: 0.1.0
-git_revision: a96fc9dc4d2681c8cf899ef6d54d59456d149abc   # of the source tree when the build was configured
+git_revision: 2271edf7abf84529c6686b7abfa27269675f2494   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1

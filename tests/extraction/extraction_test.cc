@@ -89,5 +89,27 @@ TEST(FindTargetBeams, PicksTheSegmentNearTheDepthPlane) {
     EXPECT_NEAR((p - line->point).dot(normal), 0.0, 1e-12);
 }
 
+// The target's beams broken up (crenels of a steep chessboard beyond the RANSAC threshold):
+// the straight wall far behind and to the side is no substitute; the pose has no segment.
+TEST(FindTargetBeams, AFarStraightWallIsNotTakenForTheTarget) {
+  LaserScanRecord scan = ScanOfWallAndTarget();
+  int target = 0;
+  for (size_t beam = 0; beam < scan.ranges.size(); ++beam) {
+    if (scan.ranges[beam] && *scan.ranges[beam] < 2.6) {
+      if ((target++ / 5) % 2) *scan.ranges[beam] += 0.25;  // squares of 5 beams, 25 cm long
+    }
+  }
+  ASSERT_GT(target, 20);
+  EXPECT_FALSE(
+      FindTargetBeams(scan, Eigen::Vector3d(0.0, 0.1, 2.1), LineExtractionOptions()).has_value());
+  // Without the gate the wall would win.
+  LineExtractionOptions ungated;
+  ungated.max_bearing_error_deg = 180.0;
+  ungated.max_range_error_fraction = 10.0;
+  const auto wall = FindTargetBeams(scan, Eigen::Vector3d(0.0, 0.1, 2.1), ungated);
+  ASSERT_TRUE(wall.has_value());
+  EXPECT_GT(*scan.ranges[(*wall)[0]], 3.5);
+}
+
 }  // namespace
 }  // namespace lkcalib

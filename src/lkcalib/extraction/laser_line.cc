@@ -109,7 +109,11 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
         const double bearing = std::atan2(centroid.y(), centroid.x());
         const double score =
             std::abs(range - target_range) + target_range * std::abs(bearing - target_bearing);
-        if (score < best_score) {
+        const bool near =
+            std::abs(bearing - target_bearing) <=
+                options.max_bearing_error_deg * 3.14159265358979323846 / 180.0 &&
+            std::abs(range - target_range) <= options.max_range_error_fraction * target_range;
+        if (near && score < best_score) {
           best_score = score;
           best = std::array<int, 2>{remaining[best_inliers[start]].first,
                                     remaining[best_inliers[i - 1]].first};

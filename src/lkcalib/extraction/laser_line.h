@@ -22,6 +22,11 @@ struct LineExtractionOptions {
   double min_length = 0.2;        // m
   int trim_beams = 1;             // beams dropped at each end (mixed pixels)
   bool project_onto_line = true;  // the paper's correction; off keeps the raw points
+  // A found segment must be within these of the depth plane's centroid (its bearing, and
+  // its range as a fraction of the centroid's): a wall far to the side is not the target,
+  // however straight (a chessboard's crenels make the target's own line rms the larger).
+  double max_bearing_error_deg = 25.0;
+  double max_range_error_fraction = 0.4;
   std::uint64_t seed = 1;
   bool Check(std::string* error) const;
 };
@@ -44,7 +49,9 @@ std::optional<LineFit> FitLine(const LaserScanRecord& scan, std::array<int, 2> b
 
 // Finds the target's segment: sequential RANSAC lines, split into contiguous runs; the
 // run whose centroid's range and bearing best match the depth plane's centroid (the
-// sensors are taken to face the same way, within ~20 deg) wins.
+// sensors are taken to face the same way, within ~20 deg) wins, if it is within
+// max_bearing_error_deg and max_range_error_fraction of it; none otherwise (the pose is
+// then skipped and named, not calibrated on another surface).
 std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
                                                   const Eigen::Vector3d& target_centroid_in_depth,
                                                   const LineExtractionOptions& options);
