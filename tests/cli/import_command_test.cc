@@ -276,6 +276,10 @@ TEST_F(ImportCommand, TheSharedSickLaserCsvImports) {
   EXPECT_NEAR(imported.Laser().laser.angle_min, -1.5708758831, 1e-9);
   EXPECT_NEAR(imported.Laser().laser.angle_increment, 0.00581718, 1e-7);
   EXPECT_NE(run.out.find("laser 30 scans"), std::string::npos) << run.out;
+  // Every scan of a pose is kept, and laser-noise measures the TiM561's random error on it.
+  const CommandRun noise = Lkcalib("laser-noise --dataset " + Path("d") + " --pose 0");
+  ASSERT_EQ(noise.exit_code, 0) << noise.err;
+  EXPECT_NE(noise.out.find("30 scans; static span 0..29"), std::string::npos) << noise.out;
   // The per-beam median of the 30 rows of scan0.txt, beam 100, from the file itself.
   std::ifstream in(folder + "scan0.txt");
   std::string line;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -307,12 +308,21 @@ FileImport ImportFiles(const FileImportOptions& options, const std::string& out)
     header.AddStream("depth", StreamKind::kDepth).depth = intrinsics;
   } else {
     for (const SelectedPose& s : selected)
-      poses.push_back(ImportedPose{std::nullopt, std::nullopt, s.time, 0});
+      poses.push_back(ImportedPose{std::nullopt, std::nullopt, s.time, 0, {}});
   }
   if (geometry) header.AddStream("laser", StreamKind::kLaser).laser = *geometry;
+  double start = std::numeric_limits<double>::infinity();  // the earliest time of either
+  for (double t : depth_times) start = std::min(start, t);
+  for (double t : scan_times) start = std::min(start, t);
   for (size_t p = 0; p < selected.size(); ++p) {
     std::vector<LaserScanRecord> inside;
-    for (size_t i : selected[p].scans) inside.push_back(scans[i]);
+    for (size_t i : selected[p].scans) {
+      inside.push_back(scans[i]);
+      if (selected[p].scans.size() > 1) {  // every scan of a static pose (laser-noise reads it)
+        poses[p].all_scans.times.push_back(scan_times[i] - start);
+        poses[p].all_scans.scans.push_back(scans[i]);
+      }
+    }
     poses[p].scans = static_cast<int>(inside.size());
     if (!inside.empty()) poses[p].laser = MedianScan(inside);
   }
