@@ -155,8 +155,20 @@ TEST_F(PipelineCommands, MissingManifestKeyExits2) {
   std::ofstream(Path("ds/dataset.yaml")) << manifest;
   const CommandRun run = Lkcalib("extract --dataset " + Path("ds") + " --out " + Path("c.yaml"));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("dataset.yaml: streams.depth.depth_scale: missing key"), std::string::npos)
+  // A misspelt key is named as such; a key left out, as missing.
+  EXPECT_NE(run.err.find("dataset.yaml: streams.depth.scale: unknown key"), std::string::npos)
       << run.err;
+  manifest.replace(manifest.find("scale: 0.001"), 12, "baseline: 0.075");
+  const size_t baseline = manifest.find("baseline: 0.074999999999999997, ");
+  ASSERT_NE(baseline, std::string::npos) << manifest;
+  manifest.erase(baseline, 32);
+  std::ofstream(Path("ds/dataset.yaml")) << manifest;
+  const CommandRun missing =
+      Lkcalib("extract --dataset " + Path("ds") + " --out " + Path("c.yaml"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("dataset.yaml: streams.depth.depth_scale: missing key"),
+            std::string::npos)
+      << missing.err;
 }
 
 TEST_F(PipelineCommands, BadSimulationConfigExits2AndWritesNothing) {

@@ -122,6 +122,14 @@ TEST(Dataset, BadStreamsAreRefusedNamingTheField) {
            pose,
        "streams.sick: expected at most one stream of kind laser, 'urg' is one already"},
       {head + "  urg: {kind: radar}\n" + pose, "streams.urg.kind: expected depth, laser or color"},
+      {head +
+           "  urg: {kind: laser, angle_mn: -2, angle_increment: 0.006, beams: 600, range_min: "
+           "0.02, range_max: 5.6}\n" +
+           pose,
+       "streams.urg.angle_mn: unknown key"},
+      {head + "  urg: {kind: laser, angle_min: -2, angle_increment: 0.006, range_min: 0.02}\n" +
+           pose,
+       "streams.urg.beams: missing key 'beams'"},
       {head + laser + "poses:\n  - id: 0\n    files: {lidar: laser/000.csv}\n",
        "pose 0: files.lidar: expected the name of one of the streams"},
       {head + laser +

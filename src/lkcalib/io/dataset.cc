@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/geometry_yaml.h"
 #include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/io/yaml_section.h"
 
 namespace lkcalib {
 namespace {
@@ -57,42 +59,56 @@ RegionOfInterest ParseRoi(const YAML::Node& node, const YamlContext& context,
   return roi;
 }
 
+constexpr double kAny = std::numeric_limits<double>::infinity();
+
 // The pinhole keys every camera stream has.
-void ParsePinhole(const YAML::Node& node, const YamlContext& file, const std::string& field,
-                  PinholeCamera* camera) {
-  auto require = [&](const char* key) { return file.Require(node, field, key); };
-  camera->width = file.Integer(require("width"), field + ".width");
-  camera->height = file.Integer(require("height"), field + ".height");
-  camera->fx = file.FiniteDouble(require("fx"), field + ".fx");
-  camera->fy = file.FiniteDouble(require("fy"), field + ".fy");
-  camera->cx = file.FiniteDouble(require("cx"), field + ".cx");
-  camera->cy = file.FiniteDouble(require("cy"), field + ".cy");
+template <typename Camera>
+YamlFieldTable<Camera> PinholeFields() {
+  return {
+      {"width", &Camera::width, "image width (px)", 1, 100000, kRequired},
+      {"height", &Camera::height, "image height (px)", 1, 100000, kRequired},
+      {"fx", &Camera::fx, "focal length (px), > 0", -kAny, kAny, kRequired},
+      {"fy", &Camera::fy, "focal length (px), > 0", -kAny, kAny, kRequired},
+      {"cx", &Camera::cx, "principal point (px)", -kAny, kAny, kRequired},
+      {"cy", &Camera::cy, "principal point (px)", -kAny, kAny, kRequired},
+  };
 }
 
-// A depth camera's block: version 1's `depth_camera`, version 2's depth stream.
+// A depth camera's block beyond its pinhole: version 1's `depth_camera`, version 2's depth
+// stream.
+YamlFieldTable<DepthIntrinsics> DepthFields() {
+  YamlFieldTable<DepthIntrinsics> fields = PinholeFields<DepthIntrinsics>();
+  fields.push_back({"baseline", &DepthIntrinsics::baseline, "projector-camera baseline (m)"});
+  fields.push_back({"raw_offset", &DepthIntrinsics::raw_offset,
+                    "raw value at infinite range (raw frames only)"});
+  fields.push_back({"depth_scale", &DepthIntrinsics::depth_scale, "metres a stored depth unit, > 0",
+                    -kAny, kAny, kRequired});
+  return fields;
+}
+
+const YamlFieldTable<LaserGeometry> kLaserFields = {
+    {"angle_min", &LaserGeometry::angle_min, "first beam's angle (rad)", -kAny, kAny, kRequired},
+    {"angle_increment", &LaserGeometry::angle_increment, "beam spacing (rad), != 0", -kAny, kAny,
+     kRequired},
+    {"beams", &LaserGeometry::beams, "beams a scan", 1, 100000, kRequired},
+    {"range_min", &LaserGeometry::range_min, "m", -kAny, kAny, kRequired},
+    {"range_max", &LaserGeometry::range_max, "m, > range_min", -kAny, kAny, kRequired},
+};
+
 void ParseDepth(const YAML::Node& node, const YamlContext& file, const std::string& field,
-                DepthIntrinsics* d) {
-  ParsePinhole(node, file, field, d);
-  if (node["baseline"]) d->baseline = file.FiniteDouble(node["baseline"], field + ".baseline");
-  if (node["raw_offset"])
-    d->raw_offset = file.FiniteDouble(node["raw_offset"], field + ".raw_offset");
-  d->depth_scale =
-      file.FiniteDouble(file.Require(node, field, "depth_scale"), field + ".depth_scale");
+                const std::set<std::string>& more, DepthIntrinsics* d) {
+  YAML::Node resolved(YAML::NodeType::Map);  // not kept
+  const YamlFieldTable<DepthIntrinsics> fields = DepthFields();
+  YamlSection(node, file, field, KeysOf(fields, more), resolved).Read(fields, d);
   if (d->width <= 0 || d->height <= 0 || !(d->fx > 0) || !(d->fy > 0) || !(d->depth_scale > 0)) {
     file.Fail(field, "expected positive width, height, fx, fy and depth_scale");
   }
 }
 
 void ParseLaser(const YAML::Node& node, const YamlContext& file, const std::string& field,
-                LaserGeometry* l) {
-  auto number = [&](const char* key) {
-    return file.FiniteDouble(file.Require(node, field, key), field + "." + key);
-  };
-  l->angle_min = number("angle_min");
-  l->angle_increment = number("angle_increment");
-  l->beams = file.Integer(file.Require(node, field, "beams"), field + ".beams");
-  l->range_min = number("range_min");
-  l->range_max = number("range_max");
+                const std::set<std::string>& more, LaserGeometry* l) {
+  YAML::Node resolved(YAML::NodeType::Map);  // not kept
+  YamlSection(node, file, field, KeysOf(kLaserFields, more), resolved).Read(kLaserFields, l);
   if (l->beams <= 0 || !(l->angle_increment != 0) || !(l->range_max > l->range_min)) {
     file.Fail(field, "expected beams > 0, angle_increment != 0, range_max > range_min");
   }
@@ -100,7 +116,10 @@ void ParseLaser(const YAML::Node& node, const YamlContext& file, const std::stri
 
 void ParseColor(const YAML::Node& node, const YamlContext& file, const std::string& field,
                 PinholeCamera* camera) {
-  ParsePinhole(node, file, field, camera);
+  YAML::Node resolved(YAML::NodeType::Map);  // not kept
+  const YamlFieldTable<PinholeCamera> fields = PinholeFields<PinholeCamera>();
+  YamlSection(node, file, field, KeysOf(fields, {"kind", "distortion", "coefficients"}), resolved)
+      .Read(fields, camera);
   if (node["distortion"]) {
     const std::string name = file.String(node["distortion"], field + ".distortion");
     const std::optional<LensDistortion> model = ParseLensDistortion(name);
@@ -132,10 +151,10 @@ DatasetStream ParseStream(const std::string& name, const YAML::Node& node,
   const std::string kind = file.String(file.Require(node, field, "kind"), field + ".kind");
   if (kind == "depth") {
     stream.kind = StreamKind::kDepth;
-    ParseDepth(node, file, field, &stream.depth);
+    ParseDepth(node, file, field, {"kind"}, &stream.depth);
   } else if (kind == "laser") {
     stream.kind = StreamKind::kLaser;
-    ParseLaser(node, file, field, &stream.laser);
+    ParseLaser(node, file, field, {"kind"}, &stream.laser);
   } else if (kind == "color") {
     stream.kind = StreamKind::kColor;
     ParseColor(node, file, field, &stream.camera);
@@ -151,10 +170,10 @@ void ParseStreams(const YAML::Node& root, const YamlContext& file, bool version1
                   Dataset* dataset) {
   if (version1) {
     if (root["depth_camera"])
-      ParseDepth(root["depth_camera"], file, "depth_camera",
+      ParseDepth(root["depth_camera"], file, "depth_camera", {},
                  &dataset->AddStream("depth", StreamKind::kDepth).depth);
     if (root["laser"])
-      ParseLaser(root["laser"], file, "laser",
+      ParseLaser(root["laser"], file, "laser", {},
                  &dataset->AddStream("laser", StreamKind::kLaser).laser);
     return;
   }
