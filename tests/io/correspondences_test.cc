@@ -141,6 +141,8 @@ TEST(ParseCorrespondences, MalformedFilesNameFilePoseAndField) {
       {Replace(kValid, "frame_plane: depth", "frame_plane: world"),
        "c.yaml: frame_plane: expected 'depth' or 'camera'"},
       {Replace(kValid, "poses:", "poses: 3\nposes_old:"), "c.yaml: poses_old: unknown key"},
+      {Replace(kValid, "units: m", "units: m\n? [a, b]\n: 3"),
+       "c.yaml: document: expected keys that are words"},
       {Replace(kValid, "units: m", "units: m\ndepth_camera: {fx: 575.8, fy: 575.8, cx: 320}"),
        "c.yaml: depth_camera.cy: missing key 'cy'"},
       {Replace(kValid, "units: m",

@@ -32,24 +32,27 @@ PaperReference ReadPaperReference(const std::string& path) {
   const YAML::Node columns = context.Require(root, "", "columns");
   if (!columns.IsMap()) context.Fail("columns", "a map of method: paper column", columns);
   for (const auto& entry : columns) {
-    reference.columns[entry.first.as<std::string>()] =
-        context.String(entry.second, "columns." + entry.first.as<std::string>());
+    const std::string method = context.Key(entry.first, "columns");
+    reference.columns[method] = context.String(entry.second, "columns." + method);
   }
   const YAML::Node table = context.Require(root, "", "table1");
   const YAML::Node order = context.Require(table, "table1", "order");
   if (!order.IsSequence()) context.Fail("table1.order", "a list of the paper's columns", order);
   for (const auto& target : table) {
-    const std::string name = target.first.as<std::string>();
+    const std::string name = context.Key(target.first, "table1");
     if (name == "order") continue;
     for (const auto& stat : target.second) {
       for (const auto& metric : stat.second) {
-        const std::string field = "table1." + name + "." + stat.first.as<std::string>() + "." +
-                                  metric.first.as<std::string>();
+        const std::string stat_name = context.Key(stat.first, "table1." + name);
+        const std::string metric_name =
+            context.Key(metric.first, "table1." + name + "." + stat_name);
+        const std::string field = "table1." + name + "." + stat_name + "." + metric_name;
         const std::vector<double> values =
             context.FiniteVector(metric.second, field, static_cast<int>(order.size()));
         for (size_t i = 0; i < values.size(); ++i) {
-          reference.table1[Key(name, stat.first.as<std::string>(), metric.first.as<std::string>(),
-                               context.String(order[i], "table1.order"))] = values[i];
+          reference
+              .table1[Key(name, stat_name, metric_name, context.String(order[i], "table1.order"))] =
+              values[i];
         }
       }
     }

@@ -132,7 +132,7 @@ SensorReportConfig ReadSensorReportConfig(const std::string& path) {
   if (!tolerances.IsMap())
     context.Fail("tolerances", "a map property: |ratio - 1| allowed", tolerances);
   for (const auto& entry : tolerances) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = context.Key(entry.first, "tolerances");
     const double value = context.FiniteDouble(entry.second, "tolerances." + key);
     if (!(value > 0 && value < 10))
       context.Fail("tolerances." + key, "expected 0 < tolerance < 10");

@@ -181,7 +181,7 @@ void ParseStreams(const YAML::Node& root, const YamlContext& file, bool version1
   if (!streams.IsMap() || streams.size() == 0)
     file.Fail("streams", "a map of the sensors' streams by name", streams);
   for (const auto& entry : streams) {
-    const std::string name = entry.first.as<std::string>();
+    const std::string name = file.Key(entry.first, "streams");
     DatasetStream stream = ParseStream(name, entry.second, file);
     if (const DatasetStream* other = dataset->Find(stream.kind)) {
       file.Fail("streams." + name, std::string("expected at most one stream of kind ") +
@@ -213,7 +213,7 @@ void ParsePoseFiles(const YAML::Node& node, const YamlContext& context, bool ver
     if (!map) return;
     if (!map.IsMap()) context.Fail(key, "a map from stream name to file", map);
     for (const auto& entry : map) {
-      const std::string stream = entry.first.as<std::string>();
+      const std::string stream = context.Key(entry.first, key);
       const std::string field = std::string(key) + "." + stream;
       const DatasetStream* known = nullptr;
       for (const DatasetStream& s : dataset.streams) known = s.name == stream ? &s : known;

@@ -28,6 +28,11 @@ void YamlContext::Fail(const std::string& field, const std::string& message) con
   throw InputError(line + field + ": " + message);
 }
 
+std::string YamlContext::Key(const YAML::Node& key, const std::string& field) const {
+  if (!key.IsScalar()) Fail(field.empty() ? "document" : field, "keys that are words", key);
+  return key.Scalar();
+}
+
 YAML::Node YamlContext::Require(const YAML::Node& map, const std::string& field,
                                 const std::string& key) const {
   if (!map.IsMap()) Fail(field, "a map with key '" + key + "'", map);
@@ -89,7 +94,9 @@ YAML::Node MergeYaml(const YAML::Node& base, const YAML::Node& overlay) {
   if (!base.IsDefined() || !base.IsMap() || !overlay.IsMap()) return YAML::Clone(overlay);
   YAML::Node merged = YAML::Clone(base);
   for (const auto& entry : overlay) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar())
+      throw InputError("overlay: expected keys that are words, got " + Describe(entry.first));
+    const std::string key = entry.first.Scalar();
     merged[key] = MergeYaml(base[key], entry.second);
   }
   return merged;
@@ -147,7 +154,7 @@ void RequireKnownKeys(const YAML::Node& map, const YamlContext& context, const s
                       const std::set<std::string>& keys) {
   if (!map.IsMap()) context.Fail(field.empty() ? "document" : field, "a map", map);
   for (const auto& entry : map) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = context.Key(entry.first, field);
     if (keys.count(key)) continue;
     std::string name = field;
     if (!name.empty()) name += ".";

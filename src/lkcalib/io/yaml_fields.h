@@ -20,6 +20,8 @@ class YamlContext {
                          const YAML::Node& got) const;
   [[noreturn]] void Fail(const std::string& field, const std::string& message) const;
 
+  // A map's key as a word; fails (naming `field`) on a key that is a list or a map.
+  std::string Key(const YAML::Node& key, const std::string& field) const;
   // The child `key` of a map; fails when it is missing.
   YAML::Node Require(const YAML::Node& map, const std::string& field, const std::string& key) const;
   double FiniteDouble(const YAML::Node& node, const std::string& field) const;

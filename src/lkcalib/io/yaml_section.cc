@@ -25,7 +25,7 @@ YamlSection::YamlSection(const YAML::Node& node, const YamlContext& context, std
   if (!present_) return;
   if (!node_.IsMap()) context_.Fail(name_, "a map", node_);
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = context_.Key(entry.first, name_);
     if (!keys.count(key)) context_.Fail(Field(key.c_str()), "unknown key");
   }
 }

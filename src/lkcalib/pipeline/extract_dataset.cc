@@ -59,7 +59,7 @@ ExtractionOptions ParseExtractionOptions(const YAML::Node& node, const YamlConte
       "plane_threshold",   "ransac_iterations",      "ransac_sample_points", "laser_line_threshold",
       "project_onto_line", "use_ground_truth_beams", "laser_line_seed"};
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = context.Key(entry.first, field);
     if (!kKeys.count(key)) context.Fail(field + "." + key, "unknown key");
   }
   auto at = [&field](const char* key) { return field + "." + key; };
