@@ -24,8 +24,8 @@ struct LaserConfig {
   double range_min = 0.02, range_max = 5.6;  // m
   // Range sigma: noise_sigma_near up to noise_near_limit, noise_fraction_far x range beyond,
   // at most noise_sigma_max (0: no cap). Defaults: the real URG-04LX (above).
-  double noise_sigma_near = 0.003;    // m
-  double noise_near_limit = 1.0;      // m
+  double noise_sigma_near = 0.003;     // m
+  double noise_near_limit = 1.0;       // m
   double noise_fraction_far = 0.0033;  // of range
   double noise_sigma_max = 0.0046;     // m
   // Bias: bias_black * darkness * (1 + bias_incidence_gain (1/cos(theta) - 1)) *

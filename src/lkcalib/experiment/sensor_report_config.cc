@@ -44,8 +44,8 @@ const YamlFieldTable<Config> kLaserFields = {
      -kAny, kAny, kRequired},
 };
 const YamlFieldTable<Config> kSigmaAnchorFields = {
-    {"file", &Config::sigma_anchor, "a `lkcalib laser-noise` ranges.csv (relative to this file)",
-     0, 0, kRequired},
+    {"file", &Config::sigma_anchor, "a `lkcalib laser-noise` ranges.csv (relative to this file)", 0,
+     0, kRequired},
     {"from", &Config::sigma_anchor_from, "its intervals checked from (m)", 0.0, 30.0},
     {"to", &Config::sigma_anchor_to, "to (m)", 0.0, 30.0},
     {"source", &Config::sigma_anchor_source, "the recording it measured", 0, 0, kRequired},

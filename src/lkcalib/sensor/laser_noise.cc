@@ -133,8 +133,8 @@ std::string FormatRangeNoiseCsv(const LaserNoise& noise) {
   out << "from_m,to_m,beams,outliers,sigma_m,sigma_median_m,dropout\n";
   for (const RangeNoise& r : noise.ranges) {
     out << Fixed(r.from, 2) << "," << Fixed(r.to, 2) << "," << r.beams << "," << r.outliers << ","
-        << Fixed(r.sigma, 6)
-        << "," << Fixed(r.sigma_median, 6) << "," << Fixed(r.dropout, 4) << "\n";
+        << Fixed(r.sigma, 6) << "," << Fixed(r.sigma_median, 6) << "," << Fixed(r.dropout, 4)
+        << "\n";
   }
   return out.str();
 }

@@ -54,11 +54,11 @@ struct BeamNoise {
 
 struct RangeNoise {
   double from = 0.0, to = 0.0;  // m
-  int beams = 0;               // pooled
-  int outliers = 0;            // in the interval, sigma above outlier_factor x the median
-  double sigma = 0.0;         // m, pooled: sqrt(mean variance)
-  double sigma_median = 0.0;  // m, the median of the beams' sigmas
-  double dropout = 0.0;       // mean over the beams
+  int beams = 0;                // pooled
+  int outliers = 0;             // in the interval, sigma above outlier_factor x the median
+  double sigma = 0.0;           // m, pooled: sqrt(mean variance)
+  double sigma_median = 0.0;    // m, the median of the beams' sigmas
+  double dropout = 0.0;         // mean over the beams
 };
 
 struct LaserNoise {
