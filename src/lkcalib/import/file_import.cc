@@ -315,16 +315,15 @@ FileImport ImportFiles(const FileImportOptions& options, const std::string& out)
   for (double t : depth_times) start = std::min(start, t);
   for (double t : scan_times) start = std::min(start, t);
   for (size_t p = 0; p < selected.size(); ++p) {
-    std::vector<LaserScanRecord> inside;
+    LaserScanSeries& inside = poses[p].all_scans;
     for (size_t i : selected[p].scans) {
-      inside.push_back(scans[i]);
-      if (selected[p].scans.size() > 1) {  // every scan of a static pose (laser-noise reads it)
-        poses[p].all_scans.times.push_back(scan_times[i] - start);
-        poses[p].all_scans.scans.push_back(scans[i]);
-      }
+      inside.times.push_back(scan_times[i] - start);
+      inside.scans.push_back(scans[i]);
     }
-    poses[p].scans = static_cast<int>(inside.size());
-    if (!inside.empty()) poses[p].laser = MedianScan(inside);
+    poses[p].scans = static_cast<int>(inside.scans.size());
+    if (!inside.scans.empty()) poses[p].laser = MedianScan(inside.scans);
+    // Every scan of a static pose is kept (laser-noise reads it); a single scan is its median.
+    if (inside.scans.size() < 2) inside = {};
   }
   std::string source = "imported:";
   if (!options.tum_folder.empty()) source += " TUM " + options.tum_folder;

@@ -173,14 +173,12 @@ StreamImport ImportRecording(Recording& recording, const StreamImportOptions& op
                          std::to_string(pose.depth->height));
     }
     pose.time = selected[p].time;
-    std::vector<LaserScanRecord> inside;
     for (size_t i : selected[p].scans) {
-      inside.push_back(scans[i]);
       pose.all_scans.times.push_back(scan_times[i] - start);
       pose.all_scans.scans.push_back(scans[i]);
     }
-    pose.scans = static_cast<int>(inside.size());
-    if (!inside.empty()) pose.laser = MedianScan(inside);
+    pose.scans = static_cast<int>(pose.all_scans.scans.size());
+    if (pose.scans > 0) pose.laser = MedianScan(pose.all_scans.scans);
   }
 
   Dataset header;

@@ -4,6 +4,7 @@
 #include <iomanip>
 
 #include "lkcalib/common/error.h"
+#include "lkcalib/common/format.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/dataset.h"
 #include "lkcalib/io/dataset_files.h"
@@ -33,17 +34,15 @@ LaserNoise MeasureDatasetLaserNoise(const std::string& dataset_folder, int pose,
       << (noise.span_found
               ? "found: ends before the first scan, after " + std::to_string(options.settle) +
                     ", whose median change from the last exceeds " +
-                    std::to_string(options.motion_factor).substr(0, 4) +
-                    " x the median change so far"
+                    Fixed(options.motion_factor, 2) + " x the median change so far"
               : std::string("given"))
       << ")\n";
   log << "range (m)   beams  outliers  sigma (mm)  median beam sigma (mm)  dropout\n";
   for (const RangeNoise& r : noise.ranges) {
     log << std::fixed << std::setprecision(1) << std::setw(4) << r.from << "-" << std::left
         << std::setw(6) << r.to << std::right << std::setw(6) << r.beams << std::setw(10)
-        << r.outliers << std::setw(12)
-        << std::setprecision(2) << 1e3 * r.sigma << std::setw(24) << 1e3 * r.sigma_median
-        << std::setw(9) << std::setprecision(3) << r.dropout << "\n";
+        << r.outliers << std::setw(12) << std::setprecision(2) << 1e3 * r.sigma << std::setw(24)
+        << 1e3 * r.sigma_median << std::setw(9) << std::setprecision(3) << r.dropout << "\n";
   }
   if (!out.empty()) {
     std::filesystem::create_directories(out);
