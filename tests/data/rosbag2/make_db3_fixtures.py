@@ -93,31 +93,42 @@ def topics_of(schemas, channels):
     return rows
 
 
-def write_v4(path, topics, messages, compress):
+MESSAGES_TABLE = ("CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
+                  "timestamp INTEGER NOT NULL, data BLOB NOT NULL);"
+                  "CREATE INDEX timestamp_idx ON messages (timestamp ASC);")
+# rosbag2_storage_sqlite3's tables: the first layout (Dashing/Eloquent) and schema version 4.
+LAYOUTS = {
+    1: "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
+       "serialization_format TEXT NOT NULL);" + MESSAGES_TABLE,
+    4: "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY,ros_distro TEXT NOT NULL);"
+       "CREATE TABLE metadata(id INTEGER PRIMARY KEY,metadata_version INTEGER NOT NULL,"
+       "metadata TEXT NOT NULL);"
+       "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
+       "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL,"
+       "type_description_hash TEXT NOT NULL);"
+       "CREATE TABLE message_definitions(id INTEGER PRIMARY KEY,topic_type TEXT NOT NULL,"
+       "encoding TEXT NOT NULL,encoded_message_definition TEXT NOT NULL,"
+       "type_description_hash TEXT NOT NULL);" + MESSAGES_TABLE,
+}
+
+
+def write_db3(path, topics, messages, layout, compress=False):
     if os.path.exists(path):
         os.remove(path)
     db = sqlite3.connect(path)
-    db.executescript(
-        "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY,ros_distro TEXT NOT NULL);"
-        "CREATE TABLE metadata(id INTEGER PRIMARY KEY,metadata_version INTEGER NOT NULL,"
-        "metadata TEXT NOT NULL);"
-        "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
-        "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL,"
-        "type_description_hash TEXT NOT NULL);"
-        "CREATE TABLE message_definitions(id INTEGER PRIMARY KEY,topic_type TEXT NOT NULL,"
-        "encoding TEXT NOT NULL,encoded_message_definition TEXT NOT NULL,"
-        "type_description_hash TEXT NOT NULL);"
-        "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
-        "timestamp INTEGER NOT NULL, data BLOB NOT NULL);"
-        "CREATE INDEX timestamp_idx ON messages (timestamp ASC);")
-    db.execute("INSERT INTO schema VALUES (4, 'humble')")
+    db.executescript(LAYOUTS[layout])
+    if layout == 4:
+        db.execute("INSERT INTO schema VALUES (4, 'humble')")
     ids = {}
     for index, cid, topic, name, encoding, definition in topics:
         ids[cid] = index
-        db.execute("INSERT INTO topics VALUES (?, ?, ?, ?, ?, '')",
-                   (index, topic, name, encoding, QOS))
-        db.execute("INSERT INTO message_definitions VALUES (?, ?, 'ros2msg', ?, '')",
-                   (index, name, definition))
+        if layout == 1:
+            db.execute("INSERT INTO topics VALUES (?, ?, ?, ?)", (index, topic, name, encoding))
+        else:
+            db.execute("INSERT INTO topics VALUES (?, ?, ?, ?, ?, '')",
+                       (index, topic, name, encoding, QOS))
+            db.execute("INSERT INTO message_definitions VALUES (?, ?, 'ros2msg', ?, '')",
+                       (index, name, definition))
     for cid, time, payload in messages:
         db.execute("INSERT INTO messages(topic_id, timestamp, data) VALUES (?, ?, ?)",
                    (ids[cid], time, zstd_frame(payload) if compress else payload))
@@ -126,32 +137,10 @@ def write_v4(path, topics, messages, compress):
     db.close()
 
 
-def write_v1(path, topics, messages):
-    if os.path.exists(path):
-        os.remove(path)
-    db = sqlite3.connect(path)
-    db.executescript(
-        "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
-        "serialization_format TEXT NOT NULL);"
-        "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
-        "timestamp INTEGER NOT NULL, data BLOB NOT NULL);"
-        "CREATE INDEX timestamp_idx ON messages (timestamp ASC);")
-    ids = {}
-    for index, cid, topic, name, encoding, _definition in topics:
-        ids[cid] = index
-        db.execute("INSERT INTO topics VALUES (?, ?, ?, ?)", (index, topic, name, encoding))
-    for cid, time, payload in messages:
-        db.execute("INSERT INTO messages(topic_id, timestamp, data) VALUES (?, ?, ?)",
-                   (ids[cid], time, payload))
-    db.commit()
-    db.execute("VACUUM")
-    db.close()
-
-
 def main():
     if sys.argv[1] == "--seed":
         schemas, channels, messages = read_mcap(sys.argv[2])
-        write_v1(sys.argv[3], topics_of(schemas, channels), messages)
+        write_db3(sys.argv[3], topics_of(schemas, channels), messages, 1)
         return
     mcap, out = sys.argv[1], sys.argv[2]
     schemas, channels, messages = read_mcap(mcap)
@@ -162,7 +151,7 @@ def main():
     half = len(messages) // 2 - 1  # pose 0's last scan opens the second file
     parts = [messages[:half], messages[half:]]
     for k, part in enumerate(parts):
-        write_v4(os.path.join(folder, f"capture_{k}.db3"), topics, part, compress=True)
+        write_db3(os.path.join(folder, f"capture_{k}.db3"), topics, part, 4, compress=True)
     start = messages[0][1]
     duration = messages[-1][1] - start
     with open(os.path.join(folder, "metadata.yaml"), "w") as f:
@@ -188,7 +177,7 @@ def main():
                     % (k, part[0][1], part[-1][1] - part[0][1], len(part)))
     # Pose 0: the messages before the gap to pose 1 (poses are 3.5 s apart).
     pose0 = [m for m in messages if m[1] < start + 1_750_000_000]
-    write_v1(os.path.join(out, "eloquent_pose0.db3"), topics, pose0)
+    write_db3(os.path.join(out, "eloquent_pose0.db3"), topics, pose0, 1)
     print("wrote %s (%d messages in 2 files) and eloquent_pose0.db3 (%d)"
           % (folder, len(messages), len(pose0)))
 
