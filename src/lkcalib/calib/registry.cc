@@ -46,6 +46,20 @@ std::vector<ExtraColumn> ExtraParameterColumns() {
   return columns;
 }
 
+std::string ExtraErrorHeader(const std::vector<ExtraColumn>& columns, const std::string& suffix) {
+  std::string header;
+  for (const ExtraColumn& column : columns)
+    header += "," + column.spec->ErrorColumn(column.parameter, suffix);
+  return header;
+}
+
+const double* FindExtraError(const ExtraTruth& errors, const ExtraColumn& column) {
+  for (const auto& [name, error] : errors) {
+    if (name == column.declared().name) return &error;
+  }
+  return nullptr;
+}
+
 const SolverSpec* FindSolver(const std::string& name) {
   for (const SolverSpec& spec : SolverTable()) {
     if (spec.name == name) return &spec;

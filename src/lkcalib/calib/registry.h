@@ -27,6 +27,11 @@ struct ExtraColumn {
   const ExtraParameterSpec& declared() const { return spec->parameters[parameter]; }
 };
 std::vector<ExtraColumn> ExtraParameterColumns();
+// ",COLUMN,..." for `columns`, each LABEL_err[SUFFIX][_UNIT] (ExtraParametersSpec::ErrorColumn).
+std::string ExtraErrorHeader(const std::vector<ExtraColumn>& columns,
+                             const std::string& suffix = "");
+// The error `errors` (ExtraErrors) holds for `column`'s parameter; null when it has none.
+const double* FindExtraError(const ExtraTruth& errors, const ExtraColumn& column);
 // The methods built here, in table order.
 std::vector<std::string> AvailableMethodNames();
 // Every method of the table, "linear, t, ...", for help texts and messages.

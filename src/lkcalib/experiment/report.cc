@@ -148,10 +148,7 @@ std::string BuildGroundTruthErrors(const std::vector<TargetRun>& runs) {
   std::ostringstream out;
   bool any = false;
   const std::vector<ExtraColumn> columns = ExtraParameterColumns();
-  out << "target,method,rot_err_deg,trans_err_mm";
-  for (const ExtraColumn& column : columns)
-    out << "," << column.spec->ErrorColumn(column.parameter);
-  out << "\n";
+  out << "target,method,rot_err_deg,trans_err_mm" << ExtraErrorHeader(columns) << "\n";
   for (const TargetRun& run : runs) {
     if (!run.ground_truth) continue;
     any = true;
@@ -164,9 +161,7 @@ std::string BuildGroundTruthErrors(const std::vector<TargetRun>& runs) {
       for (const ExtraColumn& column : columns) {
         out << ",";
         if (!result.extras || result.extras->spec != column.spec) continue;
-        for (const auto& [name, value] : errors) {
-          if (name == column.declared().name) out << RoundTrip(value);
-        }
+        if (const double* value = FindExtraError(errors, column)) out << RoundTrip(*value);
       }
       out << "\n";
     }
@@ -422,11 +417,9 @@ std::string BuildReadme(const std::vector<TargetRun>& runs, const ExperimentConf
   }
   out << "## Files\n\n";
   if (any_truth) {
-    out << "- `ground_truth_errors.csv`: `target,method,rot_err_deg,trans_err_mm";
     const std::vector<ExtraColumn> columns = ExtraParameterColumns();
-    for (const ExtraColumn& column : columns)
-      out << "," << column.spec->ErrorColumn(column.parameter);
-    out << "`, each calibration against the simulator's truth";
+    out << "- `ground_truth_errors.csv`: `target,method,rot_err_deg,trans_err_mm"
+        << ExtraErrorHeader(columns) << "`, each calibration against the simulator's truth";
     for (size_t c = 0; c < columns.size();) {
       const ExtraParametersSpec* spec = columns[c].spec;
       size_t n = 0;

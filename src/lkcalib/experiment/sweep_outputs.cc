@@ -36,14 +36,6 @@ double Rms(const std::vector<double>& values) {
   return values.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(values.size()));
 }
 
-// The error of `column`'s parameter in `method`'s row; null when it has none.
-const double* ExtraError(const StoredMethod& method, const ExtraColumn& column) {
-  for (const auto& [name, error] : method.extra_errors) {
-    if (name == column.declared().name) return &error;
-  }
-  return nullptr;
-}
-
 }  // namespace
 
 void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting>& settings,
@@ -52,10 +44,8 @@ void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting
   const std::vector<ExtraColumn> columns = ExtraParameterColumns();
   std::ostringstream csv;
   csv << "setting" << FactorHeader(config)
-      << ",trial,method,rot_err_deg,trans_err_mm,reproj_mean_cm,converged,ok,poses_used,points";
-  for (const ExtraColumn& column : columns)
-    csv << "," << column.spec->ErrorColumn(column.parameter);
-  csv << "\n";
+      << ",trial,method,rot_err_deg,trans_err_mm,reproj_mean_cm,converged,ok,poses_used,points"
+      << ExtraErrorHeader(columns) << "\n";
   for (const StoredTrial& t : trials) {
     for (const StoredMethod& m : t.methods) {
       csv << t.setting << FactorValues(settings, t.setting) << "," << t.trial << "," << m.method
@@ -64,7 +54,7 @@ void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting
           << "," << t.poses_used << "," << t.points;
       for (const ExtraColumn& column : columns) {
         csv << ",";
-        const double* error = ExtraError(m, column);
+        const double* error = FindExtraError(m.extra_errors, column);
         if (error) csv << Number(*error);
       }
       csv << "\n";
@@ -75,11 +65,8 @@ void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting
   std::ostringstream summary, timing;
   summary << "setting" << FactorHeader(config)
           << ",method,trials,failed,rot_rmse_deg,trans_rmse_mm,rot_median_deg,trans_median_mm,"
-             "rot_crlb_deg,trans_crlb_mm,rot_efficiency,trans_efficiency,reproj_mean_cm";
-  for (const ExtraColumn& column : columns) {
-    summary << "," << column.spec->ErrorColumn(column.parameter, "_rms");
-  }
-  summary << "\n";
+             "rot_crlb_deg,trans_crlb_mm,rot_efficiency,trans_efficiency,reproj_mean_cm"
+          << ExtraErrorHeader(columns, "_rms") << "\n";
   timing << "setting" << FactorHeader(config)
          << ",trials,render_s,extract_s,solve_s,trial_s   # means, wall time; not reproducible\n";
   for (const SweepSetting& setting : settings) {
@@ -121,7 +108,7 @@ void WriteSweepOutputs(const SweepConfig& config, const std::vector<SweepSetting
         trans.push_back(t->methods[m].trans_err_mm);
         reproj += t->methods[m].reproj_mean_cm;
         for (size_t c = 0; c < columns.size(); ++c) {
-          const double* error = ExtraError(t->methods[m], columns[c]);
+          const double* error = FindExtraError(t->methods[m].extra_errors, columns[c]);
           if (error) extra[c].push_back(*error);
         }
       }
