@@ -33,8 +33,14 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # header-only Boost.Math
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
-# OpenCV: the real-data test (chessboard corners, solvePnP) only.
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc calib3d)
+# OpenCV: drawing (fusion), board detection and camera calibration (vision: calib3d, the
+# contrib aruco module of Debian libopencv-contrib-dev), the real-data test (imgcodecs).
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc calib3d aruco)
+# Aprilgrid boards (Debian libapriltag-dev): optional, the other boards do without.
+pkg_check_modules(APRILTAG IMPORTED_TARGET GLOBAL apriltag)
+if(NOT APRILTAG_FOUND)
+  message(WARNING "libapriltag not found (Debian libapriltag-dev): aprilgrid boards are refused")
+endif()
 find_package(PNG REQUIRED)  # depth PNGs: libpng directly (OpenCV imgcodecs pulls GDAL)
 
 # Only the components lkcalib links (no io: its config pulls VTK, whose VTK::mpi target

@@ -138,6 +138,18 @@ lkcalib_stage(lkcalib_fusion
 # computing both sides may not trap (no FP exceptions are used; values are unchanged).
 set_source_files_properties(lkcalib/fusion/fuse_scan.cc PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
+# The colour camera: board detection (OpenCV chessboard and ChArUco, libapriltag's
+# aprilgrids), board poses, intrinsics (docs/design.md).
+lkcalib_stage(lkcalib_vision
+  SOURCES lkcalib/vision/board_detection.cc lkcalib/vision/aprilgrid_detection.cc
+          lkcalib/vision/board_pose.cc
+  PUBLIC lkcalib_io lkcalib_geometry lkcalib_sensor
+  PRIVATE opencv_core opencv_imgproc opencv_calib3d opencv_aruco)
+if(APRILTAG_FOUND)
+  target_compile_definitions(lkcalib_vision PRIVATE LKCALIB_HAVE_APRILTAG)
+  target_link_libraries(lkcalib_vision PRIVATE PkgConfig::APRILTAG)
+endif()
+
 # Capture from devices: SCIP 2.0 lasers (POSIX serial and TCP).
 # Kinect v1 through libfreenect (Debian libfreenect-dev; linked dynamically, so that
 # Debian's fakenect can replay a dump through the same calls).

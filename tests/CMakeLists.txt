@@ -141,3 +141,11 @@ endif()
 add_test(NAME Architecture.StagesIncludeOnlyTheStagesBelowThem
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
                  ${PROJECT_SOURCE_DIR})
+# Board detection on boards rendered through a distorted camera (testing/board_images.h).
+lkcalib_test(vision_test vision/board_detection_test.cc vision/board_pose_test.cc)
+target_link_libraries(vision_test PRIVATE lkcalib_vision opencv_aruco opencv_core)
+if(APRILTAG_FOUND)
+  target_compile_definitions(vision_test PRIVATE LKCALIB_HAVE_APRILTAG)
+  # image_u8_destroy is in the utils library.
+  target_link_libraries(vision_test PRIVATE PkgConfig::APRILTAG apriltag-utils)
+endif()

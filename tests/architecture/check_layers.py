@@ -22,16 +22,17 @@ ALLOWED = {
     "capture": {"common", "geometry", "correspondences", "sensor", "io"},
     "import": {"common", "geometry", "correspondences", "sensor", "io"},
     "fusion": {"common", "geometry", "sensor"},
+    "vision": {"common", "geometry", "correspondences", "sensor", "io"},
     "synthetic": {"common", "geometry", "correspondences", "sensor"},
     "sim": {"common", "geometry", "correspondences", "sensor", "io", "synthetic"},
     "emulators": {"common", "geometry", "correspondences", "sensor", "io"},
     "pipeline": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-                 "extraction", "fusion", "capture"},
+                 "extraction", "fusion", "capture", "vision"},
     "experiment": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
-                   "extraction", "sim", "synthetic", "fusion", "pipeline"},
+                   "extraction", "sim", "synthetic", "fusion", "pipeline", "vision"},
     "cli": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
             "extraction", "experiment", "sim", "synthetic", "capture", "import", "fusion",
-            "pipeline"},
+            "pipeline", "vision"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 

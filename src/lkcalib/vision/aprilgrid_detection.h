@@ -1,0 +1,33 @@
+// AprilTag grids in Kalibr's layout (Kalibr's wiki, "Calibration targets": tagRows x tagCols
+// tags of side tagSize, tagSpacing x tagSize apart; tag k at column k % cols, row k / cols
+// from the board's first corner) through libapriltag 3 (apriltag.h): the family the
+// target names (tag36h11, tag25h9, tag16h5), at most 2 corrected bits, tags whose id is
+// not on the board dropped. A tag's corners come as libapriltag gives them,
+// counter-clockwise from the corner at tag coordinates (-1, 1), which is
+// BoardTarget::Points()'s corner order (0, 0), (tag, 0), (tag, tag), (0, tag).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lkcalib/io/target.h"
+
+namespace lkcalib {
+
+struct AprilgridCorner {
+  int id = 0;  // 4 tag + corner, BoardTarget::Points()'s id
+  Eigen::Vector2d pixel;
+};
+
+// Whether libapriltag was found at configure time.
+bool AprilgridDetectionAvailable();
+
+// Corners of the board's tags in an 8-bit grey image, sorted by id; false with `problem`
+// when fewer than kMinBoardPoints / 4 + 1 tags are found or the family is unknown.
+bool DetectAprilgrid(const std::vector<std::uint8_t>& grey, int width, int height,
+                     const BoardTarget& target, std::vector<AprilgridCorner>* corners,
+                     std::string* problem);
+
+}  // namespace lkcalib
