@@ -59,6 +59,7 @@ lkcalib_stage(lkcalib_io
           lkcalib/io/calibration.cc lkcalib/io/calibration_export.cc
           lkcalib/io/correspondences.cc lkcalib/io/dataset.cc lkcalib/io/dataset_files.cc
           lkcalib/io/png.cc lkcalib/io/camera_info_yaml.cc lkcalib/io/target.cc lkcalib/io/csv.cc
+          lkcalib/io/prior_file.cc
   PUBLIC lkcalib_correspondences lkcalib_sensor yaml-cpp
   PRIVATE PNG::PNG)
 
@@ -71,7 +72,7 @@ lkcalib_stage(lkcalib_calib
   SOURCES lkcalib/calib/solver.cc lkcalib/calib/pose_compression.cc lkcalib/calib/ceres_common.cc
           lkcalib/calib/observability.cc lkcalib/calib/cramer_rao_bound.cc
           lkcalib/calib/registry.cc
-          lkcalib/calib/robust_estimation.cc lkcalib/calib/pose_rejection.cc
+          lkcalib/calib/robust_estimation.cc lkcalib/calib/pose_rejection.cc lkcalib/calib/prior_solver.cc
           ${LKCALIB_SOLVER_SOURCES}
   PUBLIC lkcalib_correspondences Ceres::ceres)
 if(LKCALIB_HAVE_IPOPT)
@@ -106,8 +107,10 @@ target_include_directories(lkcalib_experiment SYSTEM PRIVATE ${PCL_INCLUDE_DIRS}
 lkcalib_stage(lkcalib_pipeline
   SOURCES lkcalib/pipeline/extract_dataset.cc lkcalib/pipeline/calibrate_correspondences.cc
           lkcalib/pipeline/fuse_dataset.cc lkcalib/pipeline/record_session.cc
-          lkcalib/pipeline/laser_noise_dataset.cc
-  PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction lkcalib_fusion lkcalib_capture)
+          lkcalib/pipeline/laser_noise_dataset.cc lkcalib/pipeline/extract_color.cc
+          lkcalib/pipeline/color_overlay.cc
+  PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction lkcalib_fusion lkcalib_capture lkcalib_vision
+  PRIVATE opencv_core opencv_imgproc)
 target_include_directories(lkcalib_pipeline SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 if(LKCALIB_HAVE_EMBREE)
   # The simulator lives in sim/ (added after src/): experiments can simulate their targets.
@@ -206,6 +209,7 @@ add_executable(lkcalib
   lkcalib/cli/import_command.cc
   lkcalib/cli/fuse_command.cc
   lkcalib/cli/laser_noise_command.cc
+  lkcalib/cli/overlay_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_pipeline lkcalib_synthetic lkcalib_capture

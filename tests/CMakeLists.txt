@@ -23,6 +23,7 @@ lkcalib_test(calib_test
   calib/nonlinear_test.cc
   calib/cost_functions_test.cc
   calib/observability_test.cc
+  calib/prior_solver_test.cc
   calib/pose_rejection_test.cc
   calib/registry_test.cc
   calib/solver_test.cc)
@@ -34,7 +35,7 @@ target_link_libraries(sensor_test PRIVATE opencv_calib3d)
 lkcalib_test(extraction_test extraction/extraction_test.cc extraction/floor_plane_test.cc)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc
              io/dataset_test.cc io/camera_info_yaml_test.cc io/target_test.cc io/color_png_test.cc
-             io/calibration_export_test.cc io/yaml_section_test.cc)
+             io/calibration_export_test.cc io/yaml_section_test.cc io/prior_file_test.cc)
 # The URDF export parsed back by urdfdom, the parser ROS uses (Debian liburdfdom-dev).
 find_package(urdfdom REQUIRED)
 target_link_libraries(io_test PRIVATE urdfdom::urdfdom_model)
@@ -49,10 +50,8 @@ lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc real_data/pcd_read
 # PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is
 # found first (a fresh machine fails to configure otherwise: docs/design.md, "Dependencies").
 find_package(MPI COMPONENTS C)
-find_package(PCL 1.10 REQUIRED COMPONENTS common io segmentation)
-target_link_libraries(real_data_test PRIVATE opencv_calib3d opencv_imgproc opencv_imgcodecs
-                                             ${PCL_COMMON_LIBRARIES}
-                                             ${PCL_IO_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
+find_package(PCL 1.10 REQUIRED COMPONENTS common io)
+target_link_libraries(real_data_test PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
 target_include_directories(real_data_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(real_data_test PRIVATE lkcalib_import)
 

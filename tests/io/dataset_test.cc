@@ -102,6 +102,25 @@ poses:
   EXPECT_EQ(FormatManifest(again), FormatManifest(dataset));
 }
 
+TEST(Dataset, AColourStreamMayComeWithoutIntrinsics) {
+  const TempFolder folder("lkcalib_dataset");
+  const Dataset dataset = ReadManifest(folder, R"(format: lkcalib-dataset/2
+streams:
+  camera: {kind: color, width: 640, height: 480}
+poses:
+  - id: 0
+    files: {camera: color/000.png}
+)");
+  const DatasetStream* camera = dataset.Find(StreamKind::kColor);
+  ASSERT_NE(camera, nullptr);
+  EXPECT_FALSE(camera->intrinsics_known);
+  EXPECT_EQ(camera->camera.width, 640);
+  const std::string manifest = FormatManifest(dataset);
+  EXPECT_NE(manifest.find("camera: {kind: color, width: 640, height: 480}"), std::string::npos)
+      << manifest;
+  EXPECT_FALSE(ReadManifest(folder, manifest).Find(StreamKind::kColor)->intrinsics_known);
+}
+
 // Each bad manifest is an InputError naming the file and the field.
 TEST(Dataset, BadStreamsAreRefusedNamingTheField) {
   const TempFolder folder("lkcalib_dataset");
@@ -146,6 +165,10 @@ TEST(Dataset, BadStreamsAreRefusedNamingTheField) {
            "240, distortion: fisheye}\n" +
            pose,
        "streams.rgb.distortion: expected none, plumb_bob or equidistant"},
+      {head + "  rgb: {kind: color, width: 640, height: 480, fx: 500}\n" + pose,
+       "streams.rgb.fy: missing key 'fy'"},
+      {head + "  rgb: {kind: color, width: 640, height: 480, distortion: plumb_bob}\n" + pose,
+       "streams.rgb.distortion: expected fx, fy, cx and cy with a distortion model"},
   };
   for (const auto& c : cases) {
     const std::string error = InputErrorOf([&] { ReadManifest(folder, c.manifest); });

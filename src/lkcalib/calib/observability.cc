@@ -11,6 +11,17 @@
 namespace lkcalib {
 namespace {
 
+// The frame axis nearest a direction ("y"), or with `others` the two axes across it
+// ("x and z"): what a prior must pin for a degenerate direction.
+std::string AxisNames(const Eigen::Vector3d& direction, bool others) {
+  int axis = 0;
+  direction.cwiseAbs().maxCoeff(&axis);
+  static const char* kAxes[] = {"x", "y", "z"};
+  if (!others) return kAxes[axis];
+  return std::string(kAxes[(axis + 1) % 3 < (axis + 2) % 3 ? (axis + 1) % 3 : (axis + 2) % 3]) +
+         " and " + kAxes[(axis + 1) % 3 < (axis + 2) % 3 ? (axis + 2) % 3 : (axis + 1) % 3];
+}
+
 std::string FormatDirection(const Eigen::Vector3d& direction) {
   // Sign fixed so the largest component is positive: the same direction prints the same.
   Eigen::Index largest = 0;
@@ -84,7 +95,10 @@ ObservabilityReport CheckObservability(const std::vector<PoseObservation>& obser
             << " deg rms of perpendicular to a = " << FormatDirection(a)
             << ", frame of the planes; need > " << options.min_normal_spread_deg
             << " deg): unobservable are the translation along a and the tilts of the scan plane "
-               "that move the laser points along a; tilt the target towards and away from a too";
+               "that move the laser points along a; tilt the target towards and away from a too, "
+               "or give calibrate --prior FILE (lkcalib-prior/1) with small sigma_t_m along "
+            << AxisNames(a, false) << " and small sigma_rot_deg about " << AxisNames(a, true)
+            << " (a measured height, a level mount)";
     throw InputError(message.str());
   }
   return report;

@@ -47,6 +47,9 @@ CommandRunner AddCalibrateCommand(CLI::App* app) {
   app->add_option("--ground-truth", args->ground_truth,
                   "YAML with the true depth_from_laser {R, t} (camera_from_laser for a colour "
                   "camera's planes): report errors");
+  app->add_option("--prior", args->prior,
+                  "lkcalib-prior/1 nominal transform with 1-sigmas: rt as the MAP estimate, for "
+                  "poses that leave directions unobservable");
   return [args, threshold, threshold_m] {
     if (threshold->count() > 0) {
       if (!args->reject_poses) throw InputError("--threshold: only meaningful with --reject-poses");

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "lkcalib/cli/commands.h"
+#include "lkcalib/pipeline/extract_color.h"
 #include "lkcalib/pipeline/extract_dataset.h"
 
 namespace lkcalib {
@@ -18,6 +19,9 @@ CommandRunner AddExtractCommand(CLI::App* app) {
     ExtractionOptions options;
     std::string depth_correction;
     std::string depth_correction_method = "rt-depth";
+    std::string camera = "depth";
+    std::string target, intrinsics;
+    double max_rms_px = 1.0;
   };
   auto args = std::make_shared<Args>();
   ExtractionOptions& o = args->options;
@@ -46,7 +50,28 @@ CommandRunner AddExtractCommand(CLI::App* app) {
   app->add_option("--depth-correction-method", args->depth_correction_method,
                   "The method of that file whose depth_correction to apply")
       ->capture_default_str();
+  app->add_option("--camera", args->camera,
+                  "Which camera's planes: depth (RANSAC on the depth image) or color (the "
+                  "board's pose in the colour image)")
+      ->check(CLI::IsMember({"depth", "color"}))
+      ->capture_default_str();
+  app->add_option("--target", args->target,
+                  "--camera color: the board (lkcalib-target/1); default DATASET/target.yaml");
+  app->add_option("--intrinsics", args->intrinsics,
+                  "--camera color: camera_info YAML, instead of the dataset's intrinsics");
+  app->add_option("--max-board-rms", args->max_rms_px,
+                  "--camera color: largest board reprojection rms trusted, px")
+      ->capture_default_str();
   return [args] {
+    if (args->camera == "color") {
+      ColorExtractionOptions color;
+      color.line = args->options.line;
+      color.use_ground_truth_beams = args->options.use_ground_truth_beams;
+      color.max_rms_px = args->max_rms_px;
+      ExtractColorDatasetToFile(args->dataset, args->out, args->target, args->intrinsics, color,
+                                std::cout);
+      return 0;
+    }
     ExtractDatasetToFile(args->dataset, args->out, args->options, args->depth_correction,
                          args->depth_correction_method, std::cout);
     return 0;

@@ -18,6 +18,10 @@ CommandRunner AddImportCommand(CLI::App* app) {
   app->add_option("--laser-csv", args->laser_csv,
                   "`rostopic echo -p` LaserScan CSV files (each row a scan)");
   app->add_option("--pcd", args->pcd, "Folder of 2-D scans as PCD files (one file a scan)");
+  app->add_option("--color-images", args->color_images,
+                  "Folder of colour PNGs, one a pose (named by ns timestamps: paired by time)");
+  app->add_option("--color-intrinsics", args->color_intrinsics,
+                  "camera_info YAML of the colour camera (ROS camera_calibration's file)");
   app->add_option("--out", args->out, "Dataset folder to write (new or empty)")->required();
   app->add_option("--scan-topic", args->stream.scan_topic,
                   "LaserScan topic (default: the one LaserScan topic)");

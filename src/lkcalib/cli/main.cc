@@ -36,6 +36,10 @@ int Run(int argc, char** argv) {
   add("laser-noise",
       "Measure a laser's random range error per beam and by range from a static recording",
       &lkcalib::AddLaserNoiseCommand);
+  add("overlay",
+      "Draw the laser points into each colour image by camera_from_laser, coloured by their "
+      "distance to the board plane",
+      &lkcalib::AddOverlayCommand);
   add("fuse",
       "Fuse each pose's depth frame into its laser scan with a calibration (paper Section 4)",
       &lkcalib::AddFuseCommand);

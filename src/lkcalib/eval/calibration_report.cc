@@ -174,6 +174,14 @@ std::string FormatTable(const CalibrationReport& report) {
         << report.observability->normal_directions(1, 2) << ", "
         << report.observability->normal_directions(2, 2) << "], frame of the planes)\n";
   }
+  if (report.prior) {
+    if (!report.observability_note.empty())
+      out << "without the prior: " << report.observability_note << "\n";
+    out << "rt with the prior " << report.prior->source
+        << " (maximum a posteriori; the posterior 1-sigma of each component, "
+        << report.camera_frame << " frame):\n"
+        << FormatPriorComponents(*report.prior);
+  }
   if (report.rejection) {
     const PoseRejectionResult& rejection = *report.rejection;
     out << "pose rejection: threshold " << std::setprecision(2) << 100.0 * rejection.threshold
@@ -270,6 +278,21 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
     for (const PoseRms& pose : method.pose_rms) {
       out << "      - {id: " << pose.pose_id << ", orthogonal: " << RoundTrip(pose.orthogonal)
           << ", beam: " << RoundTrip(pose.beam) << "}\n";
+    }
+  }
+  if (report.prior) {
+    const PriorSolution& prior = *report.prior;
+    out << "prior:   # rt is the maximum a posteriori estimate with this prior\n";
+    out << "  file: \"" << prior.source << "\"\n";
+    out << "  laser_residual_sigma: " << RoundTrip(prior.point_sigma) << "   # m, from the data\n";
+    out << "  data_parameters: " << RoundTrip(prior.data_parameters)
+        << "   # of the 6, the effective number the data determine\n";
+    out << "  components:   # rotations about the nominal (rad), translations (m), parent axes\n";
+    for (const PriorComponent& c : prior.components) {
+      out << "    " << c.name << ": {estimate: " << RoundTrip(c.estimate)
+          << ", posterior_sigma: " << RoundTrip(c.posterior_sigma)
+          << ", prior_sigma: " << RoundTrip(c.prior_sigma)
+          << ", data_share: " << RoundTrip(c.data_share) << ", from: \"" << c.source << "\"}\n";
     }
   }
   out << "poses_used: " << IdList(report.poses_used) << "\n";

@@ -10,6 +10,7 @@
 
 #include "lkcalib/calib/observability.h"
 #include "lkcalib/calib/pose_rejection.h"
+#include "lkcalib/calib/prior_solver.h"
 #include "lkcalib/calib/solver.h"
 #include "lkcalib/eval/metrics.h"
 #include "lkcalib/eval/summary.h"
@@ -36,6 +37,10 @@ struct CalibrationReport {
   // The frame of the planes and so of every method's transform: `depth` (depth_from_laser)
   // or `camera` (a colour camera's camera_from_laser; io/correspondences.h).
   std::string camera_frame = "depth";
+  // With a prior (calibrate --prior): the one method, rt, is its MAP estimate; which
+  // components came from the data and which from the prior.
+  std::optional<PriorSolution> prior;
+  std::string observability_note;  // without the prior: what the poses leave unobservable
 };
 
 // Evaluates each result on the poses used (`used`) and every pose (`all`, for per-pose RMS).

@@ -196,10 +196,51 @@ BinnedScans BinScans(const std::vector<std::vector<std::array<double, 2>>>& scan
   return binned;
 }
 
+namespace {
+
+// The files of a folder with that extension, in name order; InputError when there is none.
+std::vector<std::string> FilesOf(const std::string& folder, const std::string& extension,
+                                 const std::string& what) {
+  std::vector<std::string> files;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(folder, error)) {
+    if (entry.path().extension() == extension) files.push_back(entry.path().string());
+  }
+  if (error) throw InputError(folder + ": cannot list the " + what + " folder");
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(folder + ": expected " + extension + " files");
+  return files;
+}
+
+// Files named by a number are stamped with it (ns); otherwise they are 2 pose_gap apart in
+// name order.
+std::vector<double> FileTimes(const std::vector<std::string>& files, double pose_gap) {
+  bool stamped = true;
+  for (const std::string& file : files) {
+    const std::string stem = fs::path(file).stem().string();
+    stamped = stamped && !stem.empty() && stem.size() < 20 &&
+              std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; });
+  }
+  std::vector<double> times;
+  for (size_t f = 0; f < files.size(); ++f)
+    times.push_back(stamped ? std::stod(fs::path(files[f]).stem().string()) * 1e-9
+                            : static_cast<double>(f) * 2.0 * pose_gap);
+  return times;
+}
+
+}  // namespace
+
 FileImport ImportFiles(const FileImportOptions& options, const std::string& out) {
   RequireEmptyOutput(out);
-  if (options.tum_folder.empty() && options.laser_csvs.empty() && options.pcd_folder.empty())
-    throw InputError(out + ": input: expected a TUM folder, laser CSV files or a PCD folder");
+  if (options.tum_folder.empty() && options.laser_csvs.empty() && options.pcd_folder.empty() &&
+      options.color_folder.empty())
+    throw InputError(out +
+                     ": input: expected a TUM folder, colour images, laser CSV files or a PCD "
+                     "folder");
+  if (!options.tum_folder.empty() && !options.color_folder.empty())
+    throw InputError(options.color_folder +
+                     ": input: expected a TUM folder or colour images, not both (one camera a "
+                     "file import)");
   if (!options.laser_csvs.empty() && !options.pcd_folder.empty())
     throw InputError(options.pcd_folder +
                      ": input: expected laser CSV files or a PCD folder, "
@@ -207,9 +248,10 @@ FileImport ImportFiles(const FileImportOptions& options, const std::string& out)
   // Depth: TUM.
   std::vector<double> depth_times;
   std::vector<std::string> depth_files;
-  const std::string where = !options.tum_folder.empty()   ? options.tum_folder
-                            : !options.pcd_folder.empty() ? options.pcd_folder
-                                                          : options.laser_csvs.front();
+  const std::string where = !options.tum_folder.empty()     ? options.tum_folder
+                            : !options.color_folder.empty() ? options.color_folder
+                            : !options.pcd_folder.empty()   ? options.pcd_folder
+                                                            : options.laser_csvs.front();
   if (!options.tum_folder.empty()) {
     const std::string list = (fs::path(options.tum_folder) / "depth.txt").string();
     std::istringstream in(ReadWholeFile(list, "TUM depth list"));
@@ -254,37 +296,31 @@ FileImport ImportFiles(const FileImportOptions& options, const std::string& out)
     }
   }
   if (!options.pcd_folder.empty()) {
-    std::vector<std::string> files;
-    std::error_code error;
-    for (const auto& entry : fs::directory_iterator(options.pcd_folder, error)) {
-      if (entry.path().extension() == ".pcd") files.push_back(entry.path().string());
-    }
-    if (error) throw InputError(options.pcd_folder + ": cannot list the PCD folder");
-    std::sort(files.begin(), files.end());
-    if (files.empty()) throw InputError(options.pcd_folder + ": expected .pcd files");
+    const std::vector<std::string> files = FilesOf(options.pcd_folder, ".pcd", "PCD");
     std::vector<std::vector<std::array<double, 2>>> points;
-    bool stamped = true;
-    for (const std::string& file : files) {
-      points.push_back(ReadPcdPoints(file));
-      const std::string stem = fs::path(file).stem().string();
-      stamped = stamped && !stem.empty() &&
-                std::all_of(stem.begin(), stem.end(), [](char c) { return c >= '0' && c <= '9'; });
-    }
+    points.reserve(files.size());
+    for (const std::string& file : files) points.push_back(ReadPcdPoints(file));
     BinnedScans binned = BinScans(points, options.pcd_angle_increment, options.pcd_folder);
     geometry = binned.geometry;
+    const std::vector<double> times = FileTimes(files, options.split.pose_gap);
     for (size_t f = 0; f < files.size(); ++f) {
       scans.push_back(std::move(binned.scans[f]));
-      scan_times.push_back(stamped ? std::stod(fs::path(files[f]).stem().string()) * 1e-9
-                                   : static_cast<double>(f) * 2.0 * options.split.pose_gap);
+      scan_times.push_back(times[f]);
       scan_groups.push_back(static_cast<int>(f));
     }
+  }
+  // Colour: one PNG a pose, its frames in place of the depth ones (decoded and checked
+  // with the poses, before anything is written).
+  if (!options.color_folder.empty()) {
+    depth_files = FilesOf(options.color_folder, ".png", "colour image");
+    depth_times = FileTimes(depth_files, options.split.pose_gap);
   }
 
   const std::vector<SelectedPose> selected =
       SplitPoses(depth_times, scan_times, scan_groups, options.split, where);
   Dataset header;
   std::vector<ImportedPose> poses;
-  if (!depth_times.empty()) {
+  if (!options.tum_folder.empty()) {
     DepthIntrinsics intrinsics;
     intrinsics.fx = 525.0, intrinsics.fy = 525.0, intrinsics.cx = 319.5, intrinsics.cy = 239.5;
     if (options.intrinsics) intrinsics = *options.intrinsics;
@@ -306,9 +342,33 @@ FileImport ImportFiles(const FileImportOptions& options, const std::string& out)
       poses.push_back(std::move(pose));
     }
     header.AddStream("depth", StreamKind::kDepth).depth = intrinsics;
+  } else if (!options.color_folder.empty()) {
+    PinholeCamera camera;
+    if (options.color_intrinsics) camera = *options.color_intrinsics;
+    for (size_t p = 0; p < selected.size(); ++p) {
+      const std::string& file = depth_files[*selected[p].depth];
+      ColorImage image = ReadColorPng(file);
+      if (p == 0 && !options.color_intrinsics)
+        camera.width = image.width, camera.height = image.height;
+      if (image.width != camera.width || image.height != camera.height)
+        throw InputError(
+            file + ": size: expected " + std::to_string(camera.width) + "x" +
+            std::to_string(camera.height) +
+            (options.color_intrinsics ? " as the intrinsics say" : " as the first image's"));
+      ImportedPose pose;
+      pose.color = std::move(image);
+      pose.time = selected[p].time;
+      poses.push_back(std::move(pose));
+    }
+    DatasetStream& stream = header.AddStream("camera", StreamKind::kColor);
+    stream.camera = camera;
+    stream.intrinsics_known = options.color_intrinsics.has_value();
   } else {
-    for (const SelectedPose& s : selected)
-      poses.push_back(ImportedPose{std::nullopt, std::nullopt, s.time, 0, {}});
+    for (const SelectedPose& s : selected) {
+      ImportedPose pose;
+      pose.time = s.time;
+      poses.push_back(std::move(pose));
+    }
   }
   if (geometry) header.AddStream("laser", StreamKind::kLaser).laser = *geometry;
   double start = std::numeric_limits<double>::infinity();  // the earliest time of either
@@ -333,10 +393,11 @@ FileImport ImportFiles(const FileImportOptions& options, const std::string& out)
                    ? " and " + std::to_string(options.laser_csvs.size() - 1) + " more"
                    : "");
   if (!options.pcd_folder.empty()) source += " PCD " + options.pcd_folder;
+  if (!options.color_folder.empty()) source += " colour images " + options.color_folder;
   header.source = source;
   FileImport result;
   result.dataset = WriteImportedDataset(out, header, poses);
-  for (ImportedPose& pose : poses) pose.depth.reset(), pose.laser.reset();
+  for (ImportedPose& pose : poses) pose.depth.reset(), pose.color.reset(), pose.laser.reset();
   result.poses = std::move(poses);
   return result;
 }

@@ -13,7 +13,11 @@
 //    increment is the median gap between the sorted angles (or given), from the smallest
 //    angle; two points on one beam keep the nearer. A file named by a number is stamped
 //    with it as nanoseconds, otherwise files are one pose_gap apart in name order.
-// Depth (TUM) and laser (CSV or PCD) are paired by time (pose_split.h); either alone
+//  - Colour images as PNG files in a folder (the ACFR camera_2d_lidar_calibration layout:
+//    images/<ns>.png beside lasers/<ns>.pcd), one file one pose, stamped like PCD files;
+//    their intrinsics from a camera_info YAML when given, else the stream has none.
+// A camera (TUM depth or colour images) and laser (CSV or PCD) are paired by time
+// (pose_split.h: each frame its pose, the scans within pose_gap / 2 of it); either alone
 // gives a one-device dataset.
 #pragma once
 
@@ -32,8 +36,10 @@ struct FileImportOptions {
   std::string tum_folder;
   std::vector<std::string> laser_csvs;
   std::string pcd_folder;
-  double pcd_angle_increment = 0.0;           // rad; 0: from the points
-  std::optional<DepthIntrinsics> intrinsics;  // fx, fy, cx, cy for TUM
+  std::string color_folder;
+  std::optional<PinholeCamera> color_intrinsics;  // none: the stream has no intrinsics
+  double pcd_angle_increment = 0.0;               // rad; 0: from the points
+  std::optional<DepthIntrinsics> intrinsics;      // fx, fy, cx, cy for TUM
   PoseSplitOptions split;
 };
 

@@ -10,6 +10,7 @@
 #include "lkcalib/import/mcap_recording.h"
 #include "lkcalib/import/ros1_bag.h"
 #include "lkcalib/import/rosbag2_sqlite.h"
+#include "lkcalib/io/camera_info_yaml.h"
 
 namespace lkcalib {
 namespace {
@@ -38,14 +39,18 @@ std::vector<double> ParseTimes(const std::string& text, const std::string& flag,
 }
 
 void PrintPoses(const Dataset& dataset, const std::vector<ImportedPose>& poses, std::ostream& log) {
+  // The camera is the depth stream, or the colour stream of a colour import.
+  const DatasetStream* camera = dataset.Find(StreamKind::kDepth);
+  if (!camera) camera = dataset.Find(StreamKind::kColor);
+  const std::string kind = camera ? ToString(camera->kind) : "depth";
   int both = 0;
   for (size_t p = 0; p < poses.size(); ++p) {
     const DatasetPose& entry = dataset.poses[p];
-    const bool depth = !dataset.DepthFile(entry).empty(), laser = !dataset.LaserFile(entry).empty();
-    both += depth && laser;
+    const bool seen = camera && entry.Has(camera->name), laser = !dataset.LaserFile(entry).empty();
+    both += seen && laser;
     log << "pose " << std::setw(3) << p << "  t = " << std::fixed << std::setprecision(3)
-        << std::setw(9) << poses[p].time << " s  depth " << (depth ? "yes" : "-") << "  laser "
-        << (laser ? std::to_string(poses[p].scans) + " scans" : "-") << "\n";
+        << std::setw(9) << poses[p].time << " s  " << kind << " " << (seen ? "yes" : "-")
+        << "  laser " << (laser ? std::to_string(poses[p].scans) + " scans" : "-") << "\n";
   }
   log << "wrote " << dataset.folder << ": " << poses.size() << " poses, " << both
       << " with both devices\n";
@@ -57,11 +62,14 @@ void PrintPoses(const Dataset& dataset, const std::vector<ImportedPose>& poses, 
 
 void ImportToDataset(ImportRequest request, std::ostream& log, std::ostream& notes) {
   const int recordings = !request.bag.empty() + !request.mcap.empty() + !request.db3.empty();
-  const bool files = !request.tum.empty() || !request.laser_csv.empty() || !request.pcd.empty();
+  const bool files = !request.tum.empty() || !request.laser_csv.empty() || !request.pcd.empty() ||
+                     !request.color_images.empty();
   if (recordings + (files ? 1 : 0) != 1)
     throw InputError(
-        "input: expected one of --bag, --mcap, --db3, or files (--tum with --laser-csv "
-        "or --pcd, or one of them)");
+        "input: expected one of --bag, --mcap, --db3, or files (--tum or --color-images with "
+        "--laser-csv or --pcd, or one of them)");
+  if (!request.color_intrinsics.empty() && request.color_images.empty())
+    throw InputError("--color-intrinsics: expected with --color-images");
   const std::vector<double> poses_at = ParseTimes(request.poses_at, "--poses-at", 0);
   if (recordings == 1) {
     request.stream.poses_at = poses_at;
@@ -87,6 +95,12 @@ void ImportToDataset(ImportRequest request, std::ostream& log, std::ostream& not
   options.tum_folder = request.tum;
   options.laser_csvs = request.laser_csv;
   options.pcd_folder = request.pcd;
+  options.color_folder = request.color_images;
+  if (!request.color_intrinsics.empty())
+    options.color_intrinsics = ReadCameraInfoYaml(request.color_intrinsics).camera;
+  else if (!request.color_images.empty())
+    notes << "note: no --color-intrinsics: the colour stream has none; lkcalib "
+             "camera-intrinsics finds them, or extract takes --intrinsics\n";
   options.pcd_angle_increment = request.pcd_angle_increment;
   options.split = {request.stream.pose_gap, poses_at};
   if (!request.intrinsics.empty()) {

@@ -5,6 +5,7 @@
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/png.h"
 
 namespace lkcalib {
 
@@ -24,12 +25,17 @@ Dataset WriteImportedDataset(const std::string& out, Dataset header,
   if (poses.empty()) throw InputError(out + ": poses: the input gave no pose to write");
   header.folder = out;
   header.poses.clear();
-  fs::create_directories(fs::path(out) / "depth");
-  fs::create_directories(fs::path(out) / "laser");
+  const DatasetStream* depth = header.Find(StreamKind::kDepth);
+  const DatasetStream* color = header.Find(StreamKind::kColor);
+  const DatasetStream* laser = header.Find(StreamKind::kLaser);
+  if (depth) fs::create_directories(fs::path(out) / "depth");
+  if (color) fs::create_directories(fs::path(out) / "color");
+  if (laser) fs::create_directories(fs::path(out) / "laser");
   for (size_t i = 0; i < poses.size(); ++i) {
     const ImportedPose& pose = poses[i];
-    if (!pose.depth && !pose.laser)
-      throw InputError(out + ": pose " + std::to_string(i) + ": expected depth or a laser scan");
+    if (!pose.depth && !pose.color && !pose.laser)
+      throw InputError(out + ": pose " + std::to_string(i) +
+                       ": expected a depth frame, a colour frame or a laser scan");
     char name[32];
     std::snprintf(name, sizeof(name), "%03zu", i);
     DatasetPose entry;
@@ -38,6 +44,11 @@ Dataset WriteImportedDataset(const std::string& out, Dataset header,
       const std::string& file = entry.files[header.Depth().name] =
           std::string("depth/") + name + ".png";
       WritePng16(header.Path(file), pose.depth->width, pose.depth->height, pose.depth->values);
+    }
+    if (pose.color && color) {
+      const std::string& file = entry.files[color->name] = std::string("color/") + name + ".png";
+      WriteFileAtomically(header.Path(file),
+                          EncodeRgbPng(pose.color->width, pose.color->height, pose.color->rgb));
     }
     if (pose.laser) {
       const std::string& file = entry.files[header.Laser().name] =

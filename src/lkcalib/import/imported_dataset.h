@@ -9,6 +9,7 @@
 
 #include "lkcalib/io/dataset.h"
 #include "lkcalib/io/dataset_files.h"
+#include "lkcalib/sensor/color_image.h"
 #include "lkcalib/sensor/depth_image.h"
 #include "lkcalib/sensor/laser_scan.h"
 
@@ -16,6 +17,7 @@ namespace lkcalib {
 
 struct ImportedPose {
   std::optional<DepthImage> depth;       // millimetres, the dataset's depth_scale 0.001
+  std::optional<ColorImage> color;       // the colour stream's frame, 8-bit RGB
   std::optional<LaserScanRecord> laser;  // the dataset's laser geometry
   double time = 0.0;                     // s from the recording's start, for the summary
   int scans = 0;                         // laser scans merged into `laser` (per-beam median)
@@ -24,9 +26,9 @@ struct ImportedPose {
 };
 
 // Refuses (InputError) an `out` folder that exists and is not empty, and a pose with
-// neither device; writes depth/NNN.png, laser/NNN.csv (and laser/NNN_scans.csv, every scan,
-// when the pose keeps them) and the manifest last. `header`
-// gives source, depth_camera and laser; its poses are ignored.
+// no device; writes depth/NNN.png, color/NNN.png, laser/NNN.csv (and laser/NNN_scans.csv,
+// every scan, when the pose keeps them) and the manifest last. `header` gives source and
+// the streams; its poses are ignored.
 Dataset WriteImportedDataset(const std::string& out, Dataset header,
                              const std::vector<ImportedPose>& poses);
 

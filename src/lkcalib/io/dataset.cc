@@ -115,11 +115,24 @@ void ParseLaser(const YAML::Node& node, const YamlContext& file, const std::stri
 }
 
 void ParseColor(const YAML::Node& node, const YamlContext& file, const std::string& field,
-                PinholeCamera* camera) {
+                PinholeCamera* camera, bool* known) {
   YAML::Node resolved(YAML::NodeType::Map);  // not kept
-  const YamlFieldTable<PinholeCamera> fields = PinholeFields<PinholeCamera>();
-  YamlSection(node, file, field, KeysOf(fields, {"kind", "distortion", "coefficients"}), resolved)
+  YamlFieldTable<PinholeCamera> fields = PinholeFields<PinholeCamera>();
+  // The intrinsics are all there or none (the image size alone: not calibrated yet).
+  int given = 0;
+  for (const char* key : {"fx", "fy", "cx", "cy"}) given += node.IsMap() && node[key] ? 1 : 0;
+  *known = given > 0;
+  if (given == 0) {
+    fields.resize(2);  // width, height
+    camera->fx = camera->fy = 1.0;
+    camera->cx = camera->cy = 0.0;
+  }
+  YamlSection(node, file, field,
+              KeysOf(PinholeFields<PinholeCamera>(), {"kind", "distortion", "coefficients"}),
+              resolved)
       .Read(fields, camera);
+  if (!*known && node["distortion"])
+    file.Fail(field + ".distortion", "expected fx, fy, cx and cy with a distortion model");
   if (node["distortion"]) {
     const std::string name = file.String(node["distortion"], field + ".distortion");
     const std::optional<LensDistortion> model = ParseLensDistortion(name);
@@ -157,7 +170,7 @@ DatasetStream ParseStream(const std::string& name, const YAML::Node& node,
     ParseLaser(node, file, field, {"kind"}, &stream.laser);
   } else if (kind == "color") {
     stream.kind = StreamKind::kColor;
-    ParseColor(node, file, field, &stream.camera);
+    ParseColor(node, file, field, &stream.camera, &stream.intrinsics_known);
   } else {
     file.Fail(field + ".kind", "expected depth, laser or color, got '" + kind + "'");
   }
@@ -252,6 +265,11 @@ std::string FormatStream(const DatasetStream& stream) {
         << "}   # rad, m";
   } else {
     const PinholeCamera& c = stream.camera;
+    if (!stream.intrinsics_known) {
+      out << "width: " << c.width << ", height: " << c.height
+          << "}   # pixels; no intrinsics: lkcalib camera-intrinsics";
+      return out.str();
+    }
     FormatPinhole(c, out);
     out << ", distortion: " << ToString(c.distortion);
     const int count = CoefficientCount(c.distortion);

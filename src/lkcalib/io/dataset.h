@@ -41,6 +41,9 @@ struct DatasetStream {
   DepthIntrinsics depth;  // kDepth
   LaserGeometry laser;    // kLaser
   PinholeCamera camera;   // kColor
+  // kColor: false when the manifest gives only the image size (an import without
+  // intrinsics): `camera-intrinsics` finds them, `extract --camera color` asks for them.
+  bool intrinsics_known = true;
 };
 
 struct PoseGroundTruth {

@@ -9,10 +9,11 @@ namespace lkcalib {
 
 RigidTransform ParseTransform(const YAML::Node& node, const YamlContext& context,
                               const std::string& field) {
+  const std::string prefix = field.empty() ? "" : field + ".";  // "" : R and t at the top
   const std::vector<double> r =
-      context.FiniteVector(context.Require(node, field, "R"), field + ".R", 9);
+      context.FiniteVector(context.Require(node, field, "R"), prefix + "R", 9);
   const std::vector<double> t =
-      context.FiniteVector(context.Require(node, field, "t"), field + ".t", 3);
+      context.FiniteVector(context.Require(node, field, "t"), prefix + "t", 3);
   RigidTransform transform;
   transform.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data());
   transform.translation = Eigen::Vector3d(t[0], t[1], t[2]);
@@ -22,7 +23,7 @@ RigidTransform ParseTransform(const YAML::Node& node, const YamlContext& context
     std::ostringstream message;
     message << "expected a rotation matrix (R^T R = I to 1e-6, det +1), got |R^T R - I| = "
             << orthogonality << ", det " << transform.rotation.determinant();
-    context.Fail(field + ".R", message.str());
+    context.Fail(prefix + "R", message.str());
   }
   return transform;
 }

@@ -9,6 +9,7 @@
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/correspondences.h"
 #include "lkcalib/io/geometry_yaml.h"
+#include "lkcalib/io/prior_file.h"
 
 namespace lkcalib {
 namespace {
@@ -72,8 +73,30 @@ CalibrationReport CalibrateCorrespondences(const CalibrateRequest& args, std::os
     rejection = RejectInconsistentPoses(input.poses, rejection_options, solver_options);
     used = SelectPoses(input.poses, rejection->inlier_ids);
   }
-  const ObservabilityReport spread = CheckObservability(used, observability);
-  MethodsOutcome outcome = RunMethods(used, methods, solver_options);
+  std::optional<PriorSolution> prior;
+  std::string observability_note;
+  std::optional<ObservabilityReport> spread;
+  MethodsOutcome outcome;
+  if (!args.prior.empty()) {
+    // The prior gives what the poses cannot: their refusal becomes a note.
+    const PriorFile file = ReadPriorFile(args.prior);
+    if (!file.parent_frame.empty() && file.parent_frame != input.CameraFrame())
+      throw InputError(args.prior + ": parent_frame: expected " + input.CameraFrame() + " (the " +
+                       args.correspondences + " planes' frame), got " + file.parent_frame);
+    if (!all_methods && methods != std::vector<std::string>{"rt"})
+      throw InputError("--methods: with --prior only rt runs (the MAP estimate); got " +
+                       args.methods);
+    try {
+      spread = CheckObservability(used, observability);
+    } catch (const InputError& e) {
+      observability_note = e.what();
+    }
+    prior = SolveWithPrior(used, file.prior, solver_options);
+    outcome.results.push_back(prior->result);
+  } else {
+    spread = CheckObservability(used, observability);
+    outcome = RunMethods(used, methods, solver_options);
+  }
   if (!outcome.ok() && all_methods) {
     const SolverSpec* failed = FindSolver(outcome.failed_method);
     if (failed != nullptr && failed->needs_depth_camera) {
@@ -87,6 +110,8 @@ CalibrationReport CalibrateCorrespondences(const CalibrateRequest& args, std::os
   report.source = args.correspondences;
   report.rejection = rejection;
   report.observability = spread;
+  report.prior = prior;
+  report.observability_note = observability_note;
   report.ground_truth = ground_truth;
   report.camera_frame = input.CameraFrame();
   for (const SolverResult& result : outcome.results) {

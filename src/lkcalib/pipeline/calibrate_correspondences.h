@@ -26,6 +26,10 @@ struct CalibrateRequest {
   bool limited_memory_hessian = false;  // rt-ipopt with L-BFGS
   std::string ground_truth;             // YAML with <frame>_from_laser: {R, t}; optional
   std::string output;                   // where to write the calibration; empty: nowhere
+  // lkcalib-prior/1 (io/prior_file.h): rt as the maximum a posteriori estimate with it
+  // (calib/prior_solver.h), which calibrates poses whose normals leave directions
+  // unobservable; the other methods, which cannot take a prior, are not run.
+  std::string prior;
 };
 
 // The report (also printed on `out`, with "wrote FILE" when written); notes on methods left
