@@ -290,6 +290,7 @@ std::string FormatCalibrationYaml(const CalibrationReport& report) {
     out << "  components:   # rotations about the nominal (rad), translations (m), parent axes\n";
     for (const PriorComponent& c : prior.components) {
       out << "    " << c.name << ": {estimate: " << RoundTrip(c.estimate)
+          << ", nominal: " << RoundTrip(c.nominal)
           << ", posterior_sigma: " << RoundTrip(c.posterior_sigma)
           << ", prior_sigma: " << RoundTrip(c.prior_sigma)
           << ", data_share: " << RoundTrip(c.data_share) << ", from: \"" << c.source << "\"}\n";
