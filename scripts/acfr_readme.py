@@ -55,6 +55,11 @@ def main(folder):
       "(11 × 8 inner corners).\n")
     w("## The boards (`extract.txt`)\n")
     w("```\n" + extract + "\n```\n")
+    w("## Our own intrinsics from these views (`camera_intrinsics.txt`)\n")
+    w("`lkcalib camera-intrinsics` on the same five images, for comparison only (the authors' "
+      "intrinsics, from their own calibration capture, are the ones used above). Its warnings "
+      "say why these five views are not enough:\n")
+    w("```\n" + open(os.path.join(folder, "camera_intrinsics.txt")).read().strip() + "\n```\n")
     w("## Without a prior (`refusal.txt`)\n")
     w("The board only turns about the vertical and the scan plane is horizontal, so the plane "
       "normals do not span 3-D. `calibrate` says so and exits 2:\n")

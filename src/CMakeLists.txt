@@ -108,7 +108,7 @@ lkcalib_stage(lkcalib_pipeline
   SOURCES lkcalib/pipeline/extract_dataset.cc lkcalib/pipeline/calibrate_correspondences.cc
           lkcalib/pipeline/fuse_dataset.cc lkcalib/pipeline/record_session.cc
           lkcalib/pipeline/laser_noise_dataset.cc lkcalib/pipeline/extract_color.cc
-          lkcalib/pipeline/color_overlay.cc
+          lkcalib/pipeline/color_overlay.cc lkcalib/pipeline/camera_intrinsics.cc
   PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction lkcalib_fusion lkcalib_capture lkcalib_vision
   PRIVATE opencv_core opencv_imgproc)
 target_include_directories(lkcalib_pipeline SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
@@ -145,7 +145,7 @@ set_source_files_properties(lkcalib/fusion/fuse_scan.cc PROPERTIES COMPILE_OPTIO
 # aprilgrids), board poses, intrinsics (docs/design.md).
 lkcalib_stage(lkcalib_vision
   SOURCES lkcalib/vision/board_detection.cc lkcalib/vision/aprilgrid_detection.cc
-          lkcalib/vision/board_pose.cc
+          lkcalib/vision/board_pose.cc lkcalib/vision/intrinsics_calibration.cc
   PUBLIC lkcalib_io lkcalib_geometry lkcalib_sensor
   PRIVATE opencv_core opencv_imgproc opencv_calib3d opencv_aruco)
 if(APRILTAG_FOUND)
@@ -210,6 +210,7 @@ add_executable(lkcalib
   lkcalib/cli/fuse_command.cc
   lkcalib/cli/laser_noise_command.cc
   lkcalib/cli/overlay_command.cc
+  lkcalib/cli/camera_intrinsics_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_pipeline lkcalib_synthetic lkcalib_capture

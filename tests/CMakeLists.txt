@@ -141,7 +141,8 @@ add_test(NAME Architecture.StagesIncludeOnlyTheStagesBelowThem
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
                  ${PROJECT_SOURCE_DIR})
 # Board detection on boards rendered through a distorted camera (testing/board_images.h).
-lkcalib_test(vision_test vision/board_detection_test.cc vision/board_pose_test.cc)
+lkcalib_test(vision_test vision/board_detection_test.cc vision/board_pose_test.cc
+             vision/intrinsics_calibration_test.cc)
 target_link_libraries(vision_test PRIVATE lkcalib_vision opencv_aruco opencv_core)
 if(APRILTAG_FOUND)
   target_compile_definitions(vision_test PRIVATE LKCALIB_HAVE_APRILTAG)

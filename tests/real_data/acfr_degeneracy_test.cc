@@ -14,6 +14,7 @@
 #include "lkcalib/import/import_request.h"
 #include "lkcalib/io/camera_info_yaml.h"
 #include "lkcalib/pipeline/calibrate_correspondences.h"
+#include "lkcalib/pipeline/camera_intrinsics.h"
 #include "lkcalib/pipeline/extract_color.h"
 #include "testing/errors.h"
 #include "testing/files.h"
@@ -49,6 +50,18 @@ TEST(AcfrRealData, FiveBoardsFoundAndTheDegeneracyNamedThenResolvedByThePrior) {
     EXPECT_LT(pose.board.rms_px, 0.5) << "pose " << pose.id;
     EXPECT_GT(pose.line.points.size(), 20u) << "pose " << pose.id;
   }
+  // The five views are too few and too central for intrinsics, and camera-intrinsics says so.
+  CameraIntrinsicsRequest intrinsics;
+  intrinsics.dataset = import.out;
+  intrinsics.target = (kConfig / "target.yaml").string();
+  intrinsics.out = temp.Path("camera.yaml");
+  const IntrinsicsResult own = CalibrateDatasetIntrinsics(intrinsics, log);
+  EXPECT_LT(own.rms_px, 0.5);
+  ASSERT_EQ(own.warnings.size(), 2u);
+  EXPECT_NE(own.warnings[0].find("top-left corner"), std::string::npos) << own.warnings[0];
+  EXPECT_NE(own.warnings[1].find("5 views"), std::string::npos) << own.warnings[1];
+  EXPECT_NEAR(ReadCameraInfoYaml(intrinsics.out).camera.fx, own.camera.fx, 1e-6);
+
   const std::string correspondences = temp.Path("corr.yaml");
   WriteCorrespondences(correspondences, extraction.correspondences);
 

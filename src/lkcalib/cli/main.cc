@@ -36,6 +36,9 @@ int Run(int argc, char** argv) {
   add("laser-noise",
       "Measure a laser's random range error per beam and by range from a static recording",
       &lkcalib::AddLaserNoiseCommand);
+  add("camera-intrinsics",
+      "Calibrate the colour camera's intrinsics from its views of the board (camera_info YAML)",
+      &lkcalib::AddCameraIntrinsicsCommand);
   add("overlay",
       "Draw the laser points into each colour image by camera_from_laser, coloured by their "
       "distance to the board plane",
