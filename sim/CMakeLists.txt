@@ -6,7 +6,9 @@ add_library(lkcalib_sim
   laser_model.cc
   simulation_config.cc
   simulator.cc
+  color_camera.cc
 )
 target_include_directories(lkcalib_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(lkcalib_sim PRIVATE -Wall -Wextra)
-target_link_libraries(lkcalib_sim PUBLIC lkcalib_io lkcalib_synthetic embree Threads::Threads)
+target_link_libraries(lkcalib_sim PUBLIC lkcalib_io lkcalib_synthetic embree Threads::Threads
+                                   PRIVATE opencv_core opencv_aruco)  # the ChArUco drawing

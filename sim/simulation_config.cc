@@ -60,16 +60,70 @@ const YamlFieldTable<LaserConfig> kLaserFields = {
 };
 
 const YamlFieldTable<TargetConfig> kTargetFields = {
-    {"pattern", &TargetConfig::pattern, "chessboard or modified"},
+    {"pattern", &TargetConfig::pattern, "chessboard, modified or charuco"},
     {"width", &TargetConfig::width, "board width, m"},
     {"height", &TargetConfig::height, "board height, m"},
     {"square", &TargetConfig::square, "chessboard square side, m"},
     {"band_centre", &TargetConfig::band_centre, "modified: band centre above the bottom, m"},
     {"band_height", &TargetConfig::band_height, "modified: band height, m"},
     {"marker_size", &TargetConfig::marker_size, "modified: marker side, m"},
+    {"charuco_marker", &TargetConfig::charuco_marker, "charuco: ArUco marker side, m"},
+    {"dictionary", &TargetConfig::dictionary, "charuco: OpenCV's dictionary name"},
     {"albedo_black", &TargetConfig::albedo_black, "near-infrared albedo of the black print"},
     {"albedo_white", &TargetConfig::albedo_white, "and of the white paper"},
 };
+
+// color_camera: the image, the optics and the sensor; distortion and camera_from_depth are
+// read by hand.
+struct ColorFields {
+  int width = 640, height = 480;
+  double fx = 525, fy = 525, cx = 319.5, cy = 239.5;
+  std::vector<double> distortion = {0, 0, 0, 0, 0};
+  int samples = 2;
+  double ambient = 0.35, blur_sigma_px = 0.5, noise_sigma = 2.0, exposure = 255.0;
+};
+const YamlFieldTable<ColorFields> kColorFields = {
+    {"width", &ColorFields::width, "image width, px", 1, 16384},
+    {"height", &ColorFields::height, "image height, px", 1, 16384},
+    {"fx", &ColorFields::fx, "focal length along u, px"},
+    {"fy", &ColorFields::fy, "focal length along v, px"},
+    {"cx", &ColorFields::cx, "principal point u, px"},
+    {"cy", &ColorFields::cy, "principal point v, px"},
+    {"distortion", &ColorFields::distortion, "plumb_bob k1 k2 p1 p2 k3"},
+    {"samples", &ColorFields::samples, "rays a pixel along each axis", 1, 8},
+    {"ambient", &ColorFields::ambient, "light share independent of incidence", 0, 1},
+    {"blur_sigma_px", &ColorFields::blur_sigma_px, "Gaussian blur sigma, px", 0, 5},
+    {"noise_sigma", &ColorFields::noise_sigma, "sensor noise sigma, grey levels", 0, 50},
+    {"exposure", &ColorFields::exposure, "grey level of a white surface facing the camera", 1,
+     1000},
+};
+
+void ReadColorCamera(const YamlSection& top, const YamlContext& context, ColorCameraConfig* config,
+                     YAML::Node resolved) {
+  if (!top.Has("color_camera")) return;
+  const YamlSection section(top.Child("color_camera"), context, "color_camera",
+                            KeysOf(kColorFields, {"camera_from_depth"}), resolved);
+  ColorFields fields;
+  section.Read(kColorFields, &fields);
+  if (fields.distortion.size() != 5)
+    context.Fail("color_camera.distortion", "expected 5 values (k1 k2 p1 p2 k3), got " +
+                                                std::to_string(fields.distortion.size()));
+  config->enabled = true;
+  PinholeCamera& camera = config->camera;
+  camera.width = fields.width, camera.height = fields.height;
+  camera.fx = fields.fx, camera.fy = fields.fy, camera.cx = fields.cx, camera.cy = fields.cy;
+  camera.distortion = LensDistortion::kBrownConrady;
+  std::copy(fields.distortion.begin(), fields.distortion.end(), camera.coefficients.begin());
+  config->samples = fields.samples;
+  config->ambient = fields.ambient, config->blur_sigma_px = fields.blur_sigma_px;
+  config->noise_sigma = fields.noise_sigma, config->exposure = fields.exposure;
+  if (section.Has("camera_from_depth"))
+    config->camera_from_depth = ParseTransform(section.Child("camera_from_depth"), context,
+                                               "color_camera.camera_from_depth");
+  resolved["camera_from_depth"] = LoadYamlString(FormatTransform(config->camera_from_depth), "");
+  std::string error;
+  if (!config->Check(&error)) context.Fail("color_camera", error);
+}
 
 const YamlFieldTable<PoseSamplerConfig> kSamplerFields = {
     {"min_distance", &PoseSamplerConfig::min_distance, "nearest band centre from the laser, m"},
@@ -185,7 +239,7 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   const YamlSection top(
       root, context, "",
       {"format", "seed", "threads", "poses", "write_raw_disparity", "roi_growth", "rig",
-       "depth_camera", "laser", "target", "sampler", "scene", "description"},
+       "depth_camera", "laser", "target", "sampler", "scene", "color_camera", "description"},
       resolved);
   std::string format;
   top.Get("format", &format);
@@ -227,6 +281,7 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   YamlSection(top.Child("sampler"), context, "sampler", KeysOf(kSamplerFields), resolved["sampler"])
       .Read(kSamplerFields, &config.sampler);
   ReadScene(top, context, &config.scene, resolved["scene"]);
+  ReadColorCamera(top, context, &config.color_camera, resolved["color_camera"]);
 
   std::string error;
   Check(config.depth_camera.Check(&error), error, context);

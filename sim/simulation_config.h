@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lkcalib/geometry/depth_correction.h"
+#include "sim/color_camera.h"
 #include "sim/kinect_model.h"
 #include "sim/laser_model.h"
 #include "sim/pose_sampler.h"
@@ -54,6 +55,7 @@ struct SimulationConfig {
   TargetConfig target;
   PoseSamplerConfig sampler;
   SceneConfig scene;
+  ColorCameraConfig color_camera;  // optional: `color_camera:` renders a colour stream
   // Every key as parsed, defaults filled in: the provenance an experiment records.
   YAML::Node resolved;
 };

@@ -15,6 +15,8 @@
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/dataset.h"
 #include "lkcalib/io/geometry_yaml.h"
+#include "lkcalib/io/png.h"
+#include "lkcalib/io/target.h"
 #include "lkcalib/io/yaml_fields.h"
 
 namespace lkcalib::sim {
@@ -189,6 +191,13 @@ void SimulatePose(const SimulationConfig& config, int j, const RigidTransform& w
   const Eigen::Vector3d origin_in_depth = depth_from_laser * world_from_target.translation;
   pose->plane_in_depth = Plane{normal_in_depth, normal_in_depth.dot(origin_in_depth)}.Canonical();
   pose->laser_beams = {std::max(first, 0), std::max(last, 0)};
+  pose->color.reset();
+  if (config.color_camera.enabled) {
+    // Its own noise stream, beyond every depth (2 j + 1) and laser (2 j + 2) one.
+    pose->color =
+        RenderColorImage(scene, WorldFromColorCamera(config), config.color_camera, config.seed,
+                         (std::uint64_t{1} << 32) + static_cast<std::uint64_t>(j), config.threads);
+  }
   pose->obstacle_ranges.clear();
   pose->obstacle_furniture.clear();
   if (config.scene.robot_height > 0) {
@@ -196,6 +205,15 @@ void SimulatePose(const SimulationConfig& config, int j, const RigidTransform& w
         TrueObstacleRanges(scene, config.laser, -config.rig.laser_height, config.scene.robot_height,
                            &pose->obstacle_furniture);
   }
+}
+
+RigidTransform WorldFromColorCamera(const SimulationConfig& config) {
+  const RigidTransform world_from_depth = config.rig.depth_from_laser.Inverse();
+  const RigidTransform depth_from_camera = config.color_camera.camera_from_depth.Inverse();
+  RigidTransform world_from_camera;
+  world_from_camera.rotation = world_from_depth.rotation * depth_from_camera.rotation;
+  world_from_camera.translation = world_from_depth * depth_from_camera.translation;
+  return world_from_camera;
 }
 
 DepthIntrinsics DatasetIntrinsics(const DepthCameraConfig& camera) {
@@ -228,6 +246,16 @@ void Simulate(const SimulationConfig& config, const std::string& folder) {
       config.laser.angle_min, config.laser.angle_increment, config.laser.beams,
       config.laser.range_min, config.laser.range_max};
   dataset.depth_from_laser = config.rig.depth_from_laser;
+  if (config.color_camera.enabled) {
+    fs::create_directories(fs::path(folder) / "color", ec);
+    dataset.AddStream("color", StreamKind::kColor).camera = config.color_camera.camera;
+    dataset.camera_from_depth = config.color_camera.camera_from_depth;
+    // The board for extract --camera color; a modified target's chessboard below the band
+    // may be too short for OpenCV's detector (3 x 3 inner corners), and then has none.
+    const BoardTarget board = BoardTargetOf(config.target);
+    if (board.kind != BoardTarget::Kind::kChessboard || (board.rows >= 3 && board.cols >= 3))
+      WriteFileAtomically(dataset.Path("target.yaml"), FormatTarget(board));
+  }
   const bool show_progress = isatty(STDERR_FILENO);
   DepthOutputs outputs;
   outputs.raw_disparity = config.write_raw_disparity;
@@ -247,6 +275,12 @@ void Simulate(const SimulationConfig& config, const std::string& folder) {
       WritePng16(dataset.Path(raw_file), frame.width, frame.height, frame.raw_disparity);
     }
     WriteFileAtomically(dataset.Path(laser_file), FormatLaserCsv(simulated.scan));
+    if (simulated.color) {
+      const std::string& color_file = pose.files["color"] = "color/" + stem + ".png";
+      WriteFileAtomically(
+          dataset.Path(color_file),
+          EncodeRgbPng(simulated.color->width, simulated.color->height, simulated.color->rgb));
+    }
     PoseGroundTruth truth;
     truth.plane_in_depth = simulated.plane_in_depth;
     truth.mask = "masks/" + stem + ".png";

@@ -1,7 +1,9 @@
 // `lkcalib simulate`: a whole calibration capture from one config (experiments/sim/):
 // the calibration scene (target, floor, walls), m sampled target poses, per pose a Kinect
 // depth frame (and raw disparity), a laser scan, the target mask and a rough user ROI,
-// written as an `lkcalib-dataset/2` folder with the ground truth.
+// written as an `lkcalib-dataset/2` folder with the ground truth; with a `color_camera`,
+// its image (color/NNN.png), its intrinsics, the board's target.yaml and the ground
+// truth's camera_from_depth and camera_from_laser too.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -42,7 +44,12 @@ struct SimulatedPose {
   // and the piece of furniture it is on (-1: the room, the target, or none).
   std::vector<std::optional<double>> obstacle_ranges;
   std::vector<int> obstacle_furniture;
+  // With config.color_camera: the colour camera's image (sim/color_camera.h).
+  std::optional<ColorImage> color;
 };
+
+// The colour camera's pose in the world (the laser's frame at the capture's start).
+RigidTransform WorldFromColorCamera(const SimulationConfig& config);
 
 // Per laser beam, the nearest obstacle between the floor and the robot's height: the
 // scene ray-cast along the beam's direction by horizontal rays from the laser's vertical

@@ -1,6 +1,7 @@
 #include "sim/targets.h"
 
 #include <cmath>
+#include <opencv2/aruco/charuco.hpp>
 
 namespace lkcalib::sim {
 namespace {
@@ -17,8 +18,18 @@ bool IsBlackSquare(double s, double t, double s0, double t0, int columns, int ro
 }  // namespace
 
 bool TargetConfig::Check(std::string* error) const {
-  if (pattern != "chessboard" && pattern != "modified") {
-    *error = "target.pattern: expected 'chessboard' or 'modified', got '" + pattern + "'";
+  if (pattern != "chessboard" && pattern != "modified" && pattern != "charuco") {
+    *error =
+        "target.pattern: expected 'chessboard', 'modified' or 'charuco', got '" + pattern + "'";
+    return false;
+  }
+  if (pattern == "charuco" && ArucoDictionaryIndex(dictionary) < 0) {
+    *error =
+        "target.dictionary: expected one of OpenCV's ArUco dictionaries, got '" + dictionary + "'";
+    return false;
+  }
+  if (pattern == "charuco" && !(charuco_marker >= 0 && charuco_marker < square)) {
+    *error = "target.charuco_marker: expected 0 (0.7 square) or a side smaller than the square";
     return false;
   }
   if (!(width > 0.1 && height > 0.1 && square > 0.005 && square < std::min(width, height))) {
@@ -45,11 +56,73 @@ double BandTop(const TargetConfig& config) {
   return config.pattern == "modified" ? config.band_centre + config.band_height / 2 : config.height;
 }
 
+namespace {
+
+// The squares of a board across and up, and the white margin each side (centred).
+struct Grid {
+  int columns = 0, rows = 0;
+  double s0 = 0.0, t0 = 0.0;
+};
+
+Grid GridOf(const TargetConfig& config) {
+  Grid grid;
+  grid.columns = static_cast<int>(std::floor(config.width / config.square + 1e-9));
+  grid.rows = static_cast<int>(std::floor(config.height / config.square + 1e-9));
+  grid.s0 = 0.5 * (config.width - grid.columns * config.square);
+  grid.t0 = 0.5 * (config.height - grid.rows * config.square);
+  return grid;
+}
+
+// A ChArUco board drawn by OpenCV, `texels` a square, looked up at the nearest texel: row 0
+// of the drawing is the board's top (t = t0 + rows square).
+AlbedoFunction CharucoAlbedo(const TargetConfig& config, const Grid& grid) {
+  const BoardTarget board = BoardTargetOf(config);
+  const int texels = 64;
+  const cv::Ptr<cv::aruco::CharucoBoard> charuco = cv::aruco::CharucoBoard::create(
+      board.cols, board.rows, static_cast<float>(board.square), static_cast<float>(board.marker),
+      cv::aruco::getPredefinedDictionary(static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(
+          ArucoDictionaryIndex(board.dictionary))));
+  cv::Mat drawing;
+  charuco->draw(cv::Size(board.cols * texels, board.rows * texels), drawing, 0, 1);
+  const double black = config.albedo_black, white = config.albedo_white;
+  const double texel = config.square / texels;
+  return [=](double s, double t) {
+    const int c = static_cast<int>(std::floor((s - grid.s0) / texel));
+    const int r = static_cast<int>(std::floor((grid.t0 + grid.rows * config.square - t) / texel));
+    if (c < 0 || r < 0 || c >= drawing.cols || r >= drawing.rows) return white;
+    return drawing.at<std::uint8_t>(r, c) < 128 ? black : white;
+  };
+}
+
+}  // namespace
+
+BoardTarget BoardTargetOf(const TargetConfig& config) {
+  const Grid grid = GridOf(config);
+  BoardTarget board;
+  board.square = config.square;
+  if (config.pattern == "charuco") {
+    board.kind = BoardTarget::Kind::kCharuco;
+    board.rows = grid.rows, board.cols = grid.columns;
+    board.marker = config.charuco_marker > 0 ? config.charuco_marker : 0.7 * config.square;
+    board.dictionary = config.dictionary;
+    return board;
+  }
+  board.cols = grid.columns - 1;
+  board.rows = grid.rows - 1;
+  if (config.pattern == "modified") {
+    const int rows =
+        static_cast<int>(std::floor((BandBottom(config) - grid.s0) / config.square + 1e-9));
+    board.rows = rows - 1;
+  }
+  return board;
+}
+
 AlbedoFunction MakeTargetAlbedo(const TargetConfig& config) {
   const double black = config.albedo_black, white = config.albedo_white;
   const double square = config.square;
   const int columns = static_cast<int>(std::floor(config.width / square + 1e-9));
   const double s0 = 0.5 * (config.width - columns * square);  // centred, white margin
+  if (config.pattern == "charuco") return CharucoAlbedo(config, GridOf(config));
   if (config.pattern == "chessboard") {
     const int rows = static_cast<int>(std::floor(config.height / square + 1e-9));
     const double t0 = 0.5 * (config.height - rows * square);

@@ -78,7 +78,10 @@ if(LKCALIB_HAVE_EMBREE)
   # lkcalib record against fakenect and the SCIP 2.0 emulator (emulators/).
   lkcalib_test(record_cli_test cli/record_command_test.cc PROPERTIES RESOURCE_LOCK pty)
   add_dependencies(record_cli_test lkcalib-scip2-emulator lkcalib-fakenect-dump)
-  lkcalib_test(sim_test sim/kinect_model_test.cc sim/laser_model_test.cc sim/simulator_test.cc)
+  # The colour camera's end-to-end tests simulate 48 poses a camera (30 s for three
+  # cameras here; several times that under the sanitizers).
+  lkcalib_test(sim_test sim/kinect_model_test.cc sim/laser_model_test.cc sim/simulator_test.cc
+               sim/color_camera_test.cc PROPERTIES TIMEOUT 900)
   # The sensor report (experiments/sensors.yaml) against its tolerances and results/sensors/.
   lkcalib_test(sensor_report_test experiments/sensor_report_test.cc)
   # The fusion experiment (experiments/fusion*.yaml) against issue 13 and results/fusion*/.

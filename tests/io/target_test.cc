@@ -61,7 +61,7 @@ TEST(Target, BadBoardsAreRefusedNamingTheField) {
       {head + "kind: checkerboard\nrows: 8\ncols: 8\nsquare: 0.089\n",
        "kind: expected chessboard, charuco or aprilgrid"},
       {head + "kind: chessboard\nrows: 8\ncols: 8\n", "square: missing key (a chessboard needs"},
-      {head + "kind: chessboard\nrows: 1\ncols: 8\nsquare: 0.089\n", "rows: expected 2..1000"},
+      {head + "kind: chessboard\nrows: 2\ncols: 8\nsquare: 0.089\n", "rows: expected 3..1000"},
       {head + "kind: chessboard\nrows: 8\ncols: 8\nsquare: 0.089\nmarker: 0.05\n",
        "marker: not a key of a chessboard"},
       {head + "kind: chessboard\nrows: 8\ncols: 8\nsquare: 0.089\nsqare: 1\n",

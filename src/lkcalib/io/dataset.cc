@@ -309,6 +309,14 @@ std::string DatasetPose::File(const std::string& stream) const {
   return found == files.end() ? std::string() : found->second;
 }
 
+std::optional<RigidTransform> Dataset::CameraFromLaser() const {
+  if (!depth_from_laser || !camera_from_depth) return std::nullopt;
+  RigidTransform t;
+  t.rotation = camera_from_depth->rotation * depth_from_laser->rotation;
+  t.translation = *camera_from_depth * depth_from_laser->translation;
+  return t;
+}
+
 std::string Dataset::Path(const std::string& relative) const {
   return (std::filesystem::path(folder) / relative).string();
 }
@@ -379,6 +387,9 @@ Dataset ReadDataset(const std::string& folder) {
     dataset.depth_from_laser =
         ParseTransform(file.Require(truth, "ground_truth", "depth_from_laser"), file,
                        "ground_truth.depth_from_laser");
+    if (truth["camera_from_depth"])
+      dataset.camera_from_depth =
+          ParseTransform(truth["camera_from_depth"], file, "ground_truth.camera_from_depth");
   }
 
   const YAML::Node poses = file.Require(root, "", "poses");
@@ -439,6 +450,11 @@ std::string FormatManifest(const Dataset& dataset) {
   if (dataset.depth_from_laser) {
     out << "ground_truth:\n  depth_from_laser: " << FormatTransform(*dataset.depth_from_laser)
         << "\n";
+    if (dataset.camera_from_depth) {
+      out << "  camera_from_depth: " << FormatTransform(*dataset.camera_from_depth) << "\n";
+      out << "  camera_from_laser: " << FormatTransform(*dataset.CameraFromLaser())
+          << "   # their composition\n";
+    }
   }
   out << "poses:\n";
   for (const DatasetPose& pose : dataset.poses) {

@@ -82,6 +82,10 @@ struct Dataset {
   // (or colour) camera with the laser; a dataset of one device has only its stream.
   std::vector<DatasetStream> streams;
   std::optional<RigidTransform> depth_from_laser;  // ground truth, simulated data only
+  // Ground truth of a simulated colour camera: its pose against the depth camera (the
+  // manifest also states camera_from_laser, their composition).
+  std::optional<RigidTransform> camera_from_depth;
+  std::optional<RigidTransform> CameraFromLaser() const;
   std::vector<DatasetPose> poses;
 
   std::string Path(const std::string& relative) const;

@@ -11,7 +11,8 @@ namespace lkcalib {
 namespace {
 
 // Code counts of the dictionaries a board may name: OpenCV's predefined ArUco
-// dictionaries (aruco/dictionary.hpp) and libapriltag's families.
+// dictionaries (aruco/dictionary.hpp, in its PREDEFINED_DICTIONARY_NAME order, which
+// ArucoDictionaryIndex gives) and libapriltag's families.
 struct NamedDictionary {
   const char* name;
   int codes;
@@ -41,6 +42,17 @@ std::string NamesOf(const NamedDictionary (&dictionaries)[N]) {
     names += (names.empty() ? "" : ", ") + std::string(d.name);
   return names;
 }
+
+}  // namespace
+
+int ArucoDictionaryIndex(const std::string& name) {
+  for (size_t i = 0; i < std::size(kArucoDictionaries); ++i) {
+    if (name == kArucoDictionaries[i].name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+namespace {
 
 void Require(const YamlSection& section, const char* key, const std::string& kind) {
   if (!section.Has(key)) section.context().Fail(key, "missing key (a " + kind + " needs it)");
@@ -100,8 +112,11 @@ BoardTarget ParseTarget(const std::string& text, const std::string& source) {
   } else {
     context.Fail("kind", "expected chessboard, charuco or aprilgrid, got '" + kind + "'");
   }
-  // A chessboard needs 2 x 2 inner corners; a ChArUco board 2 x 2 squares (one corner).
-  const int fewest = target.kind == BoardTarget::Kind::kAprilgrid ? 1 : 2;
+  // OpenCV's chessboard detector needs 3 x 3 inner corners (findChessboardCorners refuses
+  // fewer); a ChArUco board 2 x 2 squares (one corner); an aprilgrid one tag.
+  const int fewest = target.kind == BoardTarget::Kind::kChessboard ? 3
+                     : target.kind == BoardTarget::Kind::kCharuco  ? 2
+                                                                   : 1;
   for (const char* key : {"rows", "cols"}) Require(top, key, kind);
   top.Get("rows", &target.rows, fewest, 1000);
   top.Get("cols", &target.cols, fewest, 1000);

@@ -42,6 +42,10 @@ struct BoardTarget {
 
 const char* ToString(BoardTarget::Kind kind);  // "chessboard", "charuco", "aprilgrid"
 
+// The position of an ArUco dictionary's name in OpenCV's cv::aruco::PREDEFINED_DICTIONARY_NAME
+// (DICT_4X4_50 = 0 ... DICT_APRILTAG_36h11 = 20); -1 for a name that is not one.
+int ArucoDictionaryIndex(const std::string& name);
+
 // InputError "FILE: FIELD: expected ..., got ..." on a bad file.
 BoardTarget ReadTarget(const std::string& path);
 BoardTarget ParseTarget(const std::string& text, const std::string& source);

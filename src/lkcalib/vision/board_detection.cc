@@ -61,49 +61,23 @@ BoardDetection DetectChessboard(const cv::Mat& grey, const BoardTarget& target) 
   return detection;
 }
 
-// OpenCV's predefined dictionaries by the names io/target.cc accepts.
-std::optional<cv::aruco::PREDEFINED_DICTIONARY_NAME> ArucoDictionary(const std::string& name) {
-  static const std::pair<const char*, cv::aruco::PREDEFINED_DICTIONARY_NAME> kNames[] = {
-      {"DICT_4X4_50", cv::aruco::DICT_4X4_50},
-      {"DICT_4X4_100", cv::aruco::DICT_4X4_100},
-      {"DICT_4X4_250", cv::aruco::DICT_4X4_250},
-      {"DICT_4X4_1000", cv::aruco::DICT_4X4_1000},
-      {"DICT_5X5_50", cv::aruco::DICT_5X5_50},
-      {"DICT_5X5_100", cv::aruco::DICT_5X5_100},
-      {"DICT_5X5_250", cv::aruco::DICT_5X5_250},
-      {"DICT_5X5_1000", cv::aruco::DICT_5X5_1000},
-      {"DICT_6X6_50", cv::aruco::DICT_6X6_50},
-      {"DICT_6X6_100", cv::aruco::DICT_6X6_100},
-      {"DICT_6X6_250", cv::aruco::DICT_6X6_250},
-      {"DICT_6X6_1000", cv::aruco::DICT_6X6_1000},
-      {"DICT_7X7_50", cv::aruco::DICT_7X7_50},
-      {"DICT_7X7_100", cv::aruco::DICT_7X7_100},
-      {"DICT_7X7_250", cv::aruco::DICT_7X7_250},
-      {"DICT_7X7_1000", cv::aruco::DICT_7X7_1000},
-      {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL},
-      {"DICT_APRILTAG_16h5", cv::aruco::DICT_APRILTAG_16h5},
-      {"DICT_APRILTAG_25h9", cv::aruco::DICT_APRILTAG_25h9},
-      {"DICT_APRILTAG_36h10", cv::aruco::DICT_APRILTAG_36h10},
-      {"DICT_APRILTAG_36h11", cv::aruco::DICT_APRILTAG_36h11}};
-  for (const auto& [known, value] : kNames) {
-    if (name == known) return value;
-  }
-  return std::nullopt;
-}
-
 BoardDetection DetectCharuco(const cv::Mat& grey, const BoardTarget& target) {
   BoardDetection detection;
-  const auto name = ArucoDictionary(target.dictionary);
-  if (!name) {
+  const int index = ArucoDictionaryIndex(target.dictionary);
+  if (index < 0) {
     detection.problem = "dictionary " + target.dictionary + " is not one of OpenCV's";
     return detection;
   }
-  const cv::Ptr<cv::aruco::Dictionary> dictionary = cv::aruco::getPredefinedDictionary(*name);
+  const cv::Ptr<cv::aruco::Dictionary> dictionary =
+      cv::aruco::getPredefinedDictionary(static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(index));
   const cv::Ptr<cv::aruco::CharucoBoard> board =
       cv::aruco::CharucoBoard::create(target.cols, target.rows, static_cast<float>(target.square),
                                       static_cast<float>(target.marker), dictionary);
   const cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
-  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  // The markers' corners only predict the chessboard corners, which are refined below: a
+  // sub-pixel refinement of the markers' own corners would pull them onto the chessboard
+  // saddle next to them once the white gap is narrower than its window (3 px at 2.4 m).
+  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
   std::vector<std::vector<cv::Point2f>> markers, rejected;
   std::vector<int> marker_ids;
   cv::aruco::detectMarkers(grey, dictionary, markers, marker_ids, parameters, rejected);
@@ -162,12 +136,18 @@ BoardDetection DetectCharuco(const cv::Mat& grey, const BoardTarget& target) {
       for (const cv::Point2f& q : marker)
         nearest = std::min(nearest, static_cast<double>(cv::norm(q - corners[i])));
     }
-    const int half = static_cast<int>(0.7 * nearest);
+    const int half = std::min(static_cast<int>(0.7 * nearest), 11);
     if (half < 2) continue;
     std::vector<cv::Point2f> one{corners[i]};
-    cv::cornerSubPix(grey, one, cv::Size(std::min(half, 11), std::min(half, 11)), cv::Size(-1, -1),
+    cv::cornerSubPix(grey, one, cv::Size(half, half), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 0.01));
-    if (cv::norm(one[0] - corners[i]) > std::min(half, 11)) continue;
+    // Converged on the saddle: still nearer the prediction than any marker corner is.
+    double refined_nearest = 1e9;
+    for (const auto& marker : markers) {
+      for (const cv::Point2f& q : marker)
+        refined_nearest = std::min(refined_nearest, static_cast<double>(cv::norm(q - one[0])));
+    }
+    if (cv::norm(one[0] - corners[i]) > 0.5 * nearest || refined_nearest < 0.5 * nearest) continue;
     kept.push_back(one[0]), kept_ids.push_back(ids[i]);
   }
   corners.swap(kept), ids.swap(kept_ids);
@@ -197,13 +177,19 @@ bool CanDetect(BoardTarget::Kind kind) {
 BoardDetection DetectBoard(const ColorImage& image, const BoardTarget& target) {
   std::vector<std::uint8_t> storage;
   const cv::Mat grey = GreyMat(image, &storage);
-  switch (target.kind) {
-    case BoardTarget::Kind::kChessboard:
-      return DetectChessboard(grey, target);
-    case BoardTarget::Kind::kCharuco:
-      return DetectCharuco(grey, target);
-    case BoardTarget::Kind::kAprilgrid:
-      break;
+  try {
+    switch (target.kind) {
+      case BoardTarget::Kind::kChessboard:
+        return DetectChessboard(grey, target);
+      case BoardTarget::Kind::kCharuco:
+        return DetectCharuco(grey, target);
+      case BoardTarget::Kind::kAprilgrid:
+        break;
+    }
+  } catch (const cv::Exception& e) {  // a board OpenCV cannot look for: said, not thrown
+    BoardDetection refused;
+    refused.problem = std::string("OpenCV: ") + e.err;
+    return refused;
   }
   BoardDetection detection;
   std::vector<AprilgridCorner> corners;
