@@ -1,6 +1,6 @@
 # How this folder was made; the only file that changes from run to run.
 command: lkcalib experiment experiments/fusion_floor.yaml --out results/fusion_floor
-lkcalib: lkcalib 0.1.0 (git 2271edf7abf84529c6686b7abfa27269675f2494)
+lkcalib: lkcalib 0.1.0 (git a200ac28e2ace1f901562bdb66656faeac5d6f34)
 libraries: Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5
 config:
   format: lkcalib-fusion/1
@@ -91,6 +91,8 @@ resolved_sim_configs:
       band_centre: 0.40000000000000002
       band_height: 0.16
       marker_size: 0.088999999999999996
+      charuco_marker: 0
+      dictionary: DICT_4X4_50
       albedo_black: 0.050000000000000003
       albedo_white: 0.90000000000000002
     sampler:
@@ -166,6 +168,8 @@ resolved_sim_configs:
         band_centre: 0.40000000000000002
         band_height: 0.16
         marker_size: 0.088999999999999996
+        charuco_marker: 0
+        dictionary: DICT_4X4_50
         albedo_black: 0.050000000000000003
         albedo_white: 0.90000000000000002
       sampler:
@@ -251,6 +255,8 @@ resolved_sim_configs:
         band_centre: 0.40000000000000002
         band_height: 0.16
         marker_size: 0.088999999999999996
+        charuco_marker: 0
+        dictionary: DICT_4X4_50
         albedo_black: 0.050000000000000003
         albedo_white: 0.90000000000000002
       sampler:
@@ -336,6 +342,8 @@ resolved_sim_configs:
         band_centre: 0.40000000000000002
         band_height: 0.16
         marker_size: 0.088999999999999996
+        charuco_marker: 0
+        dictionary: DICT_4X4_50
         albedo_black: 0.050000000000000003
         albedo_white: 0.90000000000000002
       sampler:

@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper_ideal_unit.yaml --out results/paper_ideal_unit"
-date: 2026-12-17T07:26:34Z
+date: 2026-12-17T10:07:41Z
 lkcalib_version: 0.1.0
-git_revision: 2271edf7abf84529c6686b7abfa27269675f2494   # of the source tree when the build was configured
+git_revision: a200ac28e2ace1f901562bdb66656faeac5d6f34   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1
@@ -75,6 +75,8 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           band_centre: 0.40000000000000002
           band_height: 0.16
           marker_size: 0.088999999999999996
+          charuco_marker: 0
+          dictionary: DICT_4X4_50
           albedo_black: 0.050000000000000003
           albedo_white: 0.90000000000000002
         sampler:
@@ -152,6 +154,8 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           band_centre: 0.40000000000000002
           band_height: 0.16
           marker_size: 0.088999999999999996
+          charuco_marker: 0
+          dictionary: DICT_4X4_50
           albedo_black: 0.050000000000000003
           albedo_white: 0.90000000000000002
         sampler:

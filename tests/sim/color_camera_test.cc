@@ -4,9 +4,8 @@
 // from its own capture, then camera_from_laser from 16 poses of the paper's sampler by
 // extract --camera color and rt, with a chessboard and with a ChArUco board. The laser has
 // no print bias in these captures: with the URG-04LX's (the paper's crenels), black
-// squares bend the laser's line whichever camera sees the board (rt 3 deg / 90 mm off
-// through the depth camera and the colour camera alike); that is the paper's case for its
-// modified target, not a property of the colour pipeline.
+// squares bend the laser's line whichever camera sees the board; that is the paper's case
+// for its modified target, not a property of the colour pipeline.
 #include "sim/color_camera.h"
 
 #include <gtest/gtest.h>
@@ -119,8 +118,7 @@ Calibrated Calibrate(const std::string& base, std::uint64_t seed) {
 }
 
 // The tolerances: fx, fy within 0.5 %, cx, cy within 1 px, camera_from_laser within
-// 0.5 deg and 10 mm. Measured over five drawn cameras (seeds 100-104): every one holds them
-// with the chessboard (cx, cy within 0.91 px, rt within 0.29 deg / 5.5 mm).
+// 0.5 deg and 10 mm.
 TEST(SimulatedColorCamera, ChessboardCalibratesAnUnknownCamera) {
   const Calibrated c = Calibrate("experiments/sim/paper_color_chessboard.yaml", 100);
   EXPECT_NEAR(c.found.fx / c.drawn.fx, 1.0, 0.005);
@@ -132,11 +130,10 @@ TEST(SimulatedColorCamera, ChessboardCalibratesAnUnknownCamera) {
 }
 
 // The ChArUco board (25 inner corners a view, none at the board's edge) gives fx and fy as
-// well, but its principal point less well: over the same five cameras cx was 3.6, 1.2,
-// 1.0, 0.6 and 0.7 px off (cy within 1.1 px), the 1 px missed twice; the extrinsic
-// came within 0.39 deg / 9.8 mm every time. Asserted as measured, on three of them: the
-// focal lengths to 0.5 %, the principal point to 4 px, the median extrinsic to the issue's
-// tolerances and each within 0.5 deg / 15 mm.
+// well, but its principal point less well: on these three cameras cx came 3.6, 1.2 and
+// 1.0 px off, the 1 px missed; the extrinsic within 0.39 deg / 9.8 mm. Asserted as
+// measured: the focal lengths to 0.5 %, the principal point to 4 px, the median
+// extrinsic to the tolerances and each within 0.5 deg / 15 mm.
 TEST(SimulatedColorCamera, CharucoCalibratesAnUnknownCamera) {
   std::vector<double> rotations, translations;
   for (std::uint64_t seed : {100, 101, 102}) {
