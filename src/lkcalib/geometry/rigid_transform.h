@@ -35,4 +35,12 @@ Eigen::Matrix3d ProjectToRotation(const Eigen::Matrix3d& matrix);
 // Angle of the rotation taking a to b, radians in [0, pi].
 double RotationAngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
+// [v]x, the cross-product matrix: Skew(v) w = v x w.
+Eigen::Matrix3d Skew(const Eigen::Vector3d& v);
+// The rotation of the rotation vector w (angle |w| about w / |w|, Rodrigues), and its
+// inverse, the rotation vector of R (angle in [0, pi]): the left perturbations the
+// solvers and the board pose take their steps and covariances in (exp([w]x) R).
+Eigen::Matrix3d ExpRotation(const Eigen::Vector3d& w);
+Eigen::Vector3d LogRotation(const Eigen::Matrix3d& rotation);
+
 }  // namespace lkcalib

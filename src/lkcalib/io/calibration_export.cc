@@ -9,12 +9,6 @@
 namespace lkcalib {
 namespace {
 
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
 std::string XmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {

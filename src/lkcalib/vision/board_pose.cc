@@ -10,18 +10,6 @@ namespace lkcalib {
 
 namespace {
 
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-Eigen::Matrix3d ExpRotation(const Eigen::Vector3d& w) {
-  const double angle = w.norm();
-  if (angle < 1e-15) return Eigen::Matrix3d::Identity() + Skew(w);
-  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
-}
-
 // Residuals (projected - detected, 2 a point) and their Jacobian in (w, t).
 double Reproject(const std::vector<Eigen::Vector3d>& board,
                  const std::vector<Eigen::Vector2d>& pixels, const PinholeCamera& camera,

@@ -34,12 +34,6 @@ PinholeCamera WithParameters(PinholeCamera camera, const std::vector<double>& p)
   return camera;
 }
 
-Eigen::Matrix3d Exp(const Eigen::Vector3d& w) {
-  const double angle = w.norm();
-  return angle < 1e-15 ? Eigen::Matrix3d::Identity()
-                       : Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
-}
-
 // 1-sigma of the intrinsics: s^2 (J^T J)^-1 over intrinsics and every view's pose, J by
 // central differences of the model's projection, s^2 the residuals' variance.
 std::vector<double> StandardDeviations(const PinholeCamera& camera,
@@ -57,7 +51,7 @@ std::vector<double> StandardDeviations(const PinholeCamera& camera,
     for (size_t i = 0; i < view.board.size(); ++i, row += 2) {
       const auto project = [&](const std::vector<double>& p, const Eigen::Matrix<double, 6, 1>& d) {
         RigidTransform pose = view.camera_from_board;
-        pose.rotation = Exp(d.head<3>()) * pose.rotation;
+        pose.rotation = ExpRotation(d.head<3>()) * pose.rotation;
         pose.translation += d.tail<3>();
         return WithParameters(camera, p).Project(pose * view.board[i]);
       };
