@@ -186,7 +186,7 @@ lkcalib_stage(lkcalib_import
   SOURCES lkcalib/import/ros_messages.cc lkcalib/import/pose_split.cc
           lkcalib/import/imported_dataset.cc lkcalib/import/stream_import.cc
           lkcalib/import/cdr.cc lkcalib/import/mcap_recording.cc lkcalib/import/ros1_bag.cc
-          lkcalib/import/rosbag2_sqlite.cc
+          lkcalib/import/rosbag2_sqlite.cc lkcalib/import/color_messages.cc
           lkcalib/import/ros1_bag_check.cc
           lkcalib/import/file_import.cc lkcalib/import/pcd_scan.cc lkcalib/import/import_request.cc
   PUBLIC lkcalib_io

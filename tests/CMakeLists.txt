@@ -44,7 +44,8 @@ target_link_libraries(io_test PRIVATE opencv_imgcodecs opencv_imgproc)
 lkcalib_test(cli_test cli/calibrate_command_test.cc cli/calibrate_camera_frame_test.cc)
 lkcalib_test(fusion_test fusion/fuse_scan_test.cc fusion/fusion_metrics_test.cc)
 target_link_libraries(fusion_test PRIVATE lkcalib_fusion)
-lkcalib_test(import_test import/import_test.cc import/rosbag2_sqlite_test.cc)
+lkcalib_test(import_test import/import_test.cc import/rosbag2_sqlite_test.cc
+             import/color_messages_test.cc)
 target_link_libraries(import_test PRIVATE lkcalib_import SQLite::SQLite3)
 lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc real_data/pcd_reader_test.cc)
 # PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is
@@ -73,7 +74,8 @@ endif()
 if(LKCALIB_HAVE_EMBREE)
   lkcalib_test(pipeline_cli_test cli/extract_experiment_command_test.cc)
   # Imports compared with the simulated capture the recordings were written from.
-  lkcalib_test(import_cli_test cli/import_command_test.cc cli/import_bag_quirks_test.cc)
+  lkcalib_test(import_cli_test cli/import_command_test.cc cli/import_bag_quirks_test.cc
+               cli/import_color_test.cc)
   lkcalib_test(fuse_cli_test cli/fuse_command_test.cc)
   # lkcalib record against fakenect and the SCIP 2.0 emulator (emulators/).
   lkcalib_test(record_cli_test cli/record_command_test.cc PROPERTIES RESOURCE_LOCK pty)

@@ -12,11 +12,15 @@ as NaN, +inf and range_max + 1 in turn.
 Usage: write_ros1_bag.py DATASET OUT.bag [--compression none|bz2|lz4]
                          [--encoding 16UC1|32FC1] [--gap SECONDS] [--frames N] [--scans N]
                          [--publishers N] [--reverse] [--empty] [--laser-only]
+                         [--color-encoding rgb8|bgr8|mono8]
 
 --publishers 2 records each topic through two connections (two caller ids, alternating),
 as a bag of a restarted or duplicated node has them; --reverse writes the poses last to
 first, so the chunks are out of time order (small chunks: one a pose or less); --empty
-closes the bag without a message; --laser-only writes the scans alone.
+closes the bag without a message; --laser-only writes the scans alone. A dataset with a
+colour stream has its images written on /camera/rgb/image_raw (one a pose, 0.1 s after the
+pose starts, in --color-encoding; mono8 as the grey of the red channel) with their
+CameraInfo on /camera/rgb/camera_info; without one, a 1 x 1 rgb8 image stands there.
 """
 import argparse
 import math
@@ -45,6 +49,7 @@ def main():
     parser.add_argument("--reverse", action="store_true")
     parser.add_argument("--empty", action="store_true")
     parser.add_argument("--laser-only", action="store_true")
+    parser.add_argument("--color-encoding", default="rgb8", choices=["rgb8", "bgr8", "mono8"])
     args = parser.parse_args()
     if args.empty:
         rosbag.Bag(args.out, "w").close()
@@ -56,6 +61,7 @@ def main():
     depth_name = next(name for name, s in streams.items() if s["kind"] == "depth")
     laser_name = next(name for name, s in streams.items() if s["kind"] == "laser")
     cam, laser = streams[depth_name], streams[laser_name]
+    color_name = next((name for name, s in streams.items() if s["kind"] == "color"), None)
     t0 = 1700000000.0
     written = [0]
 
@@ -128,11 +134,36 @@ def main():
                 write(bag, "/scan", scan, t)
             # Another image topic a user's bag would have, to be told apart by name.
             rgb = Image()
-            rgb.header.stamp = genpy.Time.from_sec(start)
-            rgb.height, rgb.width, rgb.encoding, rgb.step = 1, 1, "rgb8", 3
-            rgb.data = b"\x00\x00\x00"
+            rgb.header.stamp = genpy.Time.from_sec(start + 0.1)
+            rgb.header.frame_id = "camera_rgb_optical_frame"
+            if color_name is None:
+                rgb.height, rgb.width, rgb.encoding, rgb.step = 1, 1, "rgb8", 3
+                rgb.data = b"\x00\x00\x00"
+            else:
+                pixels = numpy.array(PilImage.open(os.path.join(
+                    args.dataset, pose["files"][color_name])).convert("RGB"), dtype=numpy.uint8)
+                if args.color_encoding == "bgr8":
+                    pixels = pixels[:, :, ::-1]
+                elif args.color_encoding == "mono8":
+                    pixels = pixels[:, :, 0]
+                rgb.height, rgb.width = pixels.shape[0], pixels.shape[1]
+                rgb.encoding = args.color_encoding
+                rgb.step = rgb.width * (1 if args.color_encoding == "mono8" else 3)
+                rgb.data = numpy.ascontiguousarray(pixels).tobytes()
+                c = streams[color_name]
+                info = CameraInfo()
+                info.header = rgb.header
+                info.height, info.width = c["height"], c["width"]
+                info.distortion_model = c.get("distortion", "plumb_bob")
+                info.D = list(c.get("coefficients", [0.0] * 5))
+                info.K = [c["fx"], 0.0, c["cx"], 0.0, c["fy"], c["cy"], 0.0, 0.0, 1.0]
+                info.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+                info.P = [c["fx"], 0.0, c["cx"], 0.0, 0.0, c["fy"], c["cy"], 0.0,
+                          0.0, 0.0, 1.0, 0.0]
+                if not args.laser_only:
+                    write(bag, "/camera/rgb/camera_info", info, genpy.Time.from_sec(start + 0.1))
             if not args.laser_only:
-                write(bag, "/camera/rgb/image_raw", rgb, genpy.Time.from_sec(start))
+                write(bag, "/camera/rgb/image_raw", rgb, genpy.Time.from_sec(start + 0.1))
 
 
 if __name__ == "__main__":

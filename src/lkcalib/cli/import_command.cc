@@ -29,6 +29,10 @@ CommandRunner AddImportCommand(CLI::App* app) {
                   "Depth Image topic, 16UC1 or 32FC1 (default: the one Image topic)");
   app->add_option("--camera-info-topic", args->stream.camera_info_topic,
                   "CameraInfo topic (default: the depth topic's sibling camera_info)");
+  app->add_option("--color-topic", args->stream.color_topic,
+                  "Colour Image topic (rgb8, bgr8, mono8...; only when named)");
+  app->add_option("--color-camera-info-topic", args->stream.color_info_topic,
+                  "Its CameraInfo (default: the colour topic's sibling camera_info)");
   app->add_flag("--no-depth", args->stream.no_depth,
                 "Import the laser alone (poses from the scans' gaps or --poses-at)");
   app->add_flag("--no-laser", args->stream.no_laser, "Import the depth camera alone");

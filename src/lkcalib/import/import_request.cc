@@ -87,7 +87,10 @@ void ImportToDataset(ImportRequest request, std::ostream& log, std::ostream& not
     notes << result.note;
     auto named = [](const std::string& topic) { return topic.empty() ? std::string("-") : topic; };
     log << "scan " << named(result.scan_topic) << ", depth " << named(result.depth_topic)
-        << ", camera info " << named(result.camera_info_topic) << "\n";
+        << ", camera info " << named(result.camera_info_topic);
+    if (!result.color_topic.empty())
+      log << ", color " << result.color_topic << " (camera info " << result.color_info_topic << ")";
+    log << "\n";
     PrintPoses(result.dataset, result.poses, log);
     return;
   }

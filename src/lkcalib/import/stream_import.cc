@@ -6,6 +6,7 @@
 #include <map>
 
 #include "lkcalib/common/error.h"
+#include "lkcalib/import/color_messages.h"
 #include "lkcalib/import/pose_split.h"
 
 namespace lkcalib {
@@ -25,13 +26,15 @@ std::string TopicList(const std::vector<TopicInfo>& topics) {
   return list.empty() ? "none" : list;
 }
 
-// The topic named `wanted` (which must have `type`), or the one topic of `type`.
+// The topic named `wanted` (which must have `type`), or the one topic of `type` other than
+// `taken`.
 std::string ChooseTopic(const Recording& recording, const std::vector<TopicInfo>& topics,
                         const std::string& wanted, const std::string& type,
-                        const std::string& field, const std::string& preferred = "") {
+                        const std::string& field, const std::string& preferred = "",
+                        const std::string& taken = "") {
   std::vector<std::string> of_type;
   for (const TopicInfo& t : topics) {
-    if (t.type == type) of_type.push_back(t.topic);
+    if (t.type == type && t.topic != taken) of_type.push_back(t.topic);
   }
   if (!wanted.empty()) {
     for (const TopicInfo& t : topics) {
@@ -52,9 +55,29 @@ std::string ChooseTopic(const Recording& recording, const std::vector<TopicInfo>
                    TopicList(topics));
 }
 
-size_t CountOfType(const std::vector<TopicInfo>& topics, const char* type) {
-  return static_cast<size_t>(std::count_if(topics.begin(), topics.end(),
-                                           [&](const TopicInfo& t) { return t.type == type; }));
+size_t CountOfType(const std::vector<TopicInfo>& topics, const char* type,
+                   const std::string& taken = "") {
+  return static_cast<size_t>(std::count_if(topics.begin(), topics.end(), [&](const TopicInfo& t) {
+    return t.type == type && t.topic != taken;
+  }));
+}
+
+// Per pose, the index of the colour frame nearest its depth frame within `tolerance`.
+std::vector<std::optional<size_t>> NearestFrames(const std::vector<SelectedPose>& poses,
+                                                 const std::vector<double>& depth_times,
+                                                 const std::vector<double>& color_times,
+                                                 double tolerance) {
+  std::vector<std::optional<size_t>> nearest(poses.size());
+  for (size_t p = 0; p < poses.size(); ++p) {
+    if (!poses[p].depth) continue;
+    const double t = depth_times[*poses[p].depth];
+    for (size_t i = 0; i < color_times.size(); ++i) {
+      if (std::abs(color_times[i] - t) <= tolerance &&
+          (!nearest[p] || std::abs(color_times[i] - t) < std::abs(color_times[*nearest[p]] - t)))
+        nearest[p] = i;
+    }
+  }
+  return nearest;
 }
 
 }  // namespace
@@ -70,8 +93,18 @@ StreamImport ImportRecording(Recording& recording, const StreamImportOptions& op
       (options.no_laser && !options.scan_topic.empty()))
     throw InputError("--no-depth, --no-laser: not with the topic of the device left out");
   StreamImport result;
+  const bool with_color = !options.color_topic.empty();
+  if (with_color) {
+    result.color_topic =
+        ChooseTopic(recording, topics, options.color_topic, kImageType, "color topic");
+    const std::string parent = result.color_topic.substr(0, result.color_topic.rfind('/'));
+    result.color_info_topic =
+        ChooseTopic(recording, topics, options.color_info_topic, kCameraInfoType,
+                    "color camera info topic", parent + "/camera_info");
+  }
   const bool with_depth =
-      !options.no_depth && (!options.depth_topic.empty() || CountOfType(topics, kImageType) > 0);
+      !options.no_depth &&
+      (!options.depth_topic.empty() || CountOfType(topics, kImageType, result.color_topic) > 0);
   const bool with_laser =
       !options.no_laser && (!options.scan_topic.empty() || CountOfType(topics, kLaserScanType) > 0);
   if (!with_depth && !with_laser)
@@ -79,28 +112,36 @@ StreamImport ImportRecording(Recording& recording, const StreamImportOptions& op
                      " topic to import; the recording has " + TopicList(topics));
   if (!with_depth && !options.no_depth)
     result.note = "note: no " + std::string(kImageType) + " topic: a laser-only dataset\n";
+  if (!with_depth && !options.no_depth && with_color)
+    result.note =
+        "note: no depth " + std::string(kImageType) + " topic: a colour and laser dataset\n";
   if (!with_laser && !options.no_laser)
     result.note = "note: no " + std::string(kLaserScanType) + " topic: a depth-only dataset\n";
   if (with_laser)
     result.scan_topic =
         ChooseTopic(recording, topics, options.scan_topic, kLaserScanType, "scan topic");
   if (with_depth) {
-    result.depth_topic =
-        ChooseTopic(recording, topics, options.depth_topic, kImageType, "depth topic");
+    result.depth_topic = ChooseTopic(recording, topics, options.depth_topic, kImageType,
+                                     "depth topic", "", result.color_topic);
     const std::string parent = result.depth_topic.substr(0, result.depth_topic.rfind('/'));
     result.camera_info_topic =
         ChooseTopic(recording, topics, options.camera_info_topic, kCameraInfoType,
-                    "camera info topic", parent + "/camera_info");
+                    "camera info topic", parent + "/camera_info", result.color_info_topic);
   }
+  if (with_color && (result.color_topic == result.depth_topic ||
+                     result.color_info_topic == result.camera_info_topic))
+    throw InputError("--color-topic: expected topics other than the depth camera's");
   std::vector<std::string> wanted;
   for (const std::string* topic :
-       {&result.scan_topic, &result.depth_topic, &result.camera_info_topic}) {
+       {&result.scan_topic, &result.depth_topic, &result.camera_info_topic, &result.color_topic,
+        &result.color_info_topic}) {
     if (!topic->empty()) wanted.push_back(*topic);
   }
 
   // Pass 1: every scan (small), the depth images' times, the first camera info.
-  std::optional<CameraInfoMessage> info;
-  std::string info_where;
+  std::optional<CameraInfoMessage> info, color_info;
+  std::string info_where, color_info_where;
+  std::vector<double> color_times;
   std::optional<LaserGeometry> geometry;
   std::vector<double> scan_times, depth_times;
   std::vector<LaserScanRecord> scans;
@@ -120,21 +161,38 @@ StreamImport ImportRecording(Recording& recording, const StreamImportOptions& op
       scan_times.push_back(time);
     } else if (message.Topic() == result.depth_topic) {
       depth_times.push_back(time);
+    } else if (message.Topic() == result.color_topic) {
+      color_times.push_back(time);
+    } else if (message.Topic() == result.color_info_topic) {
+      if (!color_info) color_info = message.CameraInfo(), color_info_where = message.Where();
     } else if (!info) {
       info = message.CameraInfo();
       info_where = message.Where();
     }
   });
+  if (with_color && color_times.empty())
+    throw InputError(path + ": color topic " + result.color_topic + ": no message");
+  if (with_color && !color_info)
+    throw InputError(path + ": color camera info topic " + result.color_info_topic +
+                     ": no message");
   if (with_depth && depth_times.empty())
     throw InputError(path + ": depth topic " + result.depth_topic + ": no message");
   if (with_laser && scans.empty())
     throw InputError(path + ": scan topic " + result.scan_topic + ": no message");
   if (with_depth && !info)
     throw InputError(path + ": camera info topic " + result.camera_info_topic + ": no message");
+  // Without depth, the colour frames set the poses.
+  const std::vector<double>& frame_times = with_depth ? depth_times : color_times;
   const std::vector<SelectedPose> selected =
-      SplitPoses(depth_times, scan_times, {}, {options.pose_gap, options.poses_at}, path);
+      SplitPoses(frame_times, scan_times, {}, {options.pose_gap, options.poses_at}, path);
+  std::vector<std::optional<size_t>> color_of_pose(selected.size());
+  if (with_color && with_depth) {
+    color_of_pose = NearestFrames(selected, depth_times, color_times, options.pose_gap / 2);
+  } else if (with_color) {
+    for (size_t p = 0; p < selected.size(); ++p) color_of_pose[p] = selected[p].depth;
+  }
   double start = std::numeric_limits<double>::infinity();
-  if (!depth_times.empty()) start = depth_times.front();
+  if (!frame_times.empty()) start = frame_times.front();
   if (!scan_times.empty()) start = std::min(start, scan_times.front());
 
   // Pass 2: only the chosen depth images are decoded (in the same order as pass 1).
@@ -153,6 +211,34 @@ StreamImport ImportRecording(Recording& recording, const StreamImportOptions& op
     });
   }
 
+  if (with_color) {
+    std::multimap<size_t, size_t> pose_of_frame;
+    for (size_t p = 0; p < selected.size(); ++p) {
+      if (color_of_pose[p]) pose_of_frame.emplace(*color_of_pose[p], p);
+    }
+    size_t frame = 0;
+    recording.Visit({result.color_topic}, [&](const RecordedMessage& message) {
+      const auto range = pose_of_frame.equal_range(frame++);
+      if (range.first == range.second) return;
+      const ColorImage color = ToColorImage(message.Image(), message.Where());
+      for (auto it = range.first; it != range.second; ++it) poses[it->second].color = color;
+    });
+  }
+  PinholeCamera color_camera;
+  if (with_color) {
+    color_camera = ToPinholeCamera(*color_info, color_info_where);
+    for (const ImportedPose& pose : poses) {
+      if (!pose.color) continue;
+      if (color_camera.width == 0) color_camera.width = pose.color->width;
+      if (color_camera.height == 0) color_camera.height = pose.color->height;
+      if (pose.color->width != color_camera.width || pose.color->height != color_camera.height)
+        throw InputError(path + ": color topic " + result.color_topic + ": expected " +
+                         std::to_string(color_camera.width) + " x " +
+                         std::to_string(color_camera.height) + " images (" + color_info_where +
+                         "), got " + std::to_string(pose.color->width) + " x " +
+                         std::to_string(pose.color->height));
+    }
+  }
   DepthIntrinsics intrinsics;
   if (with_depth) intrinsics = ToDepthIntrinsics(*info, options.baseline, info_where);
   for (size_t p = 0; p < selected.size(); ++p) {
@@ -185,11 +271,13 @@ StreamImport ImportRecording(Recording& recording, const StreamImportOptions& op
   auto named = [](const std::string& topic) { return topic.empty() ? std::string("-") : topic; };
   header.source = "imported: " + path + " (scan " + named(result.scan_topic) + ", depth " +
                   named(result.depth_topic) + ", camera info " + named(result.camera_info_topic) +
-                  ")";
+                  (with_color ? ", color " + result.color_topic : std::string()) + ")";
   if (with_depth) header.AddStream("depth", StreamKind::kDepth).depth = intrinsics;
+  if (with_color) header.AddStream("color", StreamKind::kColor).camera = color_camera;
   if (with_laser) header.AddStream("laser", StreamKind::kLaser).laser = *geometry;
   result.dataset = WriteImportedDataset(out, header, poses);
-  for (ImportedPose& pose : poses) pose.depth.reset(), pose.laser.reset(), pose.all_scans = {};
+  for (ImportedPose& pose : poses)
+    pose.depth.reset(), pose.color.reset(), pose.laser.reset(), pose.all_scans = {};
   result.poses = std::move(poses);
   return result;
 }
