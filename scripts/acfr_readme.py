@@ -70,12 +70,14 @@ def main(folder):
       "(not documented: an assumption, not a measurement), the horizontal offsets and the "
       "yaw free. `loose_prior/` is the same with 2° on roll and pitch. Rotations are about the "
       "prior's nominal (laser x = camera z, laser y = −camera x); the camera's optical frame.\n")
-    w("| component | prior 0.5° (shipped) | from | prior 2° | from |")
-    w("|---|---|---|---|---|")
+    w("| component | prior 0.5° (shipped) | from | prior 2° | from | moved by |")
+    w("|---|---|---|---|---|---|")
     for name in names:
         a, b = tight["components"][name], loose["components"][name]
-        w("| %s %s | %s | %s | %s | %s |" % (name, meaning[name], fmt(name, a), a["from"],
-                                             fmt(name, b), b["from"]))
+        shift = abs(a["estimate"] - b["estimate"]) * (DEG if name.startswith("r") else 1000.0)
+        w("| %s %s | %s | %s | %s | %s | %.*f %s |" % (
+            name, meaning[name], fmt(name, a), a["from"], fmt(name, b), b["from"],
+            3 if name.startswith("r") else 1, shift, "deg" if name.startswith("r") else "mm"))
     w("")
     w("Laser residual σ %.2f mm (%.2f with the looser prior); the data determine %.2f (%.2f) of "
       "the 6 parameters.\n" % (1000 * tight["laser_residual_sigma"], 1000 * loose["laser_residual_sigma"],
@@ -87,10 +89,12 @@ def main(folder):
         both_data = a["from"] == "data" and b["from"] == "data"
         apart = abs(a["estimate"] - b["estimate"])
         sigma = max(a["posterior_sigma"], b["posterior_sigma"])
-        if both_data and apart <= 2.0 * sigma:
+        # Negligible: 1 mm, 0.05 deg; else within the larger posterior sigma.
+        floor = 0.05 / DEG if name.startswith("r") else 0.001
+        if both_data and apart <= max(sigma, floor):
             stable.append(name)
     w("- **From the data, whichever prior:** %s (%s): their posterior σ is what the five poses "
-      "give, and the two priors move them by less than two σ. These are the numbers to use." %
+      "give, and the two priors move them by less than one σ (or 1 mm, 0.05°). These are the numbers to use." %
       (", ".join(stable), "; ".join(meaning[n] for n in stable)))
     others = [n for n in names if n not in stable]
     worst = max(others, key=lambda n: abs(loose["components"][n]["estimate"] -

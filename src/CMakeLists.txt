@@ -73,6 +73,7 @@ lkcalib_stage(lkcalib_calib
           lkcalib/calib/observability.cc lkcalib/calib/cramer_rao_bound.cc
           lkcalib/calib/registry.cc
           lkcalib/calib/robust_estimation.cc lkcalib/calib/pose_rejection.cc lkcalib/calib/prior_solver.cc
+          lkcalib/calib/plane_covariance.cc
           ${LKCALIB_SOLVER_SOURCES}
   PUBLIC lkcalib_correspondences Ceres::ceres)
 if(LKCALIB_HAVE_IPOPT)

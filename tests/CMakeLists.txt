@@ -24,6 +24,7 @@ lkcalib_test(calib_test
   calib/cost_functions_test.cc
   calib/observability_test.cc
   calib/prior_solver_test.cc
+  calib/plane_covariance_test.cc
   calib/pose_rejection_test.cc
   calib/registry_test.cc
   calib/solver_test.cc)

@@ -93,6 +93,31 @@ TEST(ParseCorrespondences, CameraFramePlanesWithCameraFromDepthAreMappedIntoDept
             std::string::npos);
 }
 
+TEST(ParseCorrespondences, APlaneCovarianceRoundTripsAndFollowsTheMapIntoDepth) {
+  CorrespondenceSet set = ParseCorrespondences(kValid, "c.yaml");
+  Eigen::Matrix4d c = Eigen::Matrix4d::Zero();
+  c.diagonal() << 1e-6, 2e-6, 0.0, 4e-6;
+  c(0, 3) = c(3, 0) = 5e-7;
+  set.poses[0].plane_covariance = c;
+  set.frame_plane = "camera";
+  const std::string text = FormatCorrespondences(set);
+  const CorrespondenceSet again = ParseCorrespondences(text, "c.yaml");
+  ASSERT_TRUE(again.poses[0].plane_covariance.has_value());
+  EXPECT_EQ(*again.poses[0].plane_covariance, c);
+  EXPECT_FALSE(again.poses[1].plane_covariance.has_value());
+  // Mapped into depth by (R^T n, d - n . t): the distance's variance takes the normal's
+  // along t (here t = [-0.1, 0, 0], so d' = d + 0.1 nx: 4e-6 + 0.01 1e-6 + 2 (0.1) 5e-7).
+  const CorrespondenceSet mapped = ParseCorrespondences(
+      Replace(text, "poses:",
+              "camera_from_depth: {R: [0, 1, 0, -1, 0, 0, 0, 0, 1], t: [-0.1, 0, 0]}\nposes:"),
+      "c.yaml");
+  EXPECT_NEAR((*mapped.poses[0].plane_covariance)(3, 3), 4e-6 + 1e-8 + 1e-7, 1e-15);
+  const std::string bad = Replace(text, "plane_covariance: [", "plane_covariance: [1, ");
+  EXPECT_NE(ErrorOf(bad).find("pose 0: plane_covariance: expected a list of 16 finite numbers"),
+            std::string::npos)
+      << ErrorOf(bad);
+}
+
 TEST(ParseCorrespondences, RoundTripsExactly) {
   SyntheticOptions options;
   options.range_noise = 0.01;

@@ -38,10 +38,12 @@ void FillFromSummary(const ceres::Solver::Summary& summary, SolverResult* result
 
 }  // namespace lkcalib
 
+#include <Eigen/LU>
 #include <chrono>
 
 #include "lkcalib/calib/cost_functions/beam.h"
 #include "lkcalib/calib/cost_functions/orthogonal.h"
+#include "lkcalib/calib/plane_covariance.h"
 
 namespace lkcalib {
 namespace {
@@ -129,6 +131,13 @@ SolverResult SolveRotationTranslation(const std::string& method,
     // J^T J of the compressed problem is that of the one-residual-a-point problem.
     ComputeCovariance(&problem, rotation.coeffs().data(), translation.data(), num_residuals,
                       result.final_cost, &result);
+    if (result.covariance) {  // the planes' own errors, when they carry them
+      const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(
+          LaserInformation(observations, result.depth_from_laser));
+      if (lu.isInvertible())
+        *result.covariance +=
+            PlaneErrorCovariance(observations, result.depth_from_laser, lu.inverse(), 1.0);
+    }
   }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

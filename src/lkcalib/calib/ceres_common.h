@@ -28,7 +28,8 @@ enum class PoseMetric { kOrthogonal, kBeam };
 // compressed to three a pose (pose_compression.h) and beam residuals one block a pose;
 // with options.loss, one residual block a laser point so the loss sees each point. With
 // `compute_covariance`, also the 6x6 covariance of (rotation vector in the depth frame,
-// t), scaled by the residual variance 2 cost / (N - 6).
+// t), scaled by the residual variance 2 cost / (N - 6), plus what the planes' own errors
+// add when the observations carry their covariance (a colour camera's board planes).
 SolverResult SolveRotationTranslation(const std::string& method,
                                       const std::vector<PoseObservation>& observations,
                                       const RigidTransform& initial_depth_from_laser,

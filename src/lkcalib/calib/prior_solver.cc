@@ -7,6 +7,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "lkcalib/calib/plane_covariance.h"
+
 namespace lkcalib {
 
 namespace {
@@ -113,7 +115,9 @@ PriorSolution SolveWithPrior(const std::vector<PoseObservation>& observations,
   }
   Matrix6 h = normal.data / s2;
   h.diagonal() += weight.cwiseProduct(weight);
-  const Matrix6 posterior = h.inverse();
+  const Matrix6 h_inverse = h.inverse();
+  // The planes' own errors, when they carry them (calib/plane_covariance.h).
+  const Matrix6 posterior = h_inverse + PlaneErrorCovariance(observations, x, h_inverse, 1.0 / s2);
 
   PriorSolution solution;
   solution.point_sigma = std::sqrt(s2);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "lkcalib/geometry/plane.h"
@@ -15,6 +16,9 @@ struct PoseObservation {
   int id = 0;
   Plane plane_in_camera;                         // n . p_camera = d, d >= 0
   std::vector<Eigen::Vector2d> points_in_laser;  // on the scan plane z = 0, metres
+  // Of (nx, ny, nz, d), when the plane's extraction gave one (a board's pose in a colour
+  // image, vision/board_pose.h); rt's covariance then counts the plane's error too.
+  std::optional<Eigen::Matrix4d> plane_covariance;
 };
 
 // Total number of laser points over the observations.

@@ -202,7 +202,8 @@ std::string FormatTable(const CalibrationReport& report) {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> translation(
         rt->result.covariance->bottomRightCorner<3, 3>());
     const Eigen::Vector3d axis = translation.eigenvectors().col(2);
-    out << "rt 1-sigma (from the residuals): rotation up to " << std::setprecision(3)
+    out << "rt 1-sigma (from the residuals, and the planes' own when given): rotation up to "
+        << std::setprecision(3)
         << std::sqrt(std::max(0.0, rotation.eigenvalues()(2))) * 180.0 / 3.14159265358979323846
         << " deg, translation up to " << std::setprecision(1)
         << 1e3 * std::sqrt(std::max(0.0, translation.eigenvalues()(2))) << " mm along ["

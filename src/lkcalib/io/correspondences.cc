@@ -60,6 +60,16 @@ PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContex
         context.FiniteVector(points[i], "laser_points[" + std::to_string(i) + "]", 2);
     pose.points_in_laser.emplace_back(xy[0], xy[1]);
   }
+  if (node["plane_covariance"]) {
+    const std::vector<double> c =
+        context.FiniteVector(node["plane_covariance"], "plane_covariance", 16);
+    const Eigen::Matrix4d covariance =
+        Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(c.data());
+    if ((covariance - covariance.transpose()).norm() > 1e-12 * (1.0 + covariance.norm()) ||
+        covariance.diagonal().minCoeff() < 0.0)
+      context.Fail("plane_covariance", "expected a symmetric matrix with a non-negative diagonal");
+    pose.plane_covariance = covariance;
+  }
   return pose;
 }
 
@@ -126,6 +136,13 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
           Plane{camera_from_depth.rotation.transpose() * in_camera.normal,
                 in_camera.distance - in_camera.normal.dot(camera_from_depth.translation)}
               .Canonical();
+      if (pose.plane_covariance) {  // (n, d) -> (R^T n, d - n . t), to first order
+        Eigen::Matrix4d jacobian = Eigen::Matrix4d::Zero();
+        jacobian.topLeftCorner<3, 3>() = camera_from_depth.rotation.transpose();
+        jacobian.block<1, 3>(3, 0) = -camera_from_depth.translation.transpose();
+        jacobian(3, 3) = 1.0;
+        pose.plane_covariance = jacobian * *pose.plane_covariance * jacobian.transpose();
+      }
     }
     set.poses.push_back(std::move(pose));
   }
@@ -157,6 +174,12 @@ std::string FormatCorrespondences(const CorrespondenceSet& set) {
           << pose.points_in_laser[i].y() << "]";
     }
     out << "]\n";
+    if (pose.plane_covariance) {
+      const Eigen::Matrix<double, 4, 4, Eigen::RowMajor> c = *pose.plane_covariance;
+      out << "    plane_covariance: [";
+      for (int i = 0; i < 16; ++i) out << (i ? ", " : "") << c.data()[i];
+      out << "]   # nx ny nz d, row-major\n";
+    }
   }
   return out.str();
 }

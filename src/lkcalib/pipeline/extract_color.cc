@@ -98,6 +98,7 @@ ColorExtractionResult ExtractColorDataset(const Dataset& dataset, const BoardTar
     extraction.observation.id = pose.id;
     extraction.observation.plane_in_camera = extraction.board.plane_in_camera;
     extraction.observation.points_in_laser = line->points;
+    extraction.observation.plane_covariance = extraction.board.plane_covariance;
     extraction.ok = true;
     result.correspondences.poses.push_back(extraction.observation);
     result.poses.push_back(std::move(extraction));
