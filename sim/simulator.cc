@@ -208,12 +208,8 @@ void SimulatePose(const SimulationConfig& config, int j, const RigidTransform& w
 }
 
 RigidTransform WorldFromColorCamera(const SimulationConfig& config) {
-  const RigidTransform world_from_depth = config.rig.depth_from_laser.Inverse();
-  const RigidTransform depth_from_camera = config.color_camera.camera_from_depth.Inverse();
-  RigidTransform world_from_camera;
-  world_from_camera.rotation = world_from_depth.rotation * depth_from_camera.rotation;
-  world_from_camera.translation = world_from_depth * depth_from_camera.translation;
-  return world_from_camera;
+  // world = the laser's frame.
+  return config.rig.depth_from_laser.Inverse() * config.color_camera.camera_from_depth.Inverse();
 }
 
 DepthIntrinsics DatasetIntrinsics(const DepthCameraConfig& camera) {

@@ -131,7 +131,8 @@ SolverResult SolveRotationTranslation(const std::string& method,
     // J^T J of the compressed problem is that of the one-residual-a-point problem.
     ComputeCovariance(&problem, rotation.coeffs().data(), translation.data(), num_residuals,
                       result.final_cost, &result);
-    if (result.covariance) {  // the planes' own errors, when they carry them
+    // The planes' own errors, when they carry them (a colour camera's; not depth planes).
+    if (result.covariance && HasPlaneCovariance(observations)) {
       const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(
           LaserInformation(observations, result.depth_from_laser));
       if (lu.isInvertible())

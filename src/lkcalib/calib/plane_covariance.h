@@ -15,6 +15,19 @@
 
 namespace lkcalib {
 
+// One laser point's residual r = n . (R p + t) - d at x, its row in (w, t), (R p) x n and
+// n, and its row in the plane (n, d), [(R p + t)^T, -1].
+struct LaserResidual {
+  double r = 0.0;
+  Eigen::Matrix<double, 6, 1> j;
+  Eigen::Matrix<double, 1, 4> b;
+};
+LaserResidual LaserResidualAt(const PoseObservation& pose, const Eigen::Vector2d& point,
+                              const RigidTransform& x);
+
+// Whether any observation carries a plane covariance.
+bool HasPlaneCovariance(const std::vector<PoseObservation>& observations);
+
 // J^T J of the laser residuals at x (unweighted).
 Eigen::Matrix<double, 6, 6> LaserInformation(const std::vector<PoseObservation>& observations,
                                              const RigidTransform& x);

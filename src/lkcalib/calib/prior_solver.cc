@@ -27,15 +27,11 @@ struct Normal {
 Normal DataNormal(const std::vector<PoseObservation>& observations, const RigidTransform& x) {
   Normal normal;
   for (const PoseObservation& pose : observations) {
-    const Eigen::Vector3d& n = pose.plane_in_camera.normal;
     for (const Eigen::Vector2d& p : pose.points_in_laser) {
-      const Eigen::Vector3d rotated = x.rotation * LiftLaserPoint(p);
-      const double r = n.dot(rotated + x.translation) - pose.plane_in_camera.distance;
-      Vector6 j;
-      j << rotated.cross(n), n;
-      normal.data += j * j.transpose();
-      normal.data_gradient += j * r;
-      normal.data_sum += r * r;
+      const LaserResidual residual = LaserResidualAt(pose, p, x);
+      normal.data += residual.j * residual.j.transpose();
+      normal.data_gradient += residual.j * residual.r;
+      normal.data_sum += residual.r * residual.r;
       ++normal.points;
     }
   }
@@ -117,7 +113,9 @@ PriorSolution SolveWithPrior(const std::vector<PoseObservation>& observations,
   h.diagonal() += weight.cwiseProduct(weight);
   const Matrix6 h_inverse = h.inverse();
   // The planes' own errors, when they carry them (calib/plane_covariance.h).
-  const Matrix6 posterior = h_inverse + PlaneErrorCovariance(observations, x, h_inverse, 1.0 / s2);
+  Matrix6 posterior = h_inverse;
+  if (HasPlaneCovariance(observations))
+    posterior += PlaneErrorCovariance(observations, x, h_inverse, 1.0 / s2);
 
   PriorSolution solution;
   solution.point_sigma = std::sqrt(s2);

@@ -38,17 +38,9 @@ PoseExtraction ExtractPose(int id, const DepthImage& depth, const DepthIntrinsic
     return extraction;
   }
   extraction.plane = *plane;
-  const std::optional<std::array<int, 2>> target_beams =
-      beams ? beams : FindTargetBeams(scan, plane->centroid, options.line);
-  if (!target_beams) {
-    extraction.problem = "no laser segment matches the target";
-    return extraction;
-  }
-  const std::optional<LineFit> line = FitLine(scan, *target_beams, options.line);
-  if (!line) {
-    extraction.problem = "too few laser points on the target";
-    return extraction;
-  }
+  const std::optional<LineFit> line =
+      FitTargetLine(scan, beams, plane->centroid, options.line, &extraction.problem);
+  if (!line) return extraction;
   extraction.line = *line;
   extraction.ok = true;
   extraction.observation.id = id;

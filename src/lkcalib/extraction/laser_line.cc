@@ -136,4 +136,19 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
   return best;
 }
 
+std::optional<LineFit> FitTargetLine(const LaserScanRecord& scan,
+                                     const std::optional<std::array<int, 2>>& beams,
+                                     const Eigen::Vector3d& target_centroid_in_camera,
+                                     const LineExtractionOptions& options, std::string* problem) {
+  const std::optional<std::array<int, 2>> target_beams =
+      beams ? beams : FindTargetBeams(scan, target_centroid_in_camera, options);
+  if (!target_beams) {
+    *problem = "no laser segment matches the target";
+    return std::nullopt;
+  }
+  std::optional<LineFit> line = FitLine(scan, *target_beams, options);
+  if (!line) *problem = "too few laser points on the target";
+  return line;
+}
+
 }  // namespace lkcalib

@@ -56,4 +56,12 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
                                                   const Eigen::Vector3d& target_centroid_in_depth,
                                                   const LineExtractionOptions& options);
 
+// The target's line: on `beams` when given (the user's, the ground truth's), else on the
+// segment FindTargetBeams finds near the target's centroid (in the camera's frame, the
+// depth plane's or the board's); empty, with `problem` saying which step failed, otherwise.
+std::optional<LineFit> FitTargetLine(const LaserScanRecord& scan,
+                                     const std::optional<std::array<int, 2>>& beams,
+                                     const Eigen::Vector3d& target_centroid_in_camera,
+                                     const LineExtractionOptions& options, std::string* problem);
+
 }  // namespace lkcalib

@@ -14,6 +14,13 @@ struct RigidTransform {
   Eigen::Vector3d operator*(const Eigen::Vector3d& point) const {
     return rotation * point + translation;
   }
+  // a_from_c = a_from_b * b_from_c.
+  RigidTransform operator*(const RigidTransform& other) const {
+    RigidTransform composed;
+    composed.rotation = rotation * other.rotation;
+    composed.translation = rotation * other.translation + translation;
+    return composed;
+  }
   RigidTransform Inverse() const {
     RigidTransform inverse;
     inverse.rotation = rotation.transpose();

@@ -51,14 +51,8 @@ ColorImage ToColorImage(const ImageMessage& image, const std::string& where) {
 }
 
 PinholeCamera ToPinholeCamera(const CameraInfoMessage& info, const std::string& where) {
+  RequireFocalLengths(info, where, ": lkcalib camera-intrinsics");
   const auto& k = info.k;
-  for (double value : k) {
-    if (!std::isfinite(value)) throw InputError(where + ": K: expected finite numbers");
-  }
-  if (!(k[0] > 0 && k[4] > 0))
-    throw InputError(where + ": K: expected positive focal lengths K[0], K[4], got " +
-                     std::to_string(k[0]) + ", " + std::to_string(k[4]) +
-                     " (an uncalibrated camera publishes zeros: lkcalib camera-intrinsics)");
   if (k[1] != 0.0 || k[3] != 0.0 || k[6] != 0.0 || k[7] != 0.0 || k[8] != 1.0)
     throw InputError(where + ": K: expected [fx 0 cx; 0 fy cy; 0 0 1] (no skew)");
   PinholeCamera camera;

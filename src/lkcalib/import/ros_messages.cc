@@ -90,8 +90,8 @@ DepthImage ToDepthImage(const ImageMessage& image, const std::string& where) {
   return depth;
 }
 
-DepthIntrinsics ToDepthIntrinsics(const CameraInfoMessage& info, double baseline,
-                                  const std::string& where) {
+void RequireFocalLengths(const CameraInfoMessage& info, const std::string& where,
+                         const std::string& hint) {
   const auto& k = info.k;
   for (double value : k) {
     if (!std::isfinite(value)) throw InputError(where + ": K: expected finite numbers");
@@ -99,7 +99,13 @@ DepthIntrinsics ToDepthIntrinsics(const CameraInfoMessage& info, double baseline
   if (!(k[0] > 0 && k[4] > 0))
     throw InputError(where + ": K: expected positive focal lengths K[0], K[4], got " +
                      std::to_string(k[0]) + ", " + std::to_string(k[4]) +
-                     " (an uncalibrated camera publishes zeros)");
+                     " (an uncalibrated camera publishes zeros" + hint + ")");
+}
+
+DepthIntrinsics ToDepthIntrinsics(const CameraInfoMessage& info, double baseline,
+                                  const std::string& where) {
+  RequireFocalLengths(info, where);
+  const auto& k = info.k;
   DepthIntrinsics intrinsics;
   intrinsics.width = static_cast<int>(info.width);
   intrinsics.height = static_cast<int>(info.height);

@@ -50,6 +50,10 @@ LaserScanRecord ToLaserScan(const LaserScanMessage& scan, const LaserGeometry& g
 // and beyond 65.535 m invalid) image as the dataset's 16-bit millimetre depth. Throws
 // InputError naming `where` on another encoding or a data size that does not match.
 DepthImage ToDepthImage(const ImageMessage& image, const std::string& where);
+// InputError naming `where` unless K is finite with positive focal lengths; `hint` ends the
+// message's note on uncalibrated cameras (what to run instead).
+void RequireFocalLengths(const CameraInfoMessage& info, const std::string& where,
+                         const std::string& hint = "");
 // fx, fy, cx, cy from K; the size from the message. `baseline` is not in CameraInfo.
 DepthIntrinsics ToDepthIntrinsics(const CameraInfoMessage& info, double baseline,
                                   const std::string& where);

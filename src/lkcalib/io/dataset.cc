@@ -118,6 +118,7 @@ void ParseColor(const YAML::Node& node, const YamlContext& file, const std::stri
                 PinholeCamera* camera, bool* known) {
   YAML::Node resolved(YAML::NodeType::Map);  // not kept
   YamlFieldTable<PinholeCamera> fields = PinholeFields<PinholeCamera>();
+  const std::set<std::string> keys = KeysOf(fields, {"kind", "distortion", "coefficients"});
   // The intrinsics are all there or none (the image size alone: not calibrated yet).
   int given = 0;
   for (const char* key : {"fx", "fy", "cx", "cy"}) given += node.IsMap() && node[key] ? 1 : 0;
@@ -127,10 +128,7 @@ void ParseColor(const YAML::Node& node, const YamlContext& file, const std::stri
     camera->fx = camera->fy = 1.0;
     camera->cx = camera->cy = 0.0;
   }
-  YamlSection(node, file, field,
-              KeysOf(PinholeFields<PinholeCamera>(), {"kind", "distortion", "coefficients"}),
-              resolved)
-      .Read(fields, camera);
+  YamlSection(node, file, field, keys, resolved).Read(fields, camera);
   if (!*known && node["distortion"])
     file.Fail(field + ".distortion", "expected fx, fy, cx and cy with a distortion model");
   if (node["distortion"]) {
@@ -311,10 +309,7 @@ std::string DatasetPose::File(const std::string& stream) const {
 
 std::optional<RigidTransform> Dataset::CameraFromLaser() const {
   if (!depth_from_laser || !camera_from_depth) return std::nullopt;
-  RigidTransform t;
-  t.rotation = camera_from_depth->rotation * depth_from_laser->rotation;
-  t.translation = *camera_from_depth * depth_from_laser->translation;
-  return t;
+  return *camera_from_depth * *depth_from_laser;
 }
 
 std::string Dataset::Path(const std::string& relative) const {

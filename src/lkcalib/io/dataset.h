@@ -70,6 +70,12 @@ struct DatasetPose {
   std::optional<std::array<int, 2>> laser_beams;  // user's beam interval on the target
   std::optional<PoseGroundTruth> ground_truth;
 
+  // The target's beams to extract on: the user's interval, else with `use_ground_truth` a
+  // simulated pose's true one; empty: search the scan for it.
+  std::optional<std::array<int, 2>> TargetBeams(bool use_ground_truth) const {
+    if (laser_beams || !use_ground_truth || !ground_truth) return laser_beams;
+    return ground_truth->laser_beams;
+  }
   // The file of `stream` in this pose, "" when it has none.
   std::string File(const std::string& stream) const;
   bool Has(const std::string& stream) const { return !File(stream).empty(); }

@@ -76,21 +76,14 @@ ColorExtractionResult ExtractColorDataset(const Dataset& dataset, const BoardTar
       continue;
     }
     const LaserScanRecord scan = ReadLaserCsv(dataset.Path(laser_file), laser->laser);
-    std::optional<std::array<int, 2>> beams = pose.laser_beams;
-    if (!beams && options.use_ground_truth_beams && pose.ground_truth)
-      beams = pose.ground_truth->laser_beams;
-    if (!beams) {
-      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-      for (int id : extraction.detection.ids)
-        centroid += extraction.board.camera_from_board * board_points[static_cast<size_t>(id)];
-      centroid /= static_cast<double>(extraction.detection.ids.size());
-      beams = FindTargetBeams(scan, centroid, options.line);
-    }
-    std::optional<LineFit> line;
-    if (beams) line = FitLine(scan, *beams, options.line);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int id : extraction.detection.ids)
+      centroid += extraction.board.camera_from_board * board_points[static_cast<size_t>(id)];
+    centroid /= static_cast<double>(extraction.detection.ids.size());
+    const std::optional<LineFit> line =
+        FitTargetLine(scan, pose.TargetBeams(options.use_ground_truth_beams), centroid,
+                      options.line, &extraction.problem);
     if (!line) {
-      extraction.problem = beams ? "laser segment too short or too sparse for a line"
-                                 : "no straight laser segment near the board";
       result.poses.push_back(std::move(extraction));
       continue;
     }

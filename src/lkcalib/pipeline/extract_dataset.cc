@@ -38,11 +38,9 @@ ExtractionResult ExtractDataset(const Dataset& dataset, const ExtractionOptions&
     }
     const DepthImage depth = ReadDepthPng(dataset.Path(depth_file), intrinsics);
     const LaserScanRecord scan = ReadLaserCsv(dataset.Path(laser_file), geometry);
-    std::optional<std::array<int, 2>> beams = pose.laser_beams;
-    if (!beams && options.use_ground_truth_beams && pose.ground_truth)
-      beams = pose.ground_truth->laser_beams;
     PoseExtraction extraction =
-        ExtractPose(pose.id, depth, intrinsics, pose.roi, scan, beams, options);
+        ExtractPose(pose.id, depth, intrinsics, pose.roi, scan,
+                    pose.TargetBeams(options.use_ground_truth_beams), options);
     if (pose.id != keep_cloud_of) std::vector<Eigen::Vector3d>().swap(extraction.cloud);
     if (extraction.ok) result.correspondences.poses.push_back(extraction.observation);
     result.poses.push_back(std::move(extraction));

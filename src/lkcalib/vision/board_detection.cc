@@ -127,27 +127,28 @@ BoardDetection DetectCharuco(const cv::Mat& grey, const BoardTarget& target) {
   }
   // Per corner, the window's half-side is 0.7 of the distance to the nearest marker corner
   // seen (foreshortening brings them closer than on the board): the saddle is the only
-  // corner inside. A corner that moves out of its window did not converge: dropped.
-  std::vector<cv::Point2f> kept;
-  std::vector<int> kept_ids;
-  for (size_t i = 0; i < ids.size(); ++i) {
+  // corner inside. A corner that moved more than half that distance, or ended nearer than
+  // it to a marker corner, did not converge on the saddle: dropped.
+  const auto nearest_marker_corner = [&markers](const cv::Point2f& p) {
     double nearest = 1e9;
     for (const auto& marker : markers) {
       for (const cv::Point2f& q : marker)
-        nearest = std::min(nearest, static_cast<double>(cv::norm(q - corners[i])));
+        nearest = std::min(nearest, static_cast<double>(cv::norm(q - p)));
     }
+    return nearest;
+  };
+  std::vector<cv::Point2f> kept;
+  std::vector<int> kept_ids;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    const double nearest = nearest_marker_corner(corners[i]);
     const int half = std::min(static_cast<int>(0.7 * nearest), 11);
     if (half < 2) continue;
     std::vector<cv::Point2f> one{corners[i]};
     cv::cornerSubPix(grey, one, cv::Size(half, half), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 0.01));
-    // Converged on the saddle: still nearer the prediction than any marker corner is.
-    double refined_nearest = 1e9;
-    for (const auto& marker : markers) {
-      for (const cv::Point2f& q : marker)
-        refined_nearest = std::min(refined_nearest, static_cast<double>(cv::norm(q - one[0])));
-    }
-    if (cv::norm(one[0] - corners[i]) > 0.5 * nearest || refined_nearest < 0.5 * nearest) continue;
+    if (cv::norm(one[0] - corners[i]) > 0.5 * nearest ||
+        nearest_marker_corner(one[0]) < 0.5 * nearest)
+      continue;
     kept.push_back(one[0]), kept_ids.push_back(ids[i]);
   }
   corners.swap(kept), ids.swap(kept_ids);
