@@ -73,7 +73,8 @@ lkcalib_stage(lkcalib_calib
           lkcalib/calib/observability.cc lkcalib/calib/cramer_rao_bound.cc
           lkcalib/calib/registry.cc
           lkcalib/calib/robust_estimation.cc lkcalib/calib/pose_rejection.cc lkcalib/calib/prior_solver.cc
-          lkcalib/calib/plane_covariance.cc
+          lkcalib/calib/plane_covariance.cc lkcalib/calib/plane_registration.cc lkcalib/calib/rig.cc
+          lkcalib/calib/rig_joint.cc
           ${LKCALIB_SOLVER_SOURCES}
   PUBLIC lkcalib_correspondences Ceres::ceres)
 if(LKCALIB_HAVE_IPOPT)
@@ -84,6 +85,7 @@ endif()
 lkcalib_stage(lkcalib_eval
   SOURCES lkcalib/eval/metrics.cc lkcalib/eval/summary.cc lkcalib/eval/kruskal_wallis.cc
           lkcalib/eval/tables.cc lkcalib/eval/calibration_report.cc lkcalib/eval/findings.cc
+          lkcalib/eval/rig_report.cc
   PUBLIC lkcalib_calib Boost::boost)
 
 # Only the PCL libraries RANSAC needs: no VTK, no PCL io (start-up time, README).
@@ -110,6 +112,7 @@ lkcalib_stage(lkcalib_pipeline
           lkcalib/pipeline/fuse_dataset.cc lkcalib/pipeline/record_session.cc
           lkcalib/pipeline/laser_noise_dataset.cc lkcalib/pipeline/extract_color.cc
           lkcalib/pipeline/color_overlay.cc lkcalib/pipeline/camera_intrinsics.cc
+          lkcalib/pipeline/calibrate_rig.cc
   PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction lkcalib_fusion lkcalib_capture lkcalib_vision
   PRIVATE opencv_core opencv_imgproc)
 target_include_directories(lkcalib_pipeline SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
@@ -212,6 +215,7 @@ add_executable(lkcalib
   lkcalib/cli/laser_noise_command.cc
   lkcalib/cli/overlay_command.cc
   lkcalib/cli/camera_intrinsics_command.cc
+  lkcalib/cli/rig_command.cc
 )
 target_compile_options(lkcalib PRIVATE -Wall -Wextra)
 target_link_libraries(lkcalib PRIVATE lkcalib_experiment lkcalib_pipeline lkcalib_synthetic lkcalib_capture

@@ -24,6 +24,7 @@ lkcalib_test(calib_test
   calib/cost_functions_test.cc
   calib/observability_test.cc
   calib/prior_solver_test.cc
+  calib/rig_test.cc
   calib/plane_covariance_test.cc
   calib/pose_rejection_test.cc
   calib/registry_test.cc
@@ -73,7 +74,7 @@ if(LKCALIB_BUILD_BENCHMARKS)
 endif()
 
 if(LKCALIB_HAVE_EMBREE)
-  lkcalib_test(pipeline_cli_test cli/extract_experiment_command_test.cc)
+  lkcalib_test(pipeline_cli_test cli/extract_experiment_command_test.cc cli/rig_command_test.cc)
   # Imports compared with the simulated capture the recordings were written from.
   lkcalib_test(import_cli_test cli/import_command_test.cc cli/import_bag_quirks_test.cc
                cli/import_color_test.cc)

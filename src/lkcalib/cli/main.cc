@@ -43,6 +43,10 @@ int Run(int argc, char** argv) {
       "Draw the laser points into each colour image by camera_from_laser, coloured by their "
       "distance to the board plane",
       &lkcalib::AddOverlayCommand);
+  add("rig",
+      "Calibrate laser, depth camera and colour camera as one rig from the same poses: the three "
+      "links jointly, the loop between them, given links tested",
+      &lkcalib::AddRigCommand);
   add("fuse",
       "Fuse each pose's depth frame into its laser scan with a calibration (paper Section 4)",
       &lkcalib::AddFuseCommand);

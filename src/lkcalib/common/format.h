@@ -22,6 +22,11 @@ inline std::string Fixed(double value, int digits) {
   return out.str();
 }
 
+// "p = 0.0123", or "p < 1e-4" below that: a test's p-value in prose.
+inline std::string PValueText(double p) {
+  return p < 1e-4 ? std::string("p < 1e-4") : "p = " + Fixed(p, 4);
+}
+
 // A CSV field: as it is, or quoted (quotes doubled) when it holds a comma, quote or newline.
 inline std::string CsvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;

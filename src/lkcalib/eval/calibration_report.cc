@@ -10,25 +10,11 @@
 
 #include "lkcalib/common/format.h"
 #include "lkcalib/eval/tables.h"
+#include "lkcalib/eval/yaml_numbers.h"
 #include "lkcalib/geometry/transform_error.h"
 
 namespace lkcalib {
 namespace {
-
-template <typename Vector>
-std::string List(const Vector& values) {
-  std::string text = "[";
-  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(values.size()); ++i) {
-    text += (i ? ", " : "") + RoundTrip(values[i]);
-  }
-  return text + "]";
-}
-
-std::string IdList(const std::vector<int>& ids) {
-  std::string text = "[";
-  for (size_t i = 0; i < ids.size(); ++i) text += (i ? ", " : "") + std::to_string(ids[i]);
-  return text + "]";
-}
 
 std::string Stats(const SummaryStatistics& stats) {
   return "{mean: " + RoundTrip(stats.mean) + ", std: " + RoundTrip(stats.std_dev) +
