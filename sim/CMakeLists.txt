@@ -10,5 +10,5 @@ add_library(lkcalib_sim
 )
 target_include_directories(lkcalib_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(lkcalib_sim PRIVATE -Wall -Wextra)
-target_link_libraries(lkcalib_sim PUBLIC lkcalib_io lkcalib_synthetic embree Threads::Threads
+target_link_libraries(lkcalib_sim PUBLIC lkcalib_io lkcalib_synthetic lkcalib_vision embree Threads::Threads
                                    PRIVATE opencv_core opencv_aruco)  # the ChArUco drawing

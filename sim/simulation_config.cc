@@ -60,15 +60,17 @@ const YamlFieldTable<LaserConfig> kLaserFields = {
 };
 
 const YamlFieldTable<TargetConfig> kTargetFields = {
-    {"pattern", &TargetConfig::pattern, "chessboard, modified or charuco"},
+    {"pattern", &TargetConfig::pattern, "chessboard, modified, charuco or aprilgrid"},
     {"width", &TargetConfig::width, "board width, m"},
     {"height", &TargetConfig::height, "board height, m"},
-    {"square", &TargetConfig::square, "chessboard square side, m"},
+    {"square", &TargetConfig::square, "chessboard square side (aprilgrid: tag side), m"},
     {"band_centre", &TargetConfig::band_centre, "modified: band centre above the bottom, m"},
     {"band_height", &TargetConfig::band_height, "modified: band height, m"},
     {"marker_size", &TargetConfig::marker_size, "modified: marker side, m"},
     {"charuco_marker", &TargetConfig::charuco_marker, "charuco: ArUco marker side, m"},
-    {"dictionary", &TargetConfig::dictionary, "charuco: OpenCV's dictionary name"},
+    {"dictionary", &TargetConfig::dictionary,
+     "charuco: OpenCV's dictionary name; aprilgrid: AprilTag family"},
+    {"tag_spacing", &TargetConfig::tag_spacing, "aprilgrid: gap between tags, in tag sides"},
     {"albedo_black", &TargetConfig::albedo_black, "near-infrared albedo of the black print"},
     {"albedo_white", &TargetConfig::albedo_white, "and of the white paper"},
 };

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <opencv2/aruco/charuco.hpp>
 
+#include "lkcalib/vision/aprilgrid_detection.h"
+
 namespace lkcalib::sim {
 namespace {
 
@@ -18,10 +20,34 @@ bool IsBlackSquare(double s, double t, double s0, double t0, int columns, int ro
 }  // namespace
 
 bool TargetConfig::Check(std::string* error) const {
-  if (pattern != "chessboard" && pattern != "modified" && pattern != "charuco") {
-    *error =
-        "target.pattern: expected 'chessboard', 'modified' or 'charuco', got '" + pattern + "'";
+  if (pattern != "chessboard" && pattern != "modified" && pattern != "charuco" &&
+      pattern != "aprilgrid") {
+    *error = "target.pattern: expected 'chessboard', 'modified', 'charuco' or 'aprilgrid', got '" +
+             pattern + "'";
     return false;
+  }
+  if (pattern == "aprilgrid") {
+    if (!AprilgridDetectionAvailable()) {
+      *error =
+          "target.pattern: aprilgrid needs libapriltag (Debian libapriltag-dev), absent at "
+          "build time";
+      return false;
+    }
+    if (dictionary != "tag36h11" && dictionary != "tag25h9" && dictionary != "tag16h5") {
+      *error =
+          "target.dictionary: expected an AprilTag family for an aprilgrid (tag36h11, "
+          "tag25h9 or tag16h5), got '" +
+          dictionary + "'";
+      return false;
+    }
+    if (!(tag_spacing > 0.0 && tag_spacing < 2.0)) {
+      *error = "target.tag_spacing: expected a gap between 0 and 2 tag sides";
+      return false;
+    }
+    if (!(2 * square + tag_spacing * square <= std::min(width, height))) {
+      *error = "target.square: expected at least 2 x 2 tags (with their spacing) on the board";
+      return false;
+    }
   }
   if (pattern == "charuco" && ArucoDictionaryIndex(dictionary) < 0) {
     *error =
@@ -94,11 +120,40 @@ AlbedoFunction CharucoAlbedo(const TargetConfig& config, const Grid& grid) {
   };
 }
 
+// The aprilgrid drawn by DrawAprilgrid, centred on the board, at the nearest texel.
+AlbedoFunction AprilgridAlbedo(const TargetConfig& config) {
+  const BoardTarget board = BoardTargetOf(config);
+  const int texels = 8;
+  const GreyPicture drawing = DrawAprilgrid(board, texels);
+  const double texel = drawing.cols > 0 ? board.tag / (8.0 * texels) : 1.0;
+  const double s0 = 0.5 * (config.width - drawing.cols * texel);
+  const double top = 0.5 * (config.height + drawing.rows * texel);
+  const double black = config.albedo_black, white = config.albedo_white;
+  return [=](double s, double t) {
+    const int c = static_cast<int>(std::floor((s - s0) / texel));
+    const int r = static_cast<int>(std::floor((top - t) / texel));
+    if (c < 0 || r < 0 || c >= drawing.cols || r >= drawing.rows) return white;
+    return drawing.at(r, c) < 128 ? black : white;
+  };
+}
+
 }  // namespace
 
 BoardTarget BoardTargetOf(const TargetConfig& config) {
-  const Grid grid = GridOf(config);
   BoardTarget board;
+  if (config.pattern == "aprilgrid") {
+    const double pitch = (1.0 + config.tag_spacing) * config.square;
+    board.kind = BoardTarget::Kind::kAprilgrid;
+    board.tag = config.square;
+    board.spacing = config.tag_spacing;
+    board.cols = static_cast<int>(
+        std::floor((config.width + config.tag_spacing * config.square) / pitch + 1e-9));
+    board.rows = static_cast<int>(
+        std::floor((config.height + config.tag_spacing * config.square) / pitch + 1e-9));
+    board.dictionary = config.dictionary;
+    return board;
+  }
+  const Grid grid = GridOf(config);
   board.square = config.square;
   if (config.pattern == "charuco") {
     board.kind = BoardTarget::Kind::kCharuco;
@@ -123,6 +178,7 @@ AlbedoFunction MakeTargetAlbedo(const TargetConfig& config) {
   const int columns = static_cast<int>(std::floor(config.width / square + 1e-9));
   const double s0 = 0.5 * (config.width - columns * square);  // centred, white margin
   if (config.pattern == "charuco") return CharucoAlbedo(config, GridOf(config));
+  if (config.pattern == "aprilgrid") return AprilgridAlbedo(config);
   if (config.pattern == "chessboard") {
     const int rows = static_cast<int>(std::floor(config.height / square + 1e-9));
     const double t0 = 0.5 * (config.height - rows * square);

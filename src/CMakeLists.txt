@@ -154,7 +154,8 @@ lkcalib_stage(lkcalib_vision
   PRIVATE opencv_core opencv_imgproc opencv_calib3d opencv_aruco)
 if(APRILTAG_FOUND)
   target_compile_definitions(lkcalib_vision PRIVATE LKCALIB_HAVE_APRILTAG)
-  target_link_libraries(lkcalib_vision PRIVATE PkgConfig::APRILTAG)
+  # apriltag_to_image's image_u8_destroy is in the utils library.
+  target_link_libraries(lkcalib_vision PRIVATE PkgConfig::APRILTAG apriltag-utils)
 endif()
 
 # Capture from devices: SCIP 2.0 lasers (POSIX serial and TCP).

@@ -153,6 +153,4 @@ lkcalib_test(vision_test vision/board_detection_test.cc vision/board_pose_test.c
 target_link_libraries(vision_test PRIVATE lkcalib_vision opencv_aruco opencv_core)
 if(APRILTAG_FOUND)
   target_compile_definitions(vision_test PRIVATE LKCALIB_HAVE_APRILTAG)
-  # image_u8_destroy is in the utils library.
-  target_link_libraries(vision_test PRIVATE PkgConfig::APRILTAG apriltag-utils)
 endif()

@@ -24,7 +24,7 @@ ALLOWED = {
     "fusion": {"common", "geometry", "sensor"},
     "vision": {"common", "geometry", "correspondences", "sensor", "io"},
     "synthetic": {"common", "geometry", "correspondences", "sensor"},
-    "sim": {"common", "geometry", "correspondences", "sensor", "io", "synthetic"},
+    "sim": {"common", "geometry", "correspondences", "sensor", "io", "synthetic", "vision"},
     "emulators": {"common", "geometry", "correspondences", "sensor", "io"},
     "pipeline": {"common", "geometry", "correspondences", "sensor", "io", "calib", "eval",
                  "extraction", "fusion", "capture", "vision"},

@@ -2,7 +2,7 @@
 // asks: a camera whose intrinsics, distortion and pose are drawn here from a seeded
 // generator (so they are in no file of the repository) is calibrated by camera-intrinsics
 // from its own capture, then camera_from_laser from 16 poses of the paper's sampler by
-// extract --camera color and rt, with a chessboard and with a ChArUco board. The laser has
+// extract --camera color and rt, with a chessboard, a ChArUco board and an aprilgrid. The laser has
 // no print bias in these captures: with the URG-04LX's (the paper's crenels), black
 // squares bend the laser's line whichever camera sees the board; that is the paper's case
 // for its modified target, not a property of the colour pipeline.
@@ -151,6 +151,20 @@ TEST(SimulatedColorCamera, CharucoCalibratesAnUnknownCamera) {
   std::sort(translations.begin(), translations.end());
   EXPECT_LT(rotations[1], 0.5 * M_PI / 180);
   EXPECT_LT(translations[1], 0.010);
+}
+
+// An aprilgrid (Kalibr's layout, 6 x 6 tags of 10 cm, libapriltag's corners): the issue's
+// tolerances, as with the chessboard. Cameras 100-102 gave cx, cy within 0.7 px, fx, fy
+// within 0.08 %, the extrinsic within 0.25 deg / 9.9 mm (9.9, 8.8, 9.4 mm, along the
+// capture's weakest translation: close to the 10 mm).
+TEST(SimulatedColorCamera, AprilgridCalibratesAnUnknownCamera) {
+  const Calibrated c = Calibrate("experiments/sim/paper_color_aprilgrid.yaml", 100);
+  EXPECT_NEAR(c.found.fx / c.drawn.fx, 1.0, 0.005);
+  EXPECT_NEAR(c.found.fy / c.drawn.fy, 1.0, 0.005);
+  EXPECT_NEAR(c.found.cx, c.drawn.cx, 1.0);
+  EXPECT_NEAR(c.found.cy, c.drawn.cy, 1.0);
+  EXPECT_LT(c.error.rotation_rad, 0.5 * M_PI / 180);
+  EXPECT_LT(c.error.translation_m, 0.010);
 }
 
 TEST(SimulatedColorCamera, SameImageOnOneOrTwoThreadsAndTheGroundTruthComposes) {

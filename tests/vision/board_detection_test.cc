@@ -10,13 +10,6 @@
 #include "lkcalib/vision/board_pose.h"
 #include "testing/board_images.h"
 
-#ifdef LKCALIB_HAVE_APRILTAG
-extern "C" {
-#include <apriltag/apriltag.h>
-#include <apriltag/tag36h11.h>
-}
-#endif
-
 namespace lkcalib {
 namespace {
 
@@ -100,29 +93,12 @@ TEST(BoardDetection, CharucoCornersCarryTheBoardsIds) {
 }
 
 #ifdef LKCALIB_HAVE_APRILTAG
-// Kalibr's aprilgrid: tag k at column k % cols, row k / cols from the bottom, the black
-// squares `tag` wide and spacing x tag apart; `scale` texels a tag bit.
+// Kalibr's aprilgrid as DrawAprilgrid draws it (6 texels a bit), as an OpenCV image.
 cv::Mat AprilgridTexture(const BoardTarget& target, int scale) {
-  apriltag_family_t* family = tag36h11_create();
-  const int bits = family->width_at_border;  // the black square, in bits
-  const int side = bits * scale, gap = static_cast<int>(std::lround(target.spacing * side));
-  cv::Mat texture(target.rows * side + (target.rows - 1) * gap,
-                  target.cols * side + (target.cols - 1) * gap, CV_8UC1, cv::Scalar(255));
-  const int border = (family->total_width - bits) / 2;
-  for (int k = 0; k < target.rows * target.cols; ++k) {
-    image_u8_t* tag = apriltag_to_image(family, k);
-    const int c = k % target.cols,
-              r = target.rows - 1 - k / target.cols;  // texture rows: top first
-    for (int y = 0; y < side; ++y) {
-      for (int x = 0; x < side; ++x) {
-        texture.at<std::uint8_t>(r * (side + gap) + y, c * (side + gap) + x) =
-            tag->buf[(y / scale + border) * tag->stride + x / scale + border];
-      }
-    }
-    image_u8_destroy(tag);
-  }
-  tag36h11_destroy(family);
-  return texture;
+  const GreyPicture picture = DrawAprilgrid(target, scale);
+  return cv::Mat(picture.rows, picture.cols, CV_8UC1,
+                 const_cast<std::uint8_t*>(picture.pixels.data()))
+      .clone();
 }
 
 TEST(BoardDetection, AprilgridInKalibrsLayout) {

@@ -1,6 +1,7 @@
 #include "lkcalib/vision/aprilgrid_detection.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "lkcalib/vision/board_detection.h"
@@ -30,17 +31,49 @@ constexpr Family kFamilies[] = {{"tag36h11", tag36h11_create, tag36h11_destroy},
                                 {"tag25h9", tag25h9_create, tag25h9_destroy},
                                 {"tag16h5", tag16h5_create, tag16h5_destroy}};
 
+const Family* FamilyNamed(const std::string& name) {
+  for (const Family& f : kFamilies) {
+    if (name == f.name) return &f;
+  }
+  return nullptr;
+}
+
 }  // namespace
+
+GreyPicture DrawAprilgrid(const BoardTarget& target, int texels) {
+  const Family* chosen = FamilyNamed(target.dictionary);
+  if (!chosen) return GreyPicture();
+  std::unique_ptr<apriltag_family_t, void (*)(apriltag_family_t*)> family(chosen->create(),
+                                                                          chosen->destroy);
+  const int bits = family->width_at_border;  // the black square, in bits
+  const int side = bits * texels;
+  const int gap = static_cast<int>(std::lround(target.spacing * side));
+  const int border = (family->total_width - bits) / 2;
+  GreyPicture picture;
+  picture.rows = target.rows * side + (target.rows - 1) * gap;
+  picture.cols = target.cols * side + (target.cols - 1) * gap;
+  picture.pixels.assign(static_cast<size_t>(picture.rows) * picture.cols, 255);
+  const int tags = std::min(target.rows * target.cols, static_cast<int>(family->ncodes));
+  for (int k = 0; k < tags; ++k) {
+    std::unique_ptr<image_u8_t, void (*)(image_u8_t*)> tag(apriltag_to_image(family.get(), k),
+                                                           image_u8_destroy);
+    const int c = k % target.cols, r = target.rows - 1 - k / target.cols;  // top first
+    for (int y = 0; y < side; ++y) {
+      for (int x = 0; x < side; ++x) {
+        picture.pixels[static_cast<size_t>(r * (side + gap) + y) * picture.cols + c * (side + gap) +
+                       x] = tag->buf[(y / texels + border) * tag->stride + x / texels + border];
+      }
+    }
+  }
+  return picture;
+}
 
 bool AprilgridDetectionAvailable() { return true; }
 
 bool DetectAprilgrid(const std::vector<std::uint8_t>& grey, int width, int height,
                      const BoardTarget& target, std::vector<AprilgridCorner>* corners,
                      std::string* problem) {
-  const Family* family = nullptr;
-  for (const Family& f : kFamilies) {
-    if (target.dictionary == f.name) family = &f;
-  }
+  const Family* family = FamilyNamed(target.dictionary);
   if (!family) {
     *problem = "AprilTag family " + target.dictionary + " is not tag36h11, tag25h9 or tag16h5";
     return false;
@@ -86,6 +119,8 @@ bool DetectAprilgrid(const std::vector<std::uint8_t>& grey, int width, int heigh
 #else
 
 bool AprilgridDetectionAvailable() { return false; }
+
+GreyPicture DrawAprilgrid(const BoardTarget&, int) { return GreyPicture(); }
 
 bool DetectAprilgrid(const std::vector<std::uint8_t>&, int, int, const BoardTarget&,
                      std::vector<AprilgridCorner>*, std::string* problem) {
