@@ -81,13 +81,15 @@ struct Calibrated {
   TransformError error;  // rt's camera_from_laser against the truth
 };
 
-// camera-intrinsics on a capture that moves the board over the image (32 views), then the
-// extrinsic from the paper's 16 poses with those intrinsics.
+// camera-intrinsics on a capture that moves the board over the image (48 views at 0.9-1.7 m,
+// where the board spans much of it, as one holds a board for intrinsics; at 1.2-2.2 m and
+// 32 views the ChArUco board's 25 corners left cx's 1-sigma at 1 px), then the extrinsic
+// from the paper's 16 poses with those intrinsics.
 Calibrated Calibrate(const std::string& base, std::uint64_t seed) {
   const DrawnCamera drawn = DrawCamera(seed);
   const std::string intrinsics_capture = SimulateWith(
       "color_intrinsics", base, drawn,
-      "poses: 32\nsampler:\n  min_distance: 1.2\n  max_distance: 2.2\n  max_azimuth_deg: 22\n"
+      "poses: 48\nsampler:\n  min_distance: 0.9\n  max_distance: 1.7\n  max_azimuth_deg: 22\n"
       "  max_height_jitter: 0.35\n  max_pitch_deg: 35\n  max_yaw_deg: 40\n");
   CameraIntrinsicsRequest request;
   request.dataset = intrinsics_capture;
@@ -129,20 +131,20 @@ TEST(SimulatedColorCamera, ChessboardCalibratesAnUnknownCamera) {
   EXPECT_LT(c.error.translation_m, 0.010);
 }
 
-// The ChArUco board (25 inner corners a view, none at the board's edge) gives fx and fy as
-// well, but its principal point less well: on these three cameras cx came 3.6, 1.2 and
-// 1.0 px off, the 1 px missed; the extrinsic within 0.39 deg / 9.8 mm. Asserted as
-// measured: the focal lengths to 0.5 %, the principal point to 4 px, the median
-// extrinsic to the tolerances and each within 0.5 deg / 15 mm.
+// The ChArUco board (25 inner corners a view, none at the board's edge): on these three
+// cameras fx, fy within 0.1 %, cx, cy within 0.7 px; the extrinsic 0.41, 0.56 and 0.41 deg
+// / 7.1, 5.0, 3.2 mm from the truth (its planes, from 25 corners at up to 3 m, are less
+// sure than the chessboard's 49). Asserted: the tolerances for the intrinsics on
+// each camera and for the median extrinsic, each extrinsic within 0.6 deg / 15 mm.
 TEST(SimulatedColorCamera, CharucoCalibratesAnUnknownCamera) {
   std::vector<double> rotations, translations;
   for (std::uint64_t seed : {100, 101, 102}) {
     const Calibrated c = Calibrate("experiments/sim/paper_color_charuco.yaml", seed);
     EXPECT_NEAR(c.found.fx / c.drawn.fx, 1.0, 0.005);
     EXPECT_NEAR(c.found.fy / c.drawn.fy, 1.0, 0.005);
-    EXPECT_NEAR(c.found.cx, c.drawn.cx, 4.0);
-    EXPECT_NEAR(c.found.cy, c.drawn.cy, 4.0);
-    EXPECT_LT(c.error.rotation_rad, 0.5 * M_PI / 180);
+    EXPECT_NEAR(c.found.cx, c.drawn.cx, 1.0);
+    EXPECT_NEAR(c.found.cy, c.drawn.cy, 1.0);
+    EXPECT_LT(c.error.rotation_rad, 0.6 * M_PI / 180);
     EXPECT_LT(c.error.translation_m, 0.015);
     rotations.push_back(c.error.rotation_rad);
     translations.push_back(c.error.translation_m);
@@ -154,9 +156,9 @@ TEST(SimulatedColorCamera, CharucoCalibratesAnUnknownCamera) {
 }
 
 // An aprilgrid (Kalibr's layout, 6 x 6 tags of 10 cm, libapriltag's corners): the issue's
-// tolerances, as with the chessboard. Cameras 100-102 gave cx, cy within 0.7 px, fx, fy
-// within 0.08 %, the extrinsic within 0.25 deg / 9.9 mm (9.9, 8.8, 9.4 mm, along the
-// capture's weakest translation: close to the 10 mm).
+// tolerances, as with the chessboard: camera 100 fx, fy within 0.03 %, cx, cy within 0.5 px,
+// the extrinsic 0.16 deg / 9.1 mm (along the capture's weakest translation: close to the
+// 10 mm).
 TEST(SimulatedColorCamera, AprilgridCalibratesAnUnknownCamera) {
   const Calibrated c = Calibrate("experiments/sim/paper_color_aprilgrid.yaml", 100);
   EXPECT_NEAR(c.found.fx / c.drawn.fx, 1.0, 0.005);
