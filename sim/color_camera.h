@@ -20,7 +20,7 @@
 namespace lkcalib::sim {
 
 struct ColorCameraConfig {
-  bool enabled = false;  // the config has a color_camera block
+  bool enabled = false;  // the config has a color_camera block that renders
   PinholeCamera camera;  // width, height, fx, fy, cx, cy, distortion
   RigidTransform camera_from_depth;
   int samples = 2;             // rays a pixel along each axis

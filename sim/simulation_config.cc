@@ -78,6 +78,7 @@ const YamlFieldTable<TargetConfig> kTargetFields = {
 // color_camera: the image, the optics and the sensor; distortion and camera_from_depth are
 // read by hand.
 struct ColorFields {
+  bool render = true;
   int width = 640, height = 480;
   double fx = 525, fy = 525, cx = 319.5, cy = 239.5;
   std::vector<double> distortion = {0, 0, 0, 0, 0};
@@ -85,6 +86,7 @@ struct ColorFields {
   double ambient = 0.35, blur_sigma_px = 0.5, noise_sigma = 2.0, exposure = 255.0;
 };
 const YamlFieldTable<ColorFields> kColorFields = {
+    {"render", &ColorFields::render, "render its images (false: the rig has it, this capture not)"},
     {"width", &ColorFields::width, "image width, px", 1, 16384},
     {"height", &ColorFields::height, "image height, px", 1, 16384},
     {"fx", &ColorFields::fx, "focal length along u, px"},
@@ -110,7 +112,7 @@ void ReadColorCamera(const YamlSection& top, const YamlContext& context, ColorCa
   if (fields.distortion.size() != 5)
     context.Fail("color_camera.distortion", "expected 5 values (k1 k2 p1 p2 k3), got " +
                                                 std::to_string(fields.distortion.size()));
-  config->enabled = true;
+  config->enabled = fields.render;
   PinholeCamera& camera = config->camera;
   camera.width = fields.width, camera.height = fields.height;
   camera.fx = fields.fx, camera.fy = fields.fy, camera.cx = fields.cx, camera.cy = fields.cy;

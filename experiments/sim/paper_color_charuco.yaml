@@ -3,8 +3,7 @@
 # calibrated too"): a Kinect-v1-like RGB camera 2.5 cm beside the depth camera, seeing a
 # ChArUco board of the paper's size (6 x 6 squares of 12.5 cm, 8 cm markers: 2.5 px a
 # marker bit at 3 m) at the paper's 16 poses. The colour
-# camera's block is here, not in paper_rig.yaml, so that the paper's depth captures keep
-# their run time and bytes; any config can add one the same way.
+# camera is paper_rig.yaml's, rendered here.
 format: lkcalib-sim/1
 base: paper_rig.yaml
 description: paper rig with a colour camera, ChArUco target (6 x 6 squares of 12.5 cm), 16 poses
@@ -15,16 +14,4 @@ target:
   charuco_marker: 0.08
   dictionary: DICT_4X4_50
 color_camera:
-  width: 640
-  height: 480
-  fx: 522.0             # a Kinect v1 RGB camera at 640 x 480 is near 525 px (uncertain)
-  fy: 524.5
-  cx: 321.3
-  cy: 242.1
-  distortion: [0.16, -0.31, 0.001, -0.0015, 0.0]   # plumb_bob, a mild lens (uncertain)
-  # p_camera = R p_depth + t: the RGB camera 2.5 cm to the depth camera's left as it looks
-  # (Kinect v1, uncertain), turned 0.5 deg.
-  camera_from_depth: {R: [0.99996192306417131, 0, 0.0087265354983739347, 0, 1, 0, -0.0087265354983739347, 0, 0.99996192306417131], t: [0.025, 0.0, 0.0]}
-  samples: 2
-  blur_sigma_px: 0.5
-  noise_sigma: 2.0
+  render: true          # the rig's colour camera (paper_rig.yaml)

@@ -69,6 +69,25 @@ laser:
   mixed_pixels: true           # A: footprint < 20 mm at 2 m
   beam_divergence: 0.01
   mixed_pixel_jump: 0.10
+# The colour camera beside the Kinect (the paper's Sec. 2.2: the target keeps a chessboard
+# and markers "so that a conventional camera can be calibrated too"). Not rendered here, so
+# that the paper's depth captures keep their run time and bytes: a capture that wants its
+# images says `color_camera: {render: true}` (paper_color_chessboard.yaml, ...).
+color_camera:
+  render: false
+  width: 640
+  height: 480
+  fx: 522.0             # a Kinect v1 RGB camera at 640 x 480 is near 525 px (uncertain)
+  fy: 524.5
+  cx: 321.3
+  cy: 242.1
+  distortion: [0.16, -0.31, 0.001, -0.0015, 0.0]   # plumb_bob, a mild lens (uncertain)
+  # p_camera = R p_depth + t: the RGB camera 2.5 cm to the depth camera's left as it looks
+  # (Kinect v1, uncertain), turned 0.5 deg.
+  camera_from_depth: {R: [0.99996192306417131, 0, 0.0087265354983739347, 0, 1, 0, -0.0087265354983739347, 0, 0.99996192306417131], t: [0.025, 0.0, 0.0]}
+  samples: 2
+  blur_sigma_px: 0.5
+  noise_sigma: 2.0
 target:
   pattern: chessboard
   width: 0.80           # P: 80 x 80 cm
