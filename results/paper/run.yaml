@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper.yaml --out results/paper"
-date: 2026-12-17T10:07:39Z
+date: 2026-12-17T13:00:03Z
 lkcalib_version: 0.1.0
-git_revision: a200ac28e2ace1f901562bdb66656faeac5d6f34   # of the source tree when the build was configured
+git_revision: a99783ff3eca5d5b4f5aae5930274d0507dd4938   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1
@@ -79,6 +79,7 @@ config:   # experiments/paper.yaml, as parsed, every default filled in
           marker_size: 0.088999999999999996
           charuco_marker: 0
           dictionary: DICT_4X4_50
+          tag_spacing: 0.29999999999999999
           albedo_black: 0.050000000000000003
           albedo_white: 0.90000000000000002
         sampler:
@@ -95,6 +96,26 @@ config:   # experiments/paper.yaml, as parsed, every default filled in
           back_wall_distance: 4.5
           side_wall_distance: 2.5
           wall_albedo: 0.59999999999999998
+        color_camera:
+          render: false
+          width: 640
+          height: 480
+          fx: 522
+          fy: 524.5
+          cx: 321.30000000000001
+          cy: 242.09999999999999
+          distortion:
+            - 0.16
+            - -0.31
+            - 0.001
+            - -0.0015
+            - 0
+          samples: 2
+          ambient: 0.34999999999999998
+          blur_sigma_px: 0.5
+          noise_sigma: 2
+          exposure: 255
+          camera_from_depth: {R: [0.99996192306417131, 0, 0.0087265354983739347, 0, 1, 0, -0.0087265354983739347, 0, 0.99996192306417131], t: [0.025000000000000001, 0, 0]}
     - name: modified
       simulate: experiments/sim/paper_modified.yaml
       overlay:
@@ -160,6 +181,7 @@ config:   # experiments/paper.yaml, as parsed, every default filled in
           marker_size: 0.088999999999999996
           charuco_marker: 0
           dictionary: DICT_4X4_50
+          tag_spacing: 0.29999999999999999
           albedo_black: 0.050000000000000003
           albedo_white: 0.90000000000000002
         sampler:
@@ -176,4 +198,24 @@ config:   # experiments/paper.yaml, as parsed, every default filled in
           back_wall_distance: 4.5
           side_wall_distance: 2.5
           wall_albedo: 0.59999999999999998
+        color_camera:
+          render: false
+          width: 640
+          height: 480
+          fx: 522
+          fy: 524.5
+          cx: 321.30000000000001
+          cy: 242.09999999999999
+          distortion:
+            - 0.16
+            - -0.31
+            - 0.001
+            - -0.0015
+            - 0
+          samples: 2
+          ambient: 0.34999999999999998
+          blur_sigma_px: 0.5
+          noise_sigma: 2
+          exposure: 255
+          camera_from_depth: {R: [0.99996192306417131, 0, 0.0087265354983739347, 0, 1, 0, -0.0087265354983739347, 0, 0.99996192306417131], t: [0.025000000000000001, 0, 0]}
 seeds: {laser_line_ransac: 1, solvers: none (deterministic)}

@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper_ideal_unit.yaml --out results/paper_ideal_unit"
-date: 2026-12-17T10:07:41Z
+date: 2026-12-17T13:00:06Z
 lkcalib_version: 0.1.0
-git_revision: a200ac28e2ace1f901562bdb66656faeac5d6f34   # of the source tree when the build was configured
+git_revision: a99783ff3eca5d5b4f5aae5930274d0507dd4938   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1
@@ -77,6 +77,7 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           marker_size: 0.088999999999999996
           charuco_marker: 0
           dictionary: DICT_4X4_50
+          tag_spacing: 0.29999999999999999
           albedo_black: 0.050000000000000003
           albedo_white: 0.90000000000000002
         sampler:
@@ -93,6 +94,26 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           back_wall_distance: 4.5
           side_wall_distance: 2.5
           wall_albedo: 0.59999999999999998
+        color_camera:
+          render: false
+          width: 640
+          height: 480
+          fx: 522
+          fy: 524.5
+          cx: 321.30000000000001
+          cy: 242.09999999999999
+          distortion:
+            - 0.16
+            - -0.31
+            - 0.001
+            - -0.0015
+            - 0
+          samples: 2
+          ambient: 0.34999999999999998
+          blur_sigma_px: 0.5
+          noise_sigma: 2
+          exposure: 255
+          camera_from_depth: {R: [0.99996192306417131, 0, 0.0087265354983739347, 0, 1, 0, -0.0087265354983739347, 0, 0.99996192306417131], t: [0.025000000000000001, 0, 0]}
     - name: modified
       simulate: experiments/sim/paper_modified.yaml
       seed: 2015
@@ -156,6 +177,7 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           marker_size: 0.088999999999999996
           charuco_marker: 0
           dictionary: DICT_4X4_50
+          tag_spacing: 0.29999999999999999
           albedo_black: 0.050000000000000003
           albedo_white: 0.90000000000000002
         sampler:
@@ -172,4 +194,24 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           back_wall_distance: 4.5
           side_wall_distance: 2.5
           wall_albedo: 0.59999999999999998
+        color_camera:
+          render: false
+          width: 640
+          height: 480
+          fx: 522
+          fy: 524.5
+          cx: 321.30000000000001
+          cy: 242.09999999999999
+          distortion:
+            - 0.16
+            - -0.31
+            - 0.001
+            - -0.0015
+            - 0
+          samples: 2
+          ambient: 0.34999999999999998
+          blur_sigma_px: 0.5
+          noise_sigma: 2
+          exposure: 255
+          camera_from_depth: {R: [0.99996192306417131, 0, 0.0087265354983739347, 0, 1, 0, -0.0087265354983739347, 0, 0.99996192306417131], t: [0.025000000000000001, 0, 0]}
 seeds: {laser_line_ransac: 1, solvers: none (deterministic)}

@@ -1,6 +1,6 @@
 # How this folder was made; timing.csv and this file change from run to run.
 command: lkcalib sweep experiments/sweeps/targets.yaml --out results/sweeps/targets
-lkcalib: lkcalib 0.1.0 (git a200ac28e2ace1f901562bdb66656faeac5d6f34)
+lkcalib: lkcalib 0.1.0 (git a99783ff3eca5d5b4f5aae5930274d0507dd4938)
 libraries: Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5
 config:
   format: lkcalib-sweep/1
@@ -64,6 +64,7 @@ config:
       marker_size: 0.088999999999999996
       charuco_marker: 0
       dictionary: DICT_4X4_50
+      tag_spacing: 0.29999999999999999
       albedo_black: 0.050000000000000003
       albedo_white: 0.90000000000000002
     sampler:
@@ -80,6 +81,26 @@ config:
       back_wall_distance: 4.5
       side_wall_distance: 2.5
       wall_albedo: 0.59999999999999998
+    color_camera:
+      render: false
+      width: 640
+      height: 480
+      fx: 522
+      fy: 524.5
+      cx: 321.30000000000001
+      cy: 242.09999999999999
+      distortion:
+        - 0.16
+        - -0.31
+        - 0.001
+        - -0.0015
+        - 0
+      samples: 2
+      ambient: 0.34999999999999998
+      blur_sigma_px: 0.5
+      noise_sigma: 2
+      exposure: 255
+      camera_from_depth: {R: [0.99996192306417131, 0, 0.0087265354983739347, 0, 1, 0, -0.0087265354983739347, 0, 0.99996192306417131], t: [0.025000000000000001, 0, 0]}
   extraction: "{plane_threshold: 0.02, ransac_iterations: 1000, ransac_sample_points: 5000, laser_line_threshold: 0.070000000000000007, project_onto_line: true, use_ground_truth_beams: false, laser_line_seed: 1}"
   loss: none
   name: chessboard
