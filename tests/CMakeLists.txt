@@ -147,6 +147,10 @@ endif()
 add_test(NAME Architecture.StagesIncludeOnlyTheStagesBelowThem
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
                  ${PROJECT_SOURCE_DIR})
+# The README's speed tables are what results/benchmarks/ says (scripts/bench writes both).
+add_test(NAME Readme.SpeedTablesAreTheBenchmarkRuns
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/bench_tables.py --check
+                 ${PROJECT_SOURCE_DIR}/README.md)
 # Board detection on boards rendered through a distorted camera (testing/board_images.h).
 lkcalib_test(vision_test vision/board_detection_test.cc vision/board_pose_test.cc
              vision/intrinsics_calibration_test.cc)

@@ -5,9 +5,16 @@
 // the time into rendering, extraction and solving (seconds a trial). Goal: <= 0.25 s a trial.
 // BM_AnalyticTrial16Poses: the paper's methods on analytic correspondences (crlb_analytic;
 // they have no depth camera, so no rt-depth).
+// BM_SmokeSweep: experiments/sweeps/smoke.yaml whole (12 trials) on one thread into a fresh
+// folder, as `lkcalib sweep --threads 1` runs it (config, trials, SQLite, the output
+// files); the counter `trials` says how many, so that a trial's share is time / trials.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include "lkcalib/calib/registry.h"
+#include "lkcalib/experiment/sweep.h"
 #include "lkcalib/experiment/trial.h"
 #include "lkcalib/io/yaml_fields.h"
 
@@ -59,6 +66,24 @@ void BM_AnalyticTrial16Poses(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AnalyticTrial16Poses)->Unit(benchmark::kMillisecond);
+
+void BM_SmokeSweep(benchmark::State& state) {
+  const std::string config = std::string(LKCALIB_SOURCE_DIR) + "/experiments/sweeps/smoke.yaml";
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("lkcalib_bench_sweep_" + std::to_string(getpid()));
+  SweepOptions options;
+  options.threads = 1;
+  int trials = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::filesystem::remove_all(out);
+    state.ResumeTiming();
+    trials = RunSweep(config, out.string(), options).ran;
+  }
+  std::filesystem::remove_all(out);
+  state.counters["trials"] = trials;
+}
+BENCHMARK(BM_SmokeSweep)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lkcalib
