@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper_ideal_unit.yaml --out results/paper_ideal_unit"
-date: 2026-12-17T13:00:06Z
+date: 2026-12-17T13:07:45Z
 lkcalib_version: 0.1.0
-git_revision: a99783ff3eca5d5b4f5aae5930274d0507dd4938   # of the source tree when the build was configured
+git_revision: da0c69d768750ff9c17c10b2358e48d59915d3db   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1

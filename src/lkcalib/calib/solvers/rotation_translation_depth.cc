@@ -185,30 +185,42 @@ bool RefineJointly(const std::vector<PoseObservation>& observations, double base
          joint->rotation.coeffs().allFinite();
 }
 
-// The jackknife over poses: the joint estimate without each pose in turn, started from the
-// full one; the spread of the eight parameters (rotation vector of R_j R^T in the depth
-// frame, t, s, delta) is (m - 1) / m sum (x_j - mean)(x_j - mean)^T. Unlike the residuals'
-// covariance it sees each plane's own error (depth noise, the RANSAC fit), which the laser
-// residuals cannot, and a capture that only determines the unit with every pose in it.
-// False when a fold has no usable solution.
-bool JackknifeCovariance(const std::vector<PoseObservation>& observations, double baseline_focal,
-                         const SolverOptions& options, const JointEstimate& full,
+// The jackknife over poses: the joint estimate without each pose in turn; the spread of
+// the eight parameters (rotation vector of R_j R^T in the depth frame, t, s, delta) is
+// (m - 1) / m sum (x_j - mean)(x_j - mean)^T. Unlike the residuals' covariance it sees each
+// plane's own error (depth noise, the RANSAC fit), which the laser residuals cannot, and a
+// capture that only determines the unit with every pose in it. Each fold is one
+// Gauss-Newton step from the full solution, x_j = (H - H_j)^-1 J_j^T r_j (the full
+// gradient is zero, so without pose j it is -J_j^T r_j): the linearised jackknife (Efron &
+// Tibshirani, "An Introduction to the Bootstrap", 1993, 11.5), exact for a linear problem,
+// where re-solving m folds made the solver m times slower than its own solution. False when
+// a fold leaves the parameters undetermined (its normalised information singular).
+bool JackknifeCovariance(const std::vector<PoseObservation>& observations,
+                         const SolverOptions& options, ceres::Problem* problem,
                          Eigen::Matrix<double, 8, 8>* covariance) {
-  const int m = static_cast<int>(observations.size());
+  const Eigen::MatrixXd jacobian = DenseJacobian(problem);
+  std::vector<double> residuals;
+  problem->Evaluate(ceres::Problem::EvaluateOptions(), nullptr, &residuals, nullptr, nullptr);
+  const Eigen::Matrix<double, 8, 8> information = jacobian.transpose() * jacobian;
   std::vector<Eigen::Matrix<double, 8, 1>> folds;
-  for (int j = 0; j < m; ++j) {
-    std::vector<PoseObservation> rest;
-    for (int k = 0; k < m; ++k)
-      if (k != j) rest.push_back(observations[k]);
-    JointEstimate fold = full;
-    ceres::Problem problem;
-    ceres::Solver::Summary summary;
-    if (!RefineJointly(rest, baseline_focal, options, &fold, &problem, &summary)) return false;
-    const Eigen::AngleAxisd delta(fold.rotation * full.rotation.conjugate());
-    Eigen::Matrix<double, 8, 1> x;
-    x << delta.angle() * delta.axis(), fold.translation, fold.unit[0], fold.unit[1];
-    folds.push_back(x);
+  Eigen::Index row = 0;
+  for (const PoseObservation& pose : observations) {
+    if (pose.points_in_laser.empty()) continue;
+    const Eigen::Index rows =
+        options.loss.enabled() ? static_cast<Eigen::Index>(pose.points_in_laser.size()) : 3;
+    const Eigen::MatrixXd j = jacobian.middleRows(row, rows);
+    const Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(residuals.data() + row, rows);
+    row += rows;
+    const Eigen::Matrix<double, 8, 8> rest = information - j.transpose() * j;
+    const Eigen::Matrix<double, 8, 1> scales = rest.diagonal().cwiseMax(1e-300).cwiseSqrt();
+    const Eigen::Matrix<double, 8, 8> normalised =
+        scales.cwiseInverse().asDiagonal() * rest * scales.cwiseInverse().asDiagonal();
+    if (!(Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>>(normalised).eigenvalues()(0) >
+          1e-12))
+      return false;
+    folds.push_back(rest.ldlt().solve(j.transpose() * r));
   }
+  const int m = static_cast<int>(folds.size());
   Eigen::Matrix<double, 8, 1> mean = Eigen::Matrix<double, 8, 1>::Zero();
   for (const auto& x : folds) mean += x / m;
   covariance->setZero();
@@ -293,7 +305,7 @@ SolverOutcome Solve(const std::vector<PoseObservation>& observations,
           capture + "): unobservable is " + DescribeDirection(weakest) + advice);
     }
     Eigen::Matrix<double, 8, 8> covariance;
-    if (!JackknifeCovariance(observations, baseline_focal, options, joint, &covariance)) {
+    if (!JackknifeCovariance(observations, options, &problem, &covariance)) {
       return SolverOutcome::Failure(
           "rt-depth: without one of the poses the depth unit is undetermined (" + capture +
           "): least determined is " + DescribeDirection(weakest) + advice);
