@@ -112,8 +112,9 @@ def tables(runs, m):
                % ms(bare))
     labels = {0: "through the Kinect model: edge jitter, noise, 1/8 px, depth PNG values",
               1: "without lateral jitter",
-              2: "plus raw disparity and target mask, as `simulate` writes"}
-    for k in range(3):
+              2: "plus raw disparity and target mask, as `simulate` writes",
+              3: "the jitter in `ray` mode: jittered rays, no edge test"}
+    for k in range(4):
         t = get(runs, "BM_RenderDepthFrame/%d" % k)["ms"]
         out.append("| `BM_RenderDepthFrame/%d` (%s) | %s | %.2f |" % (k, labels[k], ms(t), t / bare))
     out.append("| `BM_LaserScan` (682 beams, bias, noise, dropouts, mixed pixels) | %s | |"

@@ -1,5 +1,7 @@
 #include "sim/kinect_model.h"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -228,6 +230,8 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
   // Edge mode: the jittered ray picks the surface, the pixel's own ray gives the depth.
   const bool edge_jitter = jitter_sigma > 0 && config.lateral_jitter_mode == "edge";
   const Eigen::Matrix3f rotation_f = world_from_depth.rotation.cast<float>();
+  float r[3][3];
+  for (int e = 0; e < 9; ++e) r[e / 3][e % 3] = rotation_f(e / 3, e % 3);
   const float inv_unit_fx =
       static_cast<float>(1.0 / (config.unit_fx > 0 ? config.unit_fx : config.fx));
   const float inv_unit_fy =
@@ -266,28 +270,81 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
         // surface (past its edge): the pixel then shows the edge the jitter moved onto it,
         // at the edge's depth, and never a point of the plane's extension in free space
         // (the underside of a table top seen from below would put points in front of it).
-        for (int i = 0; i < 16; ++i) {
-          if (!tile.valid[i] || tile.rayhit.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
-          const RTCRay16& ray = tile.rayhit.ray;
-          const Eigen::Vector3f jittered(ray.dir_x[i], ray.dir_y[i], ray.dir_z[i]);
-          const Eigen::Vector3f own =
-              jittered - rotation_f * Eigen::Vector3f(jitter_u[i] * inv_unit_fx,
-                                                      jitter_v[i] * inv_unit_fy, 0.0f);
-          const Eigen::Vector3f normal(tile.rayhit.hit.Ng_x[i], tile.rayhit.hit.Ng_y[i],
-                                       tile.rayhit.hit.Ng_z[i]);
-          const float along_jittered = normal.dot(jittered), along_own = normal.dot(own);
-          const float ratio = along_own != 0.0f ? along_jittered / along_own : 0.0f;
-          if (!(ratio > 0.5f && ratio < 2.0f)) continue;
-          const float s = tile.rayhit.ray.tfar[i] * ratio;
-          const Bounds& b = bounds_of_geometry[tile.rayhit.hit.geomID[i]];
-          const Eigen::Vector3f local =
-              b.surface_from_world *
-              (Eigen::Vector3f(ray.org_x[i], ray.org_y[i], ray.org_z[i]) + s * own - b.origin);
-          const float slack = 1e-4f;  // m, float rounding at the rectangle's border
-          if (local.x() >= -slack && local.x() <= b.width + slack && local.y() >= -slack &&
-              local.y() <= b.height + slack) {
-            tile.rayhit.ray.tfar[i] = s;
+        // Four lanes at a time in SSE2, each operation the one Eigen did in scalar (its sums
+        // of three products as x0 + (x1 + x2)), so the bits are the same; the lanes the
+        // test rejects keep their depth through a select.
+        RTCRay16& ray = tile.rayhit.ray;
+        const RTCHit16& hit = tile.rayhit.hit;
+        for (int q = 0; q < 16; q += 4) {
+          // The lanes' rectangles straight into registers (a vector load of values just
+          // stored one by one would wait for store forwarding).
+          const Bounds* lane_bounds[4];
+          std::int32_t lane_hit[4];
+          for (int k = 0; k < 4; ++k) {
+            const int i = q + k;
+            const bool hits = tile.valid[i] && hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+            lane_hit[k] = hits ? -1 : 0;
+            lane_bounds[k] = &bounds_of_geometry[hits ? hit.geomID[i] : 0];
           }
+          // Usually the four lanes see one surface: then one value for all.
+          const bool one_surface = lane_bounds[0] == lane_bounds[1] &&
+                                   lane_bounds[0] == lane_bounds[2] &&
+                                   lane_bounds[0] == lane_bounds[3];
+          const auto gather = [&lane_bounds, one_surface](auto field) {
+            if (one_surface) return _mm_set1_ps(field(*lane_bounds[0]));
+            return _mm_setr_ps(field(*lane_bounds[0]), field(*lane_bounds[1]),
+                               field(*lane_bounds[2]), field(*lane_bounds[3]));
+          };
+          __m128 m[6], o[3];
+          for (int e = 0; e < 6; ++e)
+            m[e] = gather([e](const Bounds& b) { return b.surface_from_world(e / 3, e % 3); });
+          for (int e = 0; e < 3; ++e) o[e] = gather([e](const Bounds& b) { return b.origin(e); });
+          const __m128 w = gather([](const Bounds& b) { return b.width; });
+          const __m128 h = gather([](const Bounds& b) { return b.height; });
+          const auto sum3 = [](__m128 x0, __m128 x1, __m128 x2) {
+            return _mm_add_ps(x0, _mm_add_ps(x1, x2));
+          };
+          const __m128 zero = _mm_setzero_ps();
+          const __m128 a_u = _mm_mul_ps(_mm_loadu_ps(jitter_u + q), _mm_set1_ps(inv_unit_fx));
+          const __m128 a_v = _mm_mul_ps(_mm_loadu_ps(jitter_v + q), _mm_set1_ps(inv_unit_fy));
+          __m128 own[3], dir[3];
+          const float* const dirs[3] = {ray.dir_x, ray.dir_y, ray.dir_z};
+          for (int e = 0; e < 3; ++e) {  // own = jittered - R (a_u, a_v, 0)
+            dir[e] = _mm_load_ps(dirs[e] + q);
+            own[e] = _mm_sub_ps(dir[e], sum3(_mm_mul_ps(_mm_set1_ps(r[e][0]), a_u),
+                                             _mm_mul_ps(_mm_set1_ps(r[e][1]), a_v),
+                                             _mm_mul_ps(_mm_set1_ps(r[e][2]), zero)));
+          }
+          const __m128 n_x = _mm_load_ps(hit.Ng_x + q), n_y = _mm_load_ps(hit.Ng_y + q),
+                       n_z = _mm_load_ps(hit.Ng_z + q);
+          const __m128 along_jittered =
+              sum3(_mm_mul_ps(n_x, dir[0]), _mm_mul_ps(n_y, dir[1]), _mm_mul_ps(n_z, dir[2]));
+          const __m128 along_own =
+              sum3(_mm_mul_ps(n_x, own[0]), _mm_mul_ps(n_y, own[1]), _mm_mul_ps(n_z, own[2]));
+          const __m128 ratio =
+              _mm_and_ps(_mm_cmpneq_ps(along_own, zero), _mm_div_ps(along_jittered, along_own));
+          const __m128 tfar = _mm_load_ps(ray.tfar + q);
+          const __m128 s = _mm_mul_ps(tfar, ratio);
+          const float* const origins[3] = {ray.org_x, ray.org_y, ray.org_z};
+          __m128 p[3];
+          for (int e = 0; e < 3; ++e) {
+            p[e] = _mm_sub_ps(_mm_add_ps(_mm_load_ps(origins[e] + q), _mm_mul_ps(s, own[e])), o[e]);
+          }
+          const __m128 local_x =
+              sum3(_mm_mul_ps(m[0], p[0]), _mm_mul_ps(m[1], p[1]), _mm_mul_ps(m[2], p[2]));
+          const __m128 local_y =
+              sum3(_mm_mul_ps(m[3], p[0]), _mm_mul_ps(m[4], p[1]), _mm_mul_ps(m[5], p[2]));
+          const __m128 slack = _mm_set1_ps(1e-4f);  // m, float rounding at the border
+          const __m128 minus_slack = _mm_set1_ps(-1e-4f);
+          __m128 keep =
+              _mm_castsi128_ps(_mm_setr_epi32(lane_hit[0], lane_hit[1], lane_hit[2], lane_hit[3]));
+          keep = _mm_and_ps(keep, _mm_and_ps(_mm_cmpgt_ps(ratio, _mm_set1_ps(0.5f)),
+                                             _mm_cmplt_ps(ratio, _mm_set1_ps(2.0f))));
+          keep = _mm_and_ps(keep, _mm_and_ps(_mm_cmpge_ps(local_x, minus_slack),
+                                             _mm_cmple_ps(local_x, _mm_add_ps(w, slack))));
+          keep = _mm_and_ps(keep, _mm_and_ps(_mm_cmpge_ps(local_y, minus_slack),
+                                             _mm_cmple_ps(local_y, _mm_add_ps(h, slack))));
+          _mm_store_ps(ray.tfar + q, _mm_or_ps(_mm_and_ps(keep, s), _mm_andnot_ps(keep, tfar)));
         }
       }
       if (axial) {

@@ -50,12 +50,15 @@ void BM_EmbreeBareIntersect16(benchmark::State& state) {
 
 // The paper config's sensor model producing the depth image. Argument 0: as is; 1: without
 // lateral jitter (its rays are then exactly the bare benchmark's), to show what the jitter
-// costs Embree; 2: also the raw disparity and the target mask, as `lkcalib simulate`.
+// costs Embree; 2: also the raw disparity and the target mask, as `lkcalib simulate`; 3: the
+// jitter in `ray` mode (jittered rays, no edge test), to split the edge mode's cost between
+// Embree's and the edge test's.
 void BM_RenderDepthFrame(benchmark::State& state) {
   SetFlushToZero();
   Fixture& f = Shared();
   DepthCameraConfig camera = f.config.depth_camera;
   if (state.range(0) == 1) camera.lateral_jitter_px = 0.0;
+  if (state.range(0) == 3) camera.lateral_jitter_mode = "ray";
   DepthOutputs outputs;
   outputs.raw_disparity = outputs.target_mask = state.range(0) == 2;
   std::uint64_t frame = 0;
@@ -79,7 +82,7 @@ void BM_LaserScan(benchmark::State& state) {
 }
 
 BENCHMARK(BM_EmbreeBareIntersect16)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RenderDepthFrame)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderDepthFrame)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LaserScan)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
