@@ -156,7 +156,9 @@ std::optional<PlaneFit> FitTargetPlane(const std::vector<Eigen::Vector3d>& point
     remaining.swap(next);
   }
   if (best && inliers) {
-    std::sort(best_inliers.begin(), best_inliers.end());
+    // Already ascending (taken in index order from an ascending list): sorted only if not.
+    if (!std::is_sorted(best_inliers.begin(), best_inliers.end()))
+      std::sort(best_inliers.begin(), best_inliers.end());
     *inliers = best_inliers;
   }
   return best;

@@ -73,8 +73,13 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
   std::optional<std::array<int, 2>> best;
   for (int round = 0; round < 12 && static_cast<int>(remaining.size()) >= options.min_points;
        ++round) {
-    // RANSAC for the line with most inliers among the remaining points.
-    std::vector<int> best_inliers;
+    // RANSAC for the line with most inliers among the remaining points: each hypothesis
+    // counted, the first with the largest count kept, its inliers listed once at the end.
+    const auto is_inlier = [&](size_t i, const Eigen::Vector2d& p, const Eigen::Vector2d& normal) {
+      return std::abs((remaining[i].second - p).dot(normal)) < options.ransac_threshold;
+    };
+    size_t best_count = 0;
+    Eigen::Vector2d best_p = Eigen::Vector2d::Zero(), best_normal = Eigen::Vector2d::Zero();
     for (int iteration = 0; iteration < options.ransac_iterations; ++iteration) {
       const size_t a = random.Index(remaining.size()), b = random.Index(remaining.size());
       if (a == b) continue;
@@ -82,13 +87,16 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
       if ((q - p).norm() < 1e-3) continue;
       const Eigen::Vector2d direction = (q - p).normalized();
       const Eigen::Vector2d normal(-direction.y(), direction.x());
-      std::vector<int> inliers;
+      size_t count = 0;
+      for (size_t i = 0; i < remaining.size(); ++i) count += is_inlier(i, p, normal) ? 1 : 0;
+      if (count > best_count) best_count = count, best_p = p, best_normal = normal;
+    }
+    std::vector<int> best_inliers;
+    if (best_count > 0) {
+      best_inliers.reserve(best_count);
       for (size_t i = 0; i < remaining.size(); ++i) {
-        if (std::abs((remaining[i].second - p).dot(normal)) < options.ransac_threshold) {
-          inliers.push_back(static_cast<int>(i));
-        }
+        if (is_inlier(i, best_p, best_normal)) best_inliers.push_back(static_cast<int>(i));
       }
-      if (inliers.size() > best_inliers.size()) best_inliers = inliers;
     }
     if (static_cast<int>(best_inliers.size()) < options.min_points) break;
     // Contiguous runs of inliers along the beam index.
