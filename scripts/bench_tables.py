@@ -81,7 +81,7 @@ def tables(runs, m):
     out = []
     out.append(BEGIN)
     out.append("From `scripts/bench` on %s, revision %s, %s, %s cores: medians of 5 "
-               "repetitions, one core each (`results/benchmarks/`)." %
+               "repetitions interleaved at random, one core each (`results/benchmarks/`)." %
                (m["date"], m["revision"], m["cpu"], m["cores"]))
     out.append("")
     out.append("Calibration (`calib_benchmark`; noisy scene, linear start):")
