@@ -121,14 +121,17 @@ Calibrated Calibrate(const std::string& base, std::uint64_t seed) {
 
 // The issue's tolerances: fx, fy within 0.5 %, cx, cy within 1 px, camera_from_laser within
 // 0.5 deg and 10 mm.
-TEST(SimulatedColorCamera, ChessboardCalibratesAnUnknownCamera) {
-  const Calibrated c = Calibrate("experiments/sim/paper_color_chessboard.yaml", 100);
+void ExpectTheIssuesTolerances(const Calibrated& c) {
   EXPECT_NEAR(c.found.fx / c.drawn.fx, 1.0, 0.005);
   EXPECT_NEAR(c.found.fy / c.drawn.fy, 1.0, 0.005);
   EXPECT_NEAR(c.found.cx, c.drawn.cx, 1.0);
   EXPECT_NEAR(c.found.cy, c.drawn.cy, 1.0);
   EXPECT_LT(c.error.rotation_rad, 0.5 * M_PI / 180);
   EXPECT_LT(c.error.translation_m, 0.010);
+}
+
+TEST(SimulatedColorCamera, ChessboardCalibratesAnUnknownCamera) {
+  ExpectTheIssuesTolerances(Calibrate("experiments/sim/paper_color_chessboard.yaml", 100));
 }
 
 // The ChArUco board (25 inner corners a view, none at the board's edge): on these three
@@ -160,13 +163,7 @@ TEST(SimulatedColorCamera, CharucoCalibratesAnUnknownCamera) {
 // the extrinsic 0.16 deg / 9.1 mm (along the capture's weakest translation: close to the
 // 10 mm).
 TEST(SimulatedColorCamera, AprilgridCalibratesAnUnknownCamera) {
-  const Calibrated c = Calibrate("experiments/sim/paper_color_aprilgrid.yaml", 100);
-  EXPECT_NEAR(c.found.fx / c.drawn.fx, 1.0, 0.005);
-  EXPECT_NEAR(c.found.fy / c.drawn.fy, 1.0, 0.005);
-  EXPECT_NEAR(c.found.cx, c.drawn.cx, 1.0);
-  EXPECT_NEAR(c.found.cy, c.drawn.cy, 1.0);
-  EXPECT_LT(c.error.rotation_rad, 0.5 * M_PI / 180);
-  EXPECT_LT(c.error.translation_m, 0.010);
+  ExpectTheIssuesTolerances(Calibrate("experiments/sim/paper_color_aprilgrid.yaml", 100));
 }
 
 TEST(SimulatedColorCamera, SameImageOnOneOrTwoThreadsAndTheGroundTruthComposes) {

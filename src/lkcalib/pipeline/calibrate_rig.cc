@@ -37,23 +37,24 @@ GivenLink ReadGivenLink(const std::string& path, RigLinkIndex link, const std::s
   return given;
 }
 
+// The correspondences at `path`, which must have `frame_plane: <frame>`.
+CorrespondenceSet ReadRigCorrespondences(const std::string& path, const std::string& frame,
+                                         const std::string& what) {
+  CorrespondenceSet set = ReadCorrespondences(path);
+  if (set.frame_plane != frame) {
+    throw InputError(path + ": frame_plane: expected " + frame + " (" + what + "), got " +
+                     set.frame_plane);
+  }
+  return set;
+}
+
 }  // namespace
 
 RigSolution CalibrateRig(const RigRequest& request, std::ostream& out) {
-  const CorrespondenceSet depth = ReadCorrespondences(request.depth);
-  if (depth.frame_plane != "depth") {
-    throw InputError(request.depth +
-                     ": frame_plane: expected depth (the depth camera's "
-                     "planes, from extract), got " +
-                     depth.frame_plane);
-  }
-  const CorrespondenceSet color = ReadCorrespondences(request.color);
-  if (color.frame_plane != "camera") {
-    throw InputError(request.color +
-                     ": frame_plane: expected camera (a colour camera's "
-                     "planes, from extract --camera color), got " +
-                     color.frame_plane);
-  }
+  const CorrespondenceSet depth =
+      ReadRigCorrespondences(request.depth, "depth", "the depth camera's planes, from extract");
+  const CorrespondenceSet color = ReadRigCorrespondences(
+      request.color, "camera", "a colour camera's planes, from extract --camera color");
   if (color.camera_from_depth) {
     throw InputError(request.color +
                      ": camera_from_depth: expected none (the rig estimates "
