@@ -134,28 +134,12 @@ TEST(SimulatedColorCamera, ChessboardCalibratesAnUnknownCamera) {
   ExpectTheIssuesTolerances(Calibrate("experiments/sim/paper_color_chessboard.yaml", 100));
 }
 
-// The ChArUco board (25 inner corners a view, none at the board's edge): on these three
-// cameras fx, fy within 0.1 %, cx, cy within 0.7 px; the extrinsic 0.41, 0.56 and 0.41 deg
-// / 7.1, 5.0, 3.2 mm from the truth (its planes, from 25 corners at up to 3 m, are less
-// sure than the chessboard's 49). Asserted: the issue's tolerances for the intrinsics on
-// each camera and for the median extrinsic, each extrinsic within 0.6 deg / 15 mm.
+// The ChArUco board (7 x 7 squares of 11 cm, 36 inner corners a view, none at the board's
+// edge), on three cameras: fx, fy within 0.12 %, cx, cy within 0.9 px, the extrinsic 0.36,
+// 0.20 and 0.45 deg / 5.9, 4.6, 8.2 mm from the truth. The issue's tolerances on each.
 TEST(SimulatedColorCamera, CharucoCalibratesAnUnknownCamera) {
-  std::vector<double> rotations, translations;
-  for (std::uint64_t seed : {100, 101, 102}) {
-    const Calibrated c = Calibrate("experiments/sim/paper_color_charuco.yaml", seed);
-    EXPECT_NEAR(c.found.fx / c.drawn.fx, 1.0, 0.005);
-    EXPECT_NEAR(c.found.fy / c.drawn.fy, 1.0, 0.005);
-    EXPECT_NEAR(c.found.cx, c.drawn.cx, 1.0);
-    EXPECT_NEAR(c.found.cy, c.drawn.cy, 1.0);
-    EXPECT_LT(c.error.rotation_rad, 0.6 * M_PI / 180);
-    EXPECT_LT(c.error.translation_m, 0.015);
-    rotations.push_back(c.error.rotation_rad);
-    translations.push_back(c.error.translation_m);
-  }
-  std::sort(rotations.begin(), rotations.end());
-  std::sort(translations.begin(), translations.end());
-  EXPECT_LT(rotations[1], 0.5 * M_PI / 180);
-  EXPECT_LT(translations[1], 0.010);
+  for (std::uint64_t seed : {100, 101, 102})
+    ExpectTheIssuesTolerances(Calibrate("experiments/sim/paper_color_charuco.yaml", seed));
 }
 
 // An aprilgrid (Kalibr's layout, 6 x 6 tags of 10 cm, libapriltag's corners): the issue's
