@@ -2,7 +2,8 @@
 // bag by Debian's python3-rosbag (tests/import/write_ros1_bag.py: the colour images in
 // rgb8, bgr8 or mono8 with their CameraInfo) comes back as the dataset's colour stream,
 // pixel for pixel, with the camera model of its CameraInfo; `extract --camera color`
-// takes it.
+// takes it. The same capture as an MCAP written by the MCAP project's own writer
+// (tests/data/mcap/make_mcap_fixtures.mjs --color: bgr8 images in CDR) comes back the same.
 #include <gtest/gtest.h>
 
 #include "cli/import_test_fixture.h"
@@ -83,6 +84,32 @@ TEST_F(ImportColor, ColourTopicsComeBackPixelForPixelWithTheirCameraInfo) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("color topic /camera/color/image: no such topic"), std::string::npos)
       << missing.err;
+}
+
+TEST_F(ImportColor, AnMcapsColourTopicComesBackPixelForPixel) {
+  const Dataset source = lkcalib::ReadDataset(source_);
+  const lkcalib::CommandRun run =
+      Lkcalib("import --mcap " + kSource + "/tests/data/mcap/capture_color.mcap" +
+              " --depth-topic /camera/depth/image_raw --color-topic /camera/color/image_raw" +
+              " --out " + Path("mcap"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("color /camera/color/image_raw (camera info /camera/color/camera_info)"),
+            std::string::npos)
+      << run.out;
+  const Dataset imported = lkcalib::ReadDataset(Path("mcap"));
+  const lkcalib::PinholeCamera& truth = source.Find(lkcalib::StreamKind::kColor)->camera;
+  const lkcalib::DatasetStream* color = imported.Find(lkcalib::StreamKind::kColor);
+  ASSERT_NE(color, nullptr);
+  EXPECT_DOUBLE_EQ(color->camera.fx, truth.fx);
+  EXPECT_DOUBLE_EQ(color->camera.cx, truth.cx);
+  EXPECT_EQ(color->camera.coefficients, truth.coefficients);
+  ASSERT_EQ(imported.poses.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    const lkcalib::ColorImage a = lkcalib::ReadColorPng(source.Path(source.poses[k].File("color")));
+    const lkcalib::ColorImage b =
+        lkcalib::ReadColorPng(imported.Path(imported.poses[k].File("color")));
+    EXPECT_TRUE(a.rgb == b.rgb) << "pose " << k;
+  }
 }
 
 }  // namespace

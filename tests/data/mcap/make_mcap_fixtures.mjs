@@ -15,6 +15,10 @@
 //   capture_lz4.mcap    poses 0-1, lz4 chunks, summary: through the index
 //   capture_chunks_unindexed.mcap  poses 0-1, uncompressed chunks, no summary: linear scan
 //   capture_unchunked.mcap         poses 0-1, messages in the data section: linear scan
+// With a colour capture and `--color` (build/src/lkcalib simulate --config ../color/sim.yaml
+// --out /tmp/cds; node make_mcap_fixtures.mjs /tmp/cds . --color), only:
+//   capture_color.mcap  3 poses, 1 frame each, plus the colour frame in bgr8 with its
+//                       CameraInfo (plumb_bob) on /camera/color/{image_raw,camera_info}
 import fs from "node:fs";
 import path from "node:path";
 import { McapWriter } from "@mcap/core";
@@ -72,22 +76,29 @@ bool do_rectify`,
 };
 const OFFSETS = [0.0, -0.002, 0.001, -0.3, 0.002];
 
-// A minimal YAML reader for the manifest's flow maps and pose list (the fields used here).
+// A minimal YAML reader for the manifest's streams and pose files (lkcalib-dataset/2: the
+// fields used here).
 function readManifest(folder) {
   const text = fs.readFileSync(path.join(folder, "dataset.yaml"), "utf8");
-  const flow = (key) => {
-    const line = text.split("\n").find((l) => l.startsWith(key + ":"));
-    const body = line.slice(line.indexOf("{") + 1, line.indexOf("}"));
-    return Object.fromEntries(body.split(",").map((kv) => kv.split(":").map((s) => s.trim()))
-      .map(([k, v]) => [k, Number(v)]));
+  const stream = (name) => {
+    const line = text.split("\n").find((l) => l.startsWith("  " + name + ": {kind:"));
+    if (!line) return null;
+    const body = line.slice(line.indexOf("{") + 1, line.lastIndexOf("}"));
+    const fields = {};
+    for (const m of body.matchAll(/(\w+): (\[[^\]]*\]|[^,]+)/g)) {
+      const value = m[2].trim();
+      fields[m[1]] = value.startsWith("[") ? value.slice(1, -1).split(",").map(Number)
+        : (Number.isNaN(Number(value)) ? value : Number(value));
+    }
+    return fields;
   };
   const poses = [];
   for (const line of text.split("\n")) {
-    const m = line.match(/^\s+(depth|laser): (\S+)/);
-    if (m && m[1] === "depth") poses.push({ depth: m[2] });
-    if (m && m[1] === "laser") poses[poses.length - 1].laser = m[2];
+    const m = line.match(/^\s+files: \{(.*)\}/);
+    if (!m) continue;
+    poses.push(Object.fromEntries(m[1].split(",").map((kv) => kv.split(":").map((s) => s.trim()))));
   }
-  return { camera: flow("depth_camera"), laser: flow("laser"), poses };
+  return { camera: stream("depth"), laser: stream("laser"), color: stream("color"), poses };
 }
 
 function stamp(t) {
@@ -109,7 +120,9 @@ async function writeFixture(out, manifest, folder, poseCount, frames, options) {
   for (const [topic, type] of [["/scan", "sensor_msgs/msg/LaserScan"],
     ["/camera/depth/image_raw", "sensor_msgs/msg/Image"],
     ["/camera/depth/camera_info", "sensor_msgs/msg/CameraInfo"],
-    ["/camera/rgb/image_raw", "sensor_msgs/msg/Image"]]) {
+    ["/camera/rgb/image_raw", "sensor_msgs/msg/Image"],
+    ...(options.color ? [["/camera/color/image_raw", "sensor_msgs/msg/Image"],
+      ["/camera/color/camera_info", "sensor_msgs/msg/CameraInfo"]] : [])]) {
     const schema = await writer.registerSchema({ name: type, encoding: "ros2msg",
       data: new TextEncoder().encode(DEFS[type]) });
     channels[topic] = await writer.registerChannel({ topic, schemaId: schema, messageEncoding: "cdr", metadata: new Map() });
@@ -156,6 +169,29 @@ async function writeFixture(out, manifest, folder, poseCount, frames, options) {
       header: header(start, "camera_rgb_optical_frame"), height: 1, width: 1, encoding: "rgb8",
       is_bigendian: 0, step: 3, data: new Uint8Array(3),
     });
+    if (options.color && pose.color) {
+      // The colour frame in bgr8 (the byte order most drivers publish), with its CameraInfo.
+      const c = manifest.color;
+      const image = pngjs.PNG.sync.read(fs.readFileSync(path.join(folder, pose.color)));
+      const bgr = new Uint8Array(image.width * image.height * 3);
+      for (let i = 0; i < image.width * image.height; ++i) {
+        bgr[3 * i] = image.data[4 * i + 2];
+        bgr[3 * i + 1] = image.data[4 * i + 1];
+        bgr[3 * i + 2] = image.data[4 * i];
+      }
+      const t = start + 0.005;
+      await add("/camera/color/camera_info", t, {
+        header: header(t, "camera_color_optical_frame"), height: c.height, width: c.width,
+        distortion_model: "plumb_bob", d: c.coefficients,
+        k: [c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1], r: [1, 0, 0, 0, 1, 0, 0, 0, 1],
+        p: [c.fx, 0, c.cx, 0, 0, c.fy, c.cy, 0, 0, 0, 1, 0], binning_x: 0, binning_y: 0,
+        roi: { x_offset: 0, y_offset: 0, height: 0, width: 0, do_rectify: false },
+      });
+      await add("/camera/color/image_raw", t, {
+        header: header(t, "camera_color_optical_frame"), height: image.height, width: image.width,
+        encoding: "bgr8", is_bigendian: 0, step: 3 * image.width, data: bgr,
+      });
+    }
     for (let s = 0; s < OFFSETS.length; ++s) {
       const t = start + 0.01 + s * 0.01;
       const invalid = [NaN, Infinity, laser.range_max + 1];
@@ -174,7 +210,7 @@ async function writeFixture(out, manifest, folder, poseCount, frames, options) {
   console.log(`wrote ${out} (${Buffer.concat(chunks).length} bytes)`);
 }
 
-const [folder, outDir] = process.argv.slice(2);
+const [folder, outDir, mode] = process.argv.slice(2);
 const manifest = readManifest(folder);
 await zstd.isLoaded;
 const indexed = { useStatistics: true, useSummaryOffsets: true, useChunks: true, useChunkIndex: true,
@@ -182,6 +218,13 @@ const indexed = { useStatistics: true, useSummaryOffsets: true, useChunks: true,
 const unindexed = { useStatistics: false, useSummaryOffsets: false, useChunks: true, useChunkIndex: false,
   useMessageIndex: false, repeatSchemas: false, repeatChannels: false, useAttachmentIndex: false,
   useMetadataIndex: false };
+if (mode === "--color") {
+  // capture_color.mcap: a colour capture (tests/data/color/sim.yaml), 3 poses, zstd, indexed.
+  await writeFixture(path.join(outDir, "capture_color.mcap"), manifest, folder, 3, 1, {
+    ...indexed, color: true,
+    compressChunk: (data) => ({ compression: "zstd", compressedData: Uint8Array.from(zstd.compress(data, 19)) }) });
+  process.exit(0);
+}
 await writeFixture(path.join(outDir, "capture_zstd.mcap"), manifest, folder, 5, 2, {
   ...indexed, compressChunk: (data) => ({ compression: "zstd", compressedData: Uint8Array.from(zstd.compress(data, 19)) }) });
 await writeFixture(path.join(outDir, "capture_lz4.mcap"), manifest, folder, 2, 1, {
