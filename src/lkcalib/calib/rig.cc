@@ -48,14 +48,19 @@ LinkDifference Loop(const RigLink links[3], double significance) {
                     links[kCameraFromLaser].transform, covariance, significance);
 }
 
+// The sum of a pose's squared laser residuals at x.
+double SquaredResiduals(const PoseObservation& pose, const RigidTransform& x) {
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : pose.points_in_laser) {
+    const double r = LaserResidualAt(pose, p, x).r;
+    sum += r * r;
+  }
+  return sum;
+}
+
 double PointSigma(const std::vector<PoseObservation>& observations, const RigidTransform& x) {
   double sum = 0.0;
-  for (const PoseObservation& pose : observations) {
-    for (const Eigen::Vector2d& p : pose.points_in_laser) {
-      const double r = LaserResidualAt(pose, p, x).r;
-      sum += r * r;
-    }
-  }
+  for (const PoseObservation& pose : observations) sum += SquaredResiduals(pose, x);
   return std::max(std::sqrt(sum / std::max(CountPoints(observations) - 6, 1)), 1e-12);
 }
 
@@ -79,12 +84,9 @@ RigLink LaserLink(const std::vector<PoseObservation>& observations, const std::s
 }
 
 double PoseRms(const PoseObservation& pose, const RigidTransform& x) {
-  double sum = 0.0;
-  for (const Eigen::Vector2d& p : pose.points_in_laser) {
-    const double r = LaserResidualAt(pose, p, x).r;
-    sum += r * r;
-  }
-  return pose.points_in_laser.empty() ? 0.0 : std::sqrt(sum / pose.points_in_laser.size());
+  return pose.points_in_laser.empty()
+             ? 0.0
+             : std::sqrt(SquaredResiduals(pose, x) / pose.points_in_laser.size());
 }
 
 std::string DifferenceProse(const LinkDifference& d) {

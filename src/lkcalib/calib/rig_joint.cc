@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "lkcalib/calib/cramer_rao_bound.h"
 #include "lkcalib/calib/plane_covariance.h"
 
 namespace lkcalib {
@@ -29,13 +30,12 @@ struct State {
   std::vector<Plane> planes;  // the shared poses' boards, depth frame
 };
 
-// Two unit vectors completing n to an orthonormal basis.
-Eigen::Matrix<double, 3, 2> TangentBasis(const Eigen::Vector3d& n) {
-  const Eigen::Vector3d seed =
-      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+// The tangent basis of n (calib/cramer_rao_bound.h's) as the two columns of a matrix.
+Eigen::Matrix<double, 3, 2> TangentColumns(const Eigen::Vector3d& n) {
+  Eigen::Vector3d b1, b2;
+  TangentBasis(n, &b1, &b2);
   Eigen::Matrix<double, 3, 2> basis;
-  basis.col(0) = n.cross(seed).normalized();
-  basis.col(1) = n.cross(basis.col(0));
+  basis << b1, b2;
   return basis;
 }
 
@@ -109,7 +109,7 @@ Accumulator Evaluate(const Problem& problem, const State& state) {
     const SharedPose& pose = problem.shared[s];
     const Plane& plane = state.planes[s];
     const Eigen::Vector3d& n = plane.normal;
-    const Eigen::Matrix<double, 3, 2> e = TangentBasis(n);
+    const Eigen::Matrix<double, 3, 2> e = TangentColumns(n);
     const int column = 12 + 3 * static_cast<int>(s);
     // The laser points on the plane.
     for (const Eigen::Vector2d& p : pose.depth->points_in_laser) {
@@ -159,7 +159,7 @@ State Step(const State& state, const Eigen::VectorXd& step) {
   next.cd.translation += step.segment<3>(9);
   for (size_t s = 0; s < state.planes.size(); ++s) {
     const Eigen::Vector3d& n = state.planes[s].normal;
-    const Eigen::Matrix<double, 3, 2> e = TangentBasis(n);
+    const Eigen::Matrix<double, 3, 2> e = TangentColumns(n);
     const Eigen::Vector3d u = e * step.segment<2>(12 + 3 * s);
     next.planes[s].normal = (ExpRotation(u) * n).normalized();
     next.planes[s].distance += step(12 + 3 * s + 2);
