@@ -185,6 +185,20 @@ bool RefineJointly(const std::vector<PoseObservation>& observations, double base
          joint->rotation.coeffs().allFinite();
 }
 
+// The eigen decomposition of `information` normalised to unit diagonal, so that its smallest
+// eigenvector is the least determined combination whatever the parameters' units.
+Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>> NormalisedEigen(
+    const Eigen::Matrix<double, 8, 8>& information) {
+  const Eigen::Matrix<double, 8, 1> scales = information.diagonal().cwiseMax(1e-300).cwiseSqrt();
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>>(
+      scales.cwiseInverse().asDiagonal() * information * scales.cwiseInverse().asDiagonal());
+}
+
+// Whether every combination is determined (the smallest normalised eigenvalue above 1e-12).
+bool Determined(const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>>& eigen) {
+  return eigen.eigenvalues()(0) > 1e-12;
+}
+
 // The jackknife over poses: the joint estimate without each pose in turn; the spread of
 // the eight parameters (rotation vector of R_j R^T in the depth frame, t, s, delta) is
 // (m - 1) / m sum (x_j - mean)(x_j - mean)^T. Unlike the residuals' covariance it sees each
@@ -195,13 +209,14 @@ bool RefineJointly(const std::vector<PoseObservation>& observations, double base
 // Tibshirani, "An Introduction to the Bootstrap", 1993, 11.5), exact for a linear problem,
 // where re-solving m folds made the solver m times slower than its own solution. False when
 // a fold leaves the parameters undetermined (its normalised information singular).
+// `jacobian` (DenseJacobian) and `information` (its J^T J) at the solution of `problem`.
 bool JackknifeCovariance(const std::vector<PoseObservation>& observations,
                          const SolverOptions& options, ceres::Problem* problem,
+                         const Eigen::MatrixXd& jacobian,
+                         const Eigen::Matrix<double, 8, 8>& information,
                          Eigen::Matrix<double, 8, 8>* covariance) {
-  const Eigen::MatrixXd jacobian = DenseJacobian(problem);
   std::vector<double> residuals;
   problem->Evaluate(ceres::Problem::EvaluateOptions(), nullptr, &residuals, nullptr, nullptr);
-  const Eigen::Matrix<double, 8, 8> information = jacobian.transpose() * jacobian;
   std::vector<Eigen::Matrix<double, 8, 1>> folds;
   Eigen::Index row = 0;
   for (const PoseObservation& pose : observations) {
@@ -212,12 +227,7 @@ bool JackknifeCovariance(const std::vector<PoseObservation>& observations,
     const Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(residuals.data() + row, rows);
     row += rows;
     const Eigen::Matrix<double, 8, 8> rest = information - j.transpose() * j;
-    const Eigen::Matrix<double, 8, 1> scales = rest.diagonal().cwiseMax(1e-300).cwiseSqrt();
-    const Eigen::Matrix<double, 8, 8> normalised =
-        scales.cwiseInverse().asDiagonal() * rest * scales.cwiseInverse().asDiagonal();
-    if (!(Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>>(normalised).eigenvalues()(0) >
-          1e-12))
-      return false;
+    if (!Determined(NormalisedEigen(rest))) return false;
     folds.push_back(rest.ldlt().solve(j.transpose() * r));
   }
   const int m = static_cast<int>(folds.size());
@@ -290,22 +300,18 @@ SolverOutcome Solve(const std::vector<PoseObservation>& observations,
   depth.constants = {baseline_focal};
 
   {
-    // Information in the eight parameters, normalised to unit diagonal so that its
-    // smallest eigenvector is the least determined combination whatever the units.
+    // Information in the eight parameters; its least determined combination.
     const Eigen::MatrixXd jacobian = DenseJacobian(&problem);
     const Eigen::Matrix<double, 8, 8> information = jacobian.transpose() * jacobian;
-    const Eigen::Matrix<double, 8, 1> scales = information.diagonal().cwiseMax(1e-300).cwiseSqrt();
-    const Eigen::Matrix<double, 8, 8> normalised =
-        scales.cwiseInverse().asDiagonal() * information * scales.cwiseInverse().asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>> eigen(normalised);
+    const auto eigen = NormalisedEigen(information);
     const Eigen::Matrix<double, 8, 1> weakest = eigen.eigenvectors().col(0);
-    if (!(eigen.eigenvalues()(0) > 1e-12)) {
+    if (!Determined(eigen)) {
       return SolverOutcome::Failure(
           "rt-depth: the poses cannot separate the depth unit's error from the extrinsic (" +
           capture + "): unobservable is " + DescribeDirection(weakest) + advice);
     }
     Eigen::Matrix<double, 8, 8> covariance;
-    if (!JackknifeCovariance(observations, options, &problem, &covariance)) {
+    if (!JackknifeCovariance(observations, options, &problem, jacobian, information, &covariance)) {
       return SolverOutcome::Failure(
           "rt-depth: without one of the poses the depth unit is undetermined (" + capture +
           "): least determined is " + DescribeDirection(weakest) + advice);
