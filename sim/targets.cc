@@ -33,7 +33,7 @@ bool TargetConfig::Check(std::string* error) const {
           "build time";
       return false;
     }
-    if (dictionary != "tag36h11" && dictionary != "tag25h9" && dictionary != "tag16h5") {
+    if (AprilTagFamilyCodes(dictionary) == 0) {
       *error =
           "target.dictionary: expected an AprilTag family for an aprilgrid (tag36h11, "
           "tag25h9 or tag16h5), got '" +
@@ -125,7 +125,7 @@ AlbedoFunction AprilgridAlbedo(const TargetConfig& config) {
   const BoardTarget board = BoardTargetOf(config);
   const int texels = 8;
   const GreyPicture drawing = DrawAprilgrid(board, texels);
-  const double texel = drawing.cols > 0 ? board.tag / (8.0 * texels) : 1.0;
+  const double texel = drawing.cols > 0 ? board.tag / drawing.tag_texels : 1.0;
   const double s0 = 0.5 * (config.width - drawing.cols * texel);
   const double top = 0.5 * (config.height + drawing.rows * texel);
   const double black = config.albedo_black, white = config.albedo_white;

@@ -52,6 +52,8 @@ int ArucoDictionaryIndex(const std::string& name) {
   return -1;
 }
 
+int AprilTagFamilyCodes(const std::string& name) { return CodesOf(kTagFamilies, name); }
+
 namespace {
 
 void Require(const YamlSection& section, const char* key, const std::string& kind) {
@@ -155,7 +157,7 @@ BoardTarget ParseTarget(const std::string& text, const std::string& source) {
     top.Get("tag", &target.tag, 1e-4, 1.0);
     top.Get("spacing", &target.spacing, 0.0, 10.0);
     top.Get("dictionary", &target.dictionary);
-    const int codes = CodesOf(kTagFamilies, target.dictionary);
+    const int codes = AprilTagFamilyCodes(target.dictionary);
     if (codes == 0)
       context.Fail("dictionary", "expected one of " + NamesOf(kTagFamilies) + ", got '" +
                                      target.dictionary + "'");

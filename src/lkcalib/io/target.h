@@ -46,6 +46,10 @@ const char* ToString(BoardTarget::Kind kind);  // "chessboard", "charuco", "apri
 // (DICT_4X4_50 = 0 ... DICT_APRILTAG_36h11 = 20); -1 for a name that is not one.
 int ArucoDictionaryIndex(const std::string& name);
 
+// The number of tags of a libapriltag family (tag36h11, tag25h9, tag16h5); 0 for a name that
+// is not one.
+int AprilTagFamilyCodes(const std::string& name);
+
 // InputError "FILE: FIELD: expected ..., got ..." on a bad file.
 BoardTarget ReadTarget(const std::string& path);
 BoardTarget ParseTarget(const std::string& text, const std::string& source);

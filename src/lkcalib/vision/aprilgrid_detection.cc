@@ -50,6 +50,7 @@ GreyPicture DrawAprilgrid(const BoardTarget& target, int texels) {
   const int gap = static_cast<int>(std::lround(target.spacing * side));
   const int border = (family->total_width - bits) / 2;
   GreyPicture picture;
+  picture.tag_texels = side;
   picture.rows = target.rows * side + (target.rows - 1) * gap;
   picture.cols = target.cols * side + (target.cols - 1) * gap;
   picture.pixels.assign(static_cast<size_t>(picture.rows) * picture.cols, 255);

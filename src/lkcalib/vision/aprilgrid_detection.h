@@ -34,6 +34,7 @@ bool DetectAprilgrid(const std::vector<std::uint8_t>& grey, int width, int heigh
 // A grey picture, row-major, white 255 and black 0.
 struct GreyPicture {
   int rows = 0, cols = 0;
+  int tag_texels = 0;  // an aprilgrid's: the side of a tag's black square, in texels
   std::vector<std::uint8_t> pixels;
   std::uint8_t at(int r, int c) const { return pixels[static_cast<size_t>(r) * cols + c]; }
 };
