@@ -5,11 +5,38 @@
 
 namespace lkcalib::sim {
 
+namespace {
+
+// One Embree device a thread, made by its first scene and released when the thread ends
+// (each scene holds a reference of its own, so a scene may outlive it). A device costs
+// about 0.3 ms to make: one a scene was a sweep trial's largest fixed cost after the
+// rays. One worker thread: the device is used from the caller's threads only, and
+// Embree's own BVH build threads would not change results but do compete for the cores.
+class ThreadDevice {
+ public:
+  ThreadDevice() : device_(rtcNewDevice("threads=1")) {}
+  ~ThreadDevice() {
+    if (device_ != nullptr) rtcReleaseDevice(device_);
+  }
+  ThreadDevice(const ThreadDevice&) = delete;
+  ThreadDevice& operator=(const ThreadDevice&) = delete;
+  RTCDevice get() const { return device_; }
+
+ private:
+  RTCDevice device_;
+};
+
+RTCDevice ThisThreadsDevice() {
+  thread_local const ThreadDevice device;
+  return device.get();
+}
+
+}  // namespace
+
 Scene::Scene() {
-  // One worker thread: the device is used from the caller's threads only, and Embree's
-  // own BVH build threads would not change results but do compete for the 2 cores.
-  device_ = rtcNewDevice("threads=1");
+  device_ = ThisThreadsDevice();
   if (device_ == nullptr) throw std::runtime_error("Embree: cannot create a device");
+  rtcRetainDevice(device_);
   scene_ = rtcNewScene(device_);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
 }

@@ -23,17 +23,21 @@ double Seconds(Clock::time_point since) {
 }
 
 // Pose j's correspondence from its simulated frame and scan, as ExtractDataset reads them
-// from the files (the true beam interval when the options ask for it).
-PoseExtraction ExtractSimulatedPose(int j, const sim::SimulatedPose& simulated,
+// from the files (the true beam interval when the options ask for it). The frame's depth
+// is lent to the image and given back (no copy).
+PoseExtraction ExtractSimulatedPose(int j, sim::SimulatedPose* simulated,
                                     const DepthIntrinsics& intrinsics,
                                     const ExtractionOptions& options) {
   DepthImage depth;
-  depth.width = simulated.frame.width;
-  depth.height = simulated.frame.height;
-  depth.values = simulated.frame.depth_mm;
+  depth.width = simulated->frame.width;
+  depth.height = simulated->frame.height;
+  depth.values.swap(simulated->frame.depth_mm);
   std::optional<std::array<int, 2>> beams;
-  if (options.use_ground_truth_beams) beams = simulated.laser_beams;
-  return ExtractPose(j, depth, intrinsics, simulated.roi, simulated.scan, beams, options);
+  if (options.use_ground_truth_beams) beams = simulated->laser_beams;
+  PoseExtraction extraction =
+      ExtractPose(j, depth, intrinsics, simulated->roi, simulated->scan, beams, options);
+  depth.values.swap(simulated->frame.depth_mm);
+  return extraction;
 }
 
 // Every method on the observations, each on its own (OnFailure::kContinue): one method's
@@ -98,21 +102,34 @@ Eigen::Matrix3d DepthPlaneInformation(const sim::SimulatedPose& pose,
     u1 = std::min(frame.width - 1, (*pose.roi->box)[2]);
     v1 = std::min(frame.height - 1, (*pose.roi->box)[3]);
   }
+  // The pixels' ray directions, a column's and a row's once; the six distinct entries of
+  // each h h^T / sigma^2 (the same quotients as Eigen's of the whole outer product).
+  std::vector<double> ray_x(static_cast<size_t>(std::max(0, u1 - u0 + 1)));
+  for (int u = u0; u <= u1; ++u) ray_x[u - u0] = (u - camera.cx) / camera.fx;
+  double sums[6] = {0, 0, 0, 0, 0, 0};
   for (int v = v0; v <= v1; ++v) {
+    const double ray_y = (v - camera.cy) / camera.fy;
     for (int u = u0; u <= u1; ++u) {
       const size_t i = static_cast<size_t>(v) * frame.width + u;
       if (!frame.target_mask[i] || !frame.depth_mm[i]) continue;
-      const Eigen::Vector3d ray((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0);
+      const Eigen::Vector3d ray(ray_x[u - u0], ray_y, 1.0);
       const double along = plane.normal.dot(ray);
       if (std::abs(along) < 1e-6) continue;
       const double z = plane.distance / along;
       if (!(z > 0)) continue;
       const Eigen::Vector3d point = z * ray;
       const double sigma = std::abs(along) * 1.425e-3 * z * z;
-      const Eigen::Vector3d h(b1.dot(point), b2.dot(point), -1.0);
-      information += h * h.transpose() / (sigma * sigma);
+      const double h0 = b1.dot(point), h1 = b2.dot(point), h2 = -1.0;
+      const double variance = sigma * sigma;
+      sums[0] += h0 * h0 / variance;
+      sums[1] += h0 * h1 / variance;
+      sums[2] += h0 * h2 / variance;
+      sums[3] += h1 * h1 / variance;
+      sums[4] += h1 * h2 / variance;
+      sums[5] += h2 * h2 / variance;
     }
   }
+  information << sums[0], sums[1], sums[2], sums[1], sums[3], sums[4], sums[2], sums[4], sums[5];
   return information;
 }
 
@@ -131,7 +148,7 @@ ExtractionResult ExtractSimulatedCapture(const sim::SimulationConfig& config,
   sim::SimulatedPose simulated;
   for (int j = 0; j < config.poses; ++j) {
     sim::SimulatePose(config, j, targets[j], outputs, &simulated);
-    PoseExtraction extraction = ExtractSimulatedPose(j, simulated, intrinsics, options);
+    PoseExtraction extraction = ExtractSimulatedPose(j, &simulated, intrinsics, options);
     std::vector<Eigen::Vector3d>().swap(extraction.cloud);
     if (extraction.ok) result.correspondences.poses.push_back(extraction.observation);
     result.poses.push_back(std::move(extraction));
@@ -161,7 +178,7 @@ TrialOutcome RunSimulatedTrial(const sim::SimulationConfig& config,
     sim::SimulatePose(config, j, targets[j], outputs, &simulated);
     outcome.render_s += Seconds(render_start);
     const Clock::time_point extract_start = Clock::now();
-    const PoseExtraction pose = ExtractSimulatedPose(j, simulated, intrinsics, extraction);
+    const PoseExtraction pose = ExtractSimulatedPose(j, &simulated, intrinsics, extraction);
     outcome.extract_s += Seconds(extract_start);
     if (!pose.ok) continue;
     observations.push_back(pose.observation);

@@ -28,20 +28,24 @@ std::vector<Eigen::Vector3d> BackProject(const DepthImage& depth, const DepthInt
   std::vector<Eigen::Vector3d> points;
   // A box needs no test per pixel: only its rows and columns are visited (same order).
   int u_begin = 0, v_begin = 0, u_end = depth.width, v_end = depth.height;
-  if (roi && roi->box) {
+  const bool box = roi && roi->box;
+  if (box) {
     u_begin = std::max(0, (*roi->box)[0]);
     v_begin = std::max(0, (*roi->box)[1]);
     u_end = std::min(depth.width, (*roi->box)[2] + 1);
     v_end = std::min(depth.height, (*roi->box)[3] + 1);
-    points.reserve(static_cast<size_t>(std::max(0, u_end - u_begin)) *
-                   static_cast<size_t>(std::max(0, v_end - v_begin)));
   }
+  points.reserve(static_cast<size_t>(std::max(0, u_end - u_begin)) *
+                 static_cast<size_t>(std::max(0, v_end - v_begin)));
+  const bool polygon = roi && !box;
   for (int v = v_begin; v < v_end; ++v) {
+    const std::uint16_t* const row = depth.values.data() + static_cast<size_t>(v) * depth.width;
+    const double y_factor = v - k.cy;
     for (int u = u_begin; u < u_end; ++u) {
-      const std::uint16_t value = depth.values[static_cast<size_t>(v) * depth.width + u];
-      if (value == 0 || (roi && !roi->Contains(u, v))) continue;
+      const std::uint16_t value = row[u];
+      if (value == 0 || (polygon && !roi->Contains(u, v))) continue;
       const double z = value * k.depth_scale;
-      points.emplace_back(z * (u - k.cx) / k.fx, z * (v - k.cy) / k.fy, z);
+      points.emplace_back(z * (u - k.cx) / k.fx, z * y_factor / k.fy, z);
     }
   }
   return points;
@@ -49,15 +53,31 @@ std::vector<Eigen::Vector3d> BackProject(const DepthImage& depth, const DepthInt
 
 PlaneFit FitPlaneLeastSquares(const std::vector<Eigen::Vector3d>& points,
                               const std::vector<int>& members) {
-  // The plane through their centroid normal to the direction of least spread.
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (int index : members) centroid += points[index];
-  centroid /= static_cast<double>(members.size());
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  // The plane through their centroid normal to the direction of least spread. The sums are
+  // Eigen's (centroid += p; scatter += q q^T, entry by entry) in the same order, the six
+  // distinct entries of the symmetric scatter only.
+  double cx = 0, cy = 0, cz = 0;
   for (int index : members) {
-    const Eigen::Vector3d q = points[index] - centroid;
-    scatter += q * q.transpose();
+    const Eigen::Vector3d& p = points[index];
+    cx += p.x();
+    cy += p.y();
+    cz += p.z();
   }
+  const double count = static_cast<double>(members.size());
+  const Eigen::Vector3d centroid(cx / count, cy / count, cz / count);
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  for (int index : members) {
+    const Eigen::Vector3d& p = points[index];
+    const double qx = p.x() - centroid.x(), qy = p.y() - centroid.y(), qz = p.z() - centroid.z();
+    xx += qx * qx;
+    xy += qx * qy;
+    xz += qx * qz;
+    yy += qy * qy;
+    yz += qy * qz;
+    zz += qz * qz;
+  }
+  Eigen::Matrix3d scatter;
+  scatter << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
   const Eigen::Vector3d normal = solver.eigenvectors().col(0).normalized();
   PlaneFit fit;
@@ -110,6 +130,7 @@ std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& point
       const Eigen::Vector3d normal = coefficients.head<3>().cast<double>();
       const double norm = normal.norm();
       if (norm > 0) {
+        inliers.indices.reserve(points.size());
         for (size_t i = 0; i < points.size(); ++i) {
           const double distance = std::abs(normal.dot(points[i]) + coefficients(3)) / norm;
           if (distance <= options.distance_threshold)
@@ -123,7 +144,7 @@ std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& point
   PlaneFit fit = FitPlaneLeastSquares(points, inliers.indices);
   fit.num_points = static_cast<int>(points.size());
   fit.inlier_ratio = static_cast<double>(fit.num_inliers) / fit.num_points;
-  if (inlier_indices) inlier_indices->assign(inliers.indices.begin(), inliers.indices.end());
+  if (inlier_indices) inlier_indices->swap(inliers.indices);
   return fit;
 }
 
@@ -131,18 +152,20 @@ std::optional<PlaneFit> FitTargetPlane(const std::vector<Eigen::Vector3d>& point
                                        const PlaneExtractionOptions& options,
                                        std::vector<int>* inliers) {
   const double min_cosine = std::cos(options.max_view_angle_deg * 3.14159265358979323846 / 180.0);
-  std::vector<int> remaining(points.size());
-  for (size_t i = 0; i < points.size(); ++i) remaining[i] = static_cast<int>(i);
+  // The points still unexplained: in the first round all of them (no copy); after it, their
+  // indices into `points` and a copy of them for RANSAC.
+  std::vector<int> remaining;
+  std::vector<Eigen::Vector3d> subset;
   std::optional<PlaneFit> best;
   std::vector<int> best_inliers;
+  std::vector<int> found;
   for (int round = 0; round < options.max_planes; ++round) {
+    const bool all = round == 0;
+    const size_t left = all ? points.size() : remaining.size();
     // No later plane can have more inliers than the points left: the best stays best.
-    if (best && static_cast<int>(remaining.size()) <= best->num_inliers) break;
-    std::vector<Eigen::Vector3d> subset;
-    subset.reserve(remaining.size());
-    for (int index : remaining) subset.push_back(points[index]);
-    std::vector<int> found;
-    const std::optional<PlaneFit> fit = FitPlaneRansac(subset, options, &found);
+    if (best && static_cast<int>(left) <= best->num_inliers) break;
+    const std::vector<Eigen::Vector3d>& current = all ? points : subset;
+    const std::optional<PlaneFit> fit = FitPlaneRansac(current, options, &found);
     if (!fit) break;
     const double facing = std::abs(fit->plane_in_depth.normal.dot(fit->centroid.normalized()));
     if (facing >= min_cosine && (!best || fit->num_inliers > best->num_inliers)) {
@@ -150,15 +173,24 @@ std::optional<PlaneFit> FitTargetPlane(const std::vector<Eigen::Vector3d>& point
       best->num_points = static_cast<int>(points.size());
       best->inlier_ratio = static_cast<double>(best->num_inliers) / best->num_points;
       best_inliers.clear();
-      for (int i : found) best_inliers.push_back(remaining[i]);
+      for (int i : found) best_inliers.push_back(all ? i : remaining[i]);
     }
-    std::vector<char> taken(subset.size(), 0);
+    // The next round's points, unless there is none or it could not beat the best.
+    const size_t next_left = left - found.size();
+    if (round + 1 >= options.max_planes ||
+        (best && static_cast<int>(next_left) <= best->num_inliers))
+      break;
+    std::vector<char> taken(left, 0);
     for (int i : found) taken[i] = 1;
     std::vector<int> next;
-    for (size_t i = 0; i < remaining.size(); ++i) {
-      if (!taken[i]) next.push_back(remaining[i]);
+    next.reserve(next_left);
+    for (size_t i = 0; i < left; ++i) {
+      if (!taken[i]) next.push_back(all ? static_cast<int>(i) : remaining[i]);
     }
     remaining.swap(next);
+    subset.clear();
+    subset.reserve(remaining.size());
+    for (int index : remaining) subset.push_back(points[index]);
   }
   if (best && inliers) {
     // Already ascending (taken in index order from an ascending list): sorted only if not.

@@ -90,6 +90,7 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
   const TargetDirection target(target_centroid_in_depth);
   double best_score = std::numeric_limits<double>::infinity();
   std::optional<std::array<int, 2>> best;
+  std::vector<double> xs, ys;
   for (int round = 0; round < 12 && static_cast<int>(remaining.size()) >= options.min_points;
        ++round) {
     // RANSAC for the line with most inliers among the remaining points: each hypothesis
@@ -97,6 +98,14 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
     const auto is_inlier = [&](size_t i, const Eigen::Vector2d& p, const Eigen::Vector2d& normal) {
       return std::abs((remaining[i].second - p).dot(normal)) < options.ransac_threshold;
     };
+    // The hypotheses are counted on the points' coordinates in two arrays (the same
+    // arithmetic as is_inlier's, (x - p_x) n_x + (y - p_y) n_y, in a loop that vectorises).
+    xs.resize(remaining.size());
+    ys.resize(remaining.size());
+    for (size_t i = 0; i < remaining.size(); ++i) {
+      xs[i] = remaining[i].second.x();
+      ys[i] = remaining[i].second.y();
+    }
     size_t best_count = 0;
     Eigen::Vector2d best_p = Eigen::Vector2d::Zero(), best_normal = Eigen::Vector2d::Zero();
     for (int iteration = 0; iteration < options.ransac_iterations; ++iteration) {
@@ -106,8 +115,13 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
       if ((q - p).norm() < 1e-3) continue;
       const Eigen::Vector2d direction = (q - p).normalized();
       const Eigen::Vector2d normal(-direction.y(), direction.x());
+      const double p_x = p.x(), p_y = p.y(), n_x = normal.x(), n_y = normal.y();
+      const double threshold = options.ransac_threshold;
+      const double* const x = xs.data();
+      const double* const y = ys.data();
       size_t count = 0;
-      for (size_t i = 0; i < remaining.size(); ++i) count += is_inlier(i, p, normal) ? 1 : 0;
+      for (size_t i = 0; i < xs.size(); ++i)
+        count += std::abs((x[i] - p_x) * n_x + (y[i] - p_y) * n_y) < threshold ? 1 : 0;
       if (count > best_count) best_count = count, best_p = p, best_normal = normal;
     }
     std::vector<int> best_inliers;
