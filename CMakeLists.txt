@@ -9,6 +9,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# No fused multiply-add, ever: the code paths chosen at run time for the CPU (AVX-512 tiles,
+# AVX2 clones) must give the portable path's bits, and x86-64's baseline has no FMA to fuse
+# into, so this changes nothing there (docs/design.md, "Determinism").
+add_compile_options(-ffp-contract=off)
+
 option(LKCALIB_WITH_IPOPT "Build the rt-ipopt solver (coinor-libipopt-dev)" ON)
 option(LKCALIB_WITH_EMBREE "Build the simulator in sim/ (libembree-dev)" ON)
 option(LKCALIB_BUILD_TESTS "Build the GoogleTest suite" ON)

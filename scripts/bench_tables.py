@@ -38,6 +38,9 @@ def load():
                 continue
             name = entry.get("run_name", entry.get("name"))
             entry["ms"] = entry["real_time"] * TO_MS[entry.get("time_unit", "ns")]
+            # The yardstick runs in two binaries: each binary's own is kept apart.
+            if name == "BM_EmbreeBareIntersect16" and binary != "sim_benchmark":
+                name = binary + ":" + name
             runs[name] = entry
     return runs
 
@@ -127,8 +130,11 @@ def tables(runs, m):
     out.append("|---|---|---|")
     parts = ", ".join("%s %s" % (key[:-2], ms(1e3 * trial[key]))
                       for key in ("render_s", "extract_s", "bound_s", "solve_s") if key in trial)
+    trial_bare = get(runs, "trial_benchmark:BM_EmbreeBareIntersect16")["ms"]
     out.append("| `BM_SimulatedTrial16Poses` (render, extract, bound, every method; %s) | %s | "
-               "%.2f × 16 bare frames |" % (parts, ms(trial["ms"]), trial["ms"] / (16 * bare)))
+               "%.2f × 16 bare frames |" % (parts, ms(trial["ms"]), trial["ms"] / (16 * trial_bare)))
+    out.append("| `BM_EmbreeBareIntersect16` in this binary (the yardstick of the ratio above, "
+               "run interleaved with the trial) | %s | |" % ms(trial_bare))
     out.append("| `BM_AnalyticTrial16Poses` (analytic correspondences, the paper's methods) | "
                "%s | |" % ms(get(runs, "BM_AnalyticTrial16Poses")["ms"]))
     if "BM_SmokeSweep" in runs:

@@ -3,6 +3,7 @@ add_library(lkcalib_sim
   scene.cc
   targets.cc
   kinect_model.cc
+  kinect_tile_avx512.cc
   laser_model.cc
   simulation_config.cc
   simulator.cc

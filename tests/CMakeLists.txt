@@ -36,7 +36,11 @@ lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wa
 lkcalib_test(sensor_test sensor/pinhole_camera_test.cc sensor/laser_noise_test.cc)
 target_link_libraries(sensor_test PRIVATE opencv_calib3d)
 lkcalib_test(extraction_test extraction/extraction_test.cc extraction/floor_plane_test.cc
-             extraction/target_search_test.cc)
+             extraction/target_search_test.cc extraction/pcl_plane_model_test.cc)
+# PclPlaneModel's count against PCL's own.
+target_include_directories(extraction_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(extraction_test PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(extraction_test PRIVATE pcl_common pcl_sample_consensus)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc
              io/dataset_test.cc io/camera_info_yaml_test.cc io/target_test.cc io/color_png_test.cc
              io/calibration_export_test.cc io/yaml_section_test.cc io/prior_file_test.cc)
@@ -88,8 +92,8 @@ if(LKCALIB_HAVE_EMBREE)
   add_dependencies(record_cli_test lkcalib-scip2-emulator lkcalib-fakenect-dump)
   # The colour camera's end-to-end tests simulate 48 poses a camera (30 s for three
   # cameras here; several times that under the sanitizers).
-  lkcalib_test(sim_test sim/kinect_model_test.cc sim/laser_model_test.cc sim/simulator_test.cc
-               sim/color_camera_test.cc PROPERTIES TIMEOUT 900)
+  lkcalib_test(sim_test sim/kinect_model_test.cc sim/kinect_tile_test.cc sim/laser_model_test.cc
+               sim/simulator_test.cc sim/color_camera_test.cc PROPERTIES TIMEOUT 900)
   # The sensor report (experiments/sensors.yaml) against its tolerances and results/sensors/.
   lkcalib_test(sensor_report_test experiments/sensor_report_test.cc)
   # The fusion experiment (experiments/fusion*.yaml) against issue 13 and results/fusion*/.

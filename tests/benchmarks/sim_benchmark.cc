@@ -4,49 +4,17 @@
 // model; BM_EmbreeBareIntersect16: the same rays with bare rtcIntersect16. Goal: the
 // model costs at most 25 % on top. BM_LaserScan: one 682-beam scan, goal well under 1 ms.
 #include <benchmark/benchmark.h>
-#include <pmmintrin.h>
-#include <xmmintrin.h>
 
+#include "bare_frame.h"
 #include "sim/simulator.h"
 
 namespace lkcalib::sim {
 namespace {
 
-struct Fixture {
-  SimulationConfig config;  // the paper's chessboard capture
-  Scene scene;
-  RigidTransform world_from_depth;
-  Fixture()
-      : config(ReadSimulationConfig(std::string(LKCALIB_SOURCE_DIR) +
-                                    "/experiments/sim/paper_chessboard.yaml")) {
-    const std::vector<RigidTransform> poses = SampleTargetPoses(
-        1, config.sampler, config.target, config.rig, config.depth_camera, /*seed=*/3);
-    BuildCalibrationScene(config, poses[0], &scene);
-    world_from_depth = config.rig.depth_from_laser.Inverse();
-  }
-};
-
-Fixture& Shared() {
-  static Fixture fixture;
-  return fixture;
-}
-
-void SetFlushToZero() {
-  _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-  _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-}
-
-void BM_EmbreeBareIntersect16(benchmark::State& state) {
-  SetFlushToZero();
-  Fixture& f = Shared();
-  std::vector<float> distances;
-  for (auto _ : state) {
-    CastBareDepthRays(f.scene, f.world_from_depth, f.config.depth_camera, &distances);
-    benchmark::DoNotOptimize(distances.data());
-  }
-  state.counters["rays/s"] =
-      benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
-}
+using bench::BM_EmbreeBareIntersect16;
+using bench::SetFlushToZero;
+using Fixture = bench::PaperFrame;
+Fixture& Shared() { return bench::SharedPaperFrame(); }
 
 // The paper config's sensor model producing the depth image. Argument 0: as is; 1: without
 // lateral jitter (its rays are then exactly the bare benchmark's), to show what the jitter

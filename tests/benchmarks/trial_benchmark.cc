@@ -8,11 +8,13 @@
 // BM_SmokeSweep: experiments/sweeps/smoke.yaml whole (12 trials) on one thread into a fresh
 // folder, as `lkcalib sweep --threads 1` runs it (config, trials, SQLite, the output
 // files); the counter `trials` says how many, so that a trial's share is time / trials.
+// BM_EmbreeBareIntersect16: bare_frame.h's yardstick, the trial's ratio is to it.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <filesystem>
 
+#include "bare_frame.h"
 #include "lkcalib/calib/registry.h"
 #include "lkcalib/experiment/sweep.h"
 #include "lkcalib/experiment/trial.h"
@@ -84,6 +86,12 @@ void BM_SmokeSweep(benchmark::State& state) {
   state.counters["trials"] = trials;
 }
 BENCHMARK(BM_SmokeSweep)->Unit(benchmark::kMillisecond);
+
+// The yardstick, in this binary too: the trial's ratio to 16 bare frames is taken within
+// one interleaved run.
+BENCHMARK(sim::bench::BM_EmbreeBareIntersect16)
+    ->Name("BM_EmbreeBareIntersect16")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lkcalib

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lkcalib/extraction/pcl_plane_model.h"
+
 namespace lkcalib {
 
 bool PlaneExtractionOptions::Check(std::string* error) const {
@@ -110,8 +112,8 @@ std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& point
   // no coefficient optimisation) runs them, without linking pcl_segmentation (and what it
   // pulls in: ~70 ms at start-up). Deterministic: the model and the sampler are seeded
   // with a fixed value unless asked for random seeds, which we never do.
-  pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(
-      new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud, /*random=*/false));
+  // (PclPlaneModel: PCL's plane model, its inlier count without a store stall.)
+  PclPlaneModel::Ptr model(new PclPlaneModel(cloud, /*random=*/false));
   pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, options.distance_threshold);
   ransac.setMaxIterations(options.max_iterations);
   struct {
