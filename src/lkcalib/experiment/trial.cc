@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <map>
 
 #include "lkcalib/calib/cramer_rao_bound.h"
@@ -84,6 +85,30 @@ std::vector<MethodTrial> SolveAll(const std::vector<PoseObservation>& observatio
   return trials;
 }
 
+// One image row of DepthPlaneInformation: for each pixel on the target with a depth, its
+// point on the true plane along its ray (z = d / (n . ray)), h = (b1 . p, b2 . p) and the
+// weight 1 / sigma^2 (sigma = |n . ray| 1.425e-3 z^2), and whether it counts (on the
+// target, a depth, the ray not parallel to the plane, in front). Eigen's 3-vector dot
+// sums (a0 b0 + a1 b1) + a2 b2, as here. Built for AVX-512 too and chosen at run time
+// (no FMA: the same bits).
+__attribute__((target_clones("avx512f", "default"))) void PlaneInformationRow(
+    int columns, const std::uint8_t* __restrict mask, const std::uint16_t* __restrict depth,
+    const double* __restrict ray_x, double ray_y, const double* __restrict normal, double distance,
+    const double* __restrict b1, const double* __restrict b2, double* __restrict h0,
+    double* __restrict h1, double* __restrict weight, std::uint8_t* __restrict counts) {
+  for (int k = 0; k < columns; ++k) {
+    const double along = (normal[0] * ray_x[k] + normal[1] * ray_y) + normal[2] * 1.0;
+    const double z = distance / along;
+    const double x = z * ray_x[k], y = z * ray_y, depth_z = z * 1.0;
+    const double sigma = std::abs(along) * 1.425e-3 * z * z;
+    h0[k] = (b1[0] * x + b1[1] * y) + b1[2] * depth_z;
+    h1[k] = (b2[0] * x + b2[1] * y) + b2[2] * depth_z;
+    weight[k] = 1.0 / (sigma * sigma);
+    counts[k] = static_cast<std::uint8_t>((mask[k] != 0) & (depth[k] != 0) &
+                                          (std::abs(along) >= 1e-6) & (z > 0));
+  }
+}
+
 // Information of a plane (two tangent normal directions, then the distance) from the
 // depth points of the target: each pixel's depth has sigma_z = 1.425e-3 z^2 (the model's
 // anchor, results/sensors/), which moves the point along its ray.
@@ -103,30 +128,28 @@ Eigen::Matrix3d DepthPlaneInformation(const sim::SimulatedPose& pose,
     v1 = std::min(frame.height - 1, (*pose.roi->box)[3]);
   }
   // The pixels' ray directions, a column's and a row's once; the six distinct entries of
-  // each h h^T / sigma^2 (the same quotients as Eigen's of the whole outer product).
-  std::vector<double> ray_x(static_cast<size_t>(std::max(0, u1 - u0 + 1)));
+  // each h h^T / sigma^2 with h = (b1 . p, b2 . p, -1), summed in pixel order.
+  const int columns = std::max(0, u1 - u0 + 1);
+  std::vector<double> ray_x(columns), h0(columns), h1(columns), weight(columns);
+  std::vector<std::uint8_t> counts(columns);
   for (int u = u0; u <= u1; ++u) ray_x[u - u0] = (u - camera.cx) / camera.fx;
+  const double normal[3] = {plane.normal.x(), plane.normal.y(), plane.normal.z()};
+  const double t1[3] = {b1.x(), b1.y(), b1.z()}, t2[3] = {b2.x(), b2.y(), b2.z()};
   double sums[6] = {0, 0, 0, 0, 0, 0};
   for (int v = v0; v <= v1; ++v) {
-    const double ray_y = (v - camera.cy) / camera.fy;
-    for (int u = u0; u <= u1; ++u) {
-      const size_t i = static_cast<size_t>(v) * frame.width + u;
-      if (!frame.target_mask[i] || !frame.depth_mm[i]) continue;
-      const Eigen::Vector3d ray(ray_x[u - u0], ray_y, 1.0);
-      const double along = plane.normal.dot(ray);
-      if (std::abs(along) < 1e-6) continue;
-      const double z = plane.distance / along;
-      if (!(z > 0)) continue;
-      const Eigen::Vector3d point = z * ray;
-      const double sigma = std::abs(along) * 1.425e-3 * z * z;
-      const double h0 = b1.dot(point), h1 = b2.dot(point), h2 = -1.0;
-      const double variance = sigma * sigma;
-      sums[0] += h0 * h0 / variance;
-      sums[1] += h0 * h1 / variance;
-      sums[2] += h0 * h2 / variance;
-      sums[3] += h1 * h1 / variance;
-      sums[4] += h1 * h2 / variance;
-      sums[5] += h2 * h2 / variance;
+    const size_t row = static_cast<size_t>(v) * frame.width + u0;
+    PlaneInformationRow(columns, frame.target_mask.data() + row, frame.depth_mm.data() + row,
+                        ray_x.data(), (v - camera.cy) / camera.fy, normal, plane.distance, t1, t2,
+                        h0.data(), h1.data(), weight.data(), counts.data());
+    for (int k = 0; k < columns; ++k) {
+      if (!counts[k]) continue;
+      const double w0 = h0[k] * weight[k], w1 = h1[k] * weight[k];
+      sums[0] += h0[k] * w0;
+      sums[1] += h1[k] * w0;
+      sums[2] -= w0;
+      sums[3] += h1[k] * w1;
+      sums[4] -= w1;
+      sums[5] += weight[k];
     }
   }
   information << sums[0], sums[1], sums[2], sums[1], sums[3], sums[4], sums[2], sums[4], sums[5];

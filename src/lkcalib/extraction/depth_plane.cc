@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "lkcalib/extraction/pcl_plane_model.h"
@@ -25,6 +26,40 @@ bool PlaneExtractionOptions::Check(std::string* error) const {
   return true;
 }
 
+namespace {
+
+// One row's pixels back-projected, valid or not (the caller keeps the valid ones): z = value
+// x scale, x = z (u - c_u) / f_u, y = z (v - c_v) / f_v. Built for AVX-512 too and chosen
+// at run time (the same IEEE operations a lane: the same bits).
+__attribute__((target_clones("avx512f", "default"))) void BackProjectRow(
+    const std::uint16_t* __restrict values, int columns, int u_begin, int v, double depth_scale,
+    double cx, double cy, double fx, double fy, double* __restrict x, double* __restrict y,
+    double* __restrict z) {
+  const double y_factor = v - cy;
+  for (int i = 0; i < columns; ++i) {
+    const double depth = values[i] * depth_scale;
+    z[i] = depth;
+    x[i] = depth * (u_begin + i - cx) / fx;
+    y[i] = depth * y_factor / fy;
+  }
+}
+
+// Whether each point is within `threshold` of the plane a x + b y + c z + w = 0 as PCL's
+// model measures it, |(a, b, c) . p + w| / |(a, b, c)| (Eigen's dot of a 3-vector sums
+// (a x + b y) + c z). Built for AVX-512 too and chosen at run time (the same bits).
+__attribute__((target_clones("avx512f", "default"))) void NearPlane(const double* __restrict points,
+                                                                    size_t count, double a,
+                                                                    double b, double c, double w,
+                                                                    double norm, double threshold,
+                                                                    std::uint8_t* __restrict near) {
+  for (size_t i = 0; i < count; ++i) {
+    const double* p = points + 3 * i;
+    near[i] = std::abs((a * p[0] + b * p[1]) + c * p[2] + w) / norm <= threshold ? 1 : 0;
+  }
+}
+
+}  // namespace
+
 std::vector<Eigen::Vector3d> BackProject(const DepthImage& depth, const DepthIntrinsics& k,
                                          const std::optional<RegionOfInterest>& roi) {
   std::vector<Eigen::Vector3d> points;
@@ -40,16 +75,23 @@ std::vector<Eigen::Vector3d> BackProject(const DepthImage& depth, const DepthInt
   points.reserve(static_cast<size_t>(std::max(0, u_end - u_begin)) *
                  static_cast<size_t>(std::max(0, v_end - v_begin)));
   const bool polygon = roi && !box;
+  const int columns = std::max(0, u_end - u_begin);
+  std::vector<double> xs(columns), ys(columns), zs(columns);
+  // Every pixel's point is written at `kept`, which moves on only past a valid one.
+  points.resize(points.capacity());
+  size_t kept = 0;
   for (int v = v_begin; v < v_end; ++v) {
     const std::uint16_t* const row = depth.values.data() + static_cast<size_t>(v) * depth.width;
-    const double y_factor = v - k.cy;
-    for (int u = u_begin; u < u_end; ++u) {
-      const std::uint16_t value = row[u];
-      if (value == 0 || (polygon && !roi->Contains(u, v))) continue;
-      const double z = value * k.depth_scale;
-      points.emplace_back(z * (u - k.cx) / k.fx, z * y_factor / k.fy, z);
+    BackProjectRow(row + u_begin, columns, u_begin, v, k.depth_scale, k.cx, k.cy, k.fx, k.fy,
+                   xs.data(), ys.data(), zs.data());
+    Eigen::Vector3d* const out = points.data();
+    for (int i = 0; i < columns; ++i) {
+      out[kept] = Eigen::Vector3d(xs[i], ys[i], zs[i]);
+      const bool valid = row[u_begin + i] != 0 && (!polygon || roi->Contains(u_begin + i, v));
+      kept += valid ? 1 : 0;
     }
   }
+  points.resize(kept);
   return points;
 }
 
@@ -132,11 +174,13 @@ std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& point
       const Eigen::Vector3d normal = coefficients.head<3>().cast<double>();
       const double norm = normal.norm();
       if (norm > 0) {
+        static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "packed points");
+        std::vector<std::uint8_t> near(points.size());
+        NearPlane(points.data()->data(), points.size(), normal.x(), normal.y(), normal.z(),
+                  coefficients(3), norm, options.distance_threshold, near.data());
         inliers.indices.reserve(points.size());
         for (size_t i = 0; i < points.size(); ++i) {
-          const double distance = std::abs(normal.dot(points[i]) + coefficients(3)) / norm;
-          if (distance <= options.distance_threshold)
-            inliers.indices.push_back(static_cast<int>(i));
+          if (near[i]) inliers.indices.push_back(static_cast<int>(i));
         }
       }
     }

@@ -80,6 +80,18 @@ struct TargetDirection {
   }
 };
 
+// How many points (x, y) are within `threshold` of the line through p with unit normal n:
+// |(x - p_x) n_x + (y - p_y) n_y| < threshold, is_inlier's arithmetic. Built for AVX-512
+// too and chosen at run time (no FMA: the same count).
+__attribute__((target_clones("avx512f", "default"))) size_t CountNearLine(
+    const double* __restrict x, const double* __restrict y, size_t n, double p_x, double p_y,
+    double n_x, double n_y, double threshold) {
+  size_t count = 0;
+  for (size_t i = 0; i < n; ++i)
+    count += std::abs((x[i] - p_x) * n_x + (y[i] - p_y) * n_y) < threshold ? 1 : 0;
+  return count;
+}
+
 }  // namespace
 
 std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
@@ -98,8 +110,7 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
     const auto is_inlier = [&](size_t i, const Eigen::Vector2d& p, const Eigen::Vector2d& normal) {
       return std::abs((remaining[i].second - p).dot(normal)) < options.ransac_threshold;
     };
-    // The hypotheses are counted on the points' coordinates in two arrays (the same
-    // arithmetic as is_inlier's, (x - p_x) n_x + (y - p_y) n_y, in a loop that vectorises).
+    // The hypotheses are counted on the points' coordinates in two arrays (CountNearLine).
     xs.resize(remaining.size());
     ys.resize(remaining.size());
     for (size_t i = 0; i < remaining.size(); ++i) {
@@ -115,13 +126,8 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
       if ((q - p).norm() < 1e-3) continue;
       const Eigen::Vector2d direction = (q - p).normalized();
       const Eigen::Vector2d normal(-direction.y(), direction.x());
-      const double p_x = p.x(), p_y = p.y(), n_x = normal.x(), n_y = normal.y();
-      const double threshold = options.ransac_threshold;
-      const double* const x = xs.data();
-      const double* const y = ys.data();
-      size_t count = 0;
-      for (size_t i = 0; i < xs.size(); ++i)
-        count += std::abs((x[i] - p_x) * n_x + (y[i] - p_y) * n_y) < threshold ? 1 : 0;
+      const size_t count = CountNearLine(xs.data(), ys.data(), xs.size(), p.x(), p.y(), normal.x(),
+                                         normal.y(), options.ransac_threshold);
       if (count > best_count) best_count = count, best_p = p, best_normal = normal;
     }
     std::vector<int> best_inliers;
