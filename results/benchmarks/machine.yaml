@@ -1,5 +1,5 @@
 # The machine and revision of the runs in this folder (scripts/bench).
-date: 2026-12-17T13:29:27Z
-revision: 4bb91c4
+date: 2026-12-17T19:55:15Z
+revision: 8f07030
 cpu: "Intel(R) Xeon(R) Processor"
 cores: 2
