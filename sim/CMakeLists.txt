@@ -4,6 +4,7 @@ add_library(lkcalib_sim
   targets.cc
   kinect_model.cc
   kinect_tile_avx512.cc
+  depth_rays.cc
   laser_model.cc
   simulation_config.cc
   simulator.cc

@@ -8,91 +8,17 @@
 #include <thread>
 
 #include "sim/counter_random.h"
+#include "sim/depth_rays.h"
 #include "sim/kinect_tile.h"
 
 namespace lkcalib::sim {
-namespace {
 
-constexpr int kTile = 4;  // 4x4 = 16 rays, one rtcIntersect16
-
-struct RayTile {
-  RTCRayHit16 rayhit;
-  alignas(64) int valid[16];
-};
-
-// Fills a 4x4 tile of primary rays at pixel (u0, v0); direction z = 1 in the depth frame
-// so that the hit distance is the depth z. Jitter offsets in px, or null.
-inline void FillTile(const RigidTransform& world_from_depth, const DepthCameraConfig& config,
-                     int u0, int v0, const float* jitter_u, const float* jitter_v, RayTile* tile) {
-  const Eigen::Matrix3f rotation = world_from_depth.rotation.cast<float>();
-  const Eigen::Vector3f origin = world_from_depth.translation.cast<float>();
-  // Rays through the unit's true pinhole (its own focal length when set).
-  const float inv_fx = static_cast<float>(1.0 / (config.unit_fx > 0 ? config.unit_fx : config.fx));
-  const float inv_fy = static_cast<float>(1.0 / (config.unit_fy > 0 ? config.unit_fy : config.fy));
-  RTCRay16& ray = tile->rayhit.ray;
-  for (int i = 0; i < 16; ++i) {
-    const int u = u0 + i % kTile, v = v0 + i / kTile;
-    tile->valid[i] = (u < config.width && v < config.height) ? -1 : 0;
-    const float du = jitter_u ? jitter_u[i] : 0.0f, dv = jitter_v ? jitter_v[i] : 0.0f;
-    const Eigen::Vector3f direction_in_depth((u + du - static_cast<float>(config.cx)) * inv_fx,
-                                             (v + dv - static_cast<float>(config.cy)) * inv_fy,
-                                             1.0f);
-    const Eigen::Vector3f direction = rotation * direction_in_depth;
-    ray.org_x[i] = origin.x();
-    ray.org_y[i] = origin.y();
-    ray.org_z[i] = origin.z();
-    ray.dir_x[i] = direction.x();
-    ray.dir_y[i] = direction.y();
-    ray.dir_z[i] = direction.z();
-    ray.tnear[i] = 0.0f;
-    ray.tfar[i] = std::numeric_limits<float>::infinity();
-    ray.mask[i] = 0xFFFFFFFFu;
-    ray.time[i] = 0.0f;
-    ray.flags[i] = 0;
-    tile->rayhit.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    tile->rayhit.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-  }
-}
-
-// FillTile's constants for the AVX-512 tiles.
-internal::TileRays TileRaysOf(const RigidTransform& world_from_depth,
-                              const DepthCameraConfig& config) {
-  internal::TileRays rays;
-  const Eigen::Matrix3f rotation = world_from_depth.rotation.cast<float>();
-  const Eigen::Vector3f origin = world_from_depth.translation.cast<float>();
-  for (int e = 0; e < 9; ++e) rays.rotation[e / 3][e % 3] = rotation(e / 3, e % 3);
-  for (int e = 0; e < 3; ++e) rays.origin[e] = origin(e);
-  rays.cx = static_cast<float>(config.cx);
-  rays.cy = static_cast<float>(config.cy);
-  rays.inv_fx = static_cast<float>(1.0 / (config.unit_fx > 0 ? config.unit_fx : config.fx));
-  rays.inv_fy = static_cast<float>(1.0 / (config.unit_fy > 0 ? config.unit_fy : config.fy));
-  return rays;
-}
-
-inline void InitCoherentContext(RTCIntersectContext* context) {
-  rtcInitIntersectContext(context);
-  context->flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-}
-
-// Runs body(tile_row) over the rows of tiles on `threads` threads (interleaved rows).
-template <typename Body>
-void ForEachTileRow(int tile_rows, int threads, const Body& body) {
-  threads = std::max(1, std::min(threads, tile_rows));
-  if (threads == 1) {
-    for (int row = 0; row < tile_rows; ++row) body(row);
-    return;
-  }
-  std::vector<std::thread> workers;
-  workers.reserve(threads);
-  for (int w = 0; w < threads; ++w) {
-    workers.emplace_back([&, w] {
-      for (int row = w; row < tile_rows; row += threads) body(row);
-    });
-  }
-  for (std::thread& worker : workers) worker.join();
-}
-
-}  // namespace
+using internal::FillTile;
+using internal::ForEachTileRow;
+using internal::InitCoherentContext;
+using internal::kTile;
+using internal::RayTile;
+using internal::TileRaysOf;
 
 bool DepthCameraConfig::Check(std::string* error) const {
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192) {
@@ -440,10 +366,10 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
           int level[16];
           for (int i = 0; i < 16; ++i) {
             const bool hit = tile.rayhit.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-            level[i] = (hit && scaled[i] > 0.5f && scaled[i] < max_scaled)
-                           ? static_cast<int>(scaled[i] +
-                                              0.5f)  // NOLINT(bugprone-incorrect-roundings): > 0
-                           : 0;
+            const bool in_range = hit && scaled[i] > 0.5f && scaled[i] < max_scaled;
+            // Round half up: scaled > 0.5 here, so the cast is the floor of a positive number.
+            // NOLINTNEXTLINE(bugprone-incorrect-roundings)
+            level[i] = in_range ? static_cast<int>(scaled[i] + 0.5f) : 0;
           }
           const bool full_tile = u0 + kTile <= width && v0 + kTile <= config.height;
           if (full_tile && !want_raw && !want_mask) {
@@ -473,37 +399,6 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
           }
         }
       });
-}
-
-void CastBareDepthRays(const Scene& scene, const RigidTransform& world_from_depth,
-                       const DepthCameraConfig& config, std::vector<float>* distances) {
-  distances->assign(static_cast<size_t>(config.width) * config.height,
-                    std::numeric_limits<float>::infinity());
-  const int tile_rows = (config.height + kTile - 1) / kTile;
-  const int tile_columns = (config.width + kTile - 1) / kTile;
-  RTCIntersectContext context;
-  InitCoherentContext(&context);
-  RayTile tile;
-  // The rays made as the renderer makes them (sixteen lanes at a time where it does).
-  const bool wide = internal::UseAvx512Tiles();
-  const internal::TileRays rays = TileRaysOf(world_from_depth, config);
-  for (int tile_row = 0; tile_row < tile_rows; ++tile_row) {
-    for (int tile_column = 0; tile_column < tile_columns; ++tile_column) {
-      const int u0 = tile_column * kTile, v0 = tile_row * kTile;
-      if (wide && u0 + kTile <= config.width && v0 + kTile <= config.height) {
-        internal::CastBareTileAvx512(rays, scene.handle(), &context, &tile.rayhit, tile.valid, u0,
-                                     v0, config.width, distances->data());
-        continue;
-      }
-      FillTile(world_from_depth, config, u0, v0, nullptr, nullptr, &tile);
-      rtcIntersect16(tile.valid, scene.handle(), &context, &tile.rayhit);
-      for (int i = 0; i < 16; ++i) {
-        if (!tile.valid[i]) continue;
-        (*distances)[static_cast<size_t>(v0 + i / kTile) * config.width + u0 + i % kTile] =
-            tile.rayhit.ray.tfar[i];
-      }
-    }
-  }
 }
 
 }  // namespace lkcalib::sim

@@ -83,9 +83,6 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
                       const DepthCameraConfig& config, std::uint64_t seed, std::uint64_t stream,
                       int threads, DepthFrame* frame, const DepthOutputs& outputs = DepthOutputs());
 
-// The same rays with rtcIntersect16 and nothing else (the benchmark's baseline); returns
-// the hit distances (inf for misses).
-void CastBareDepthRays(const Scene& scene, const RigidTransform& world_from_depth,
-                       const DepthCameraConfig& config, std::vector<float>* distances);
+// The frame's rays cast bare (the benchmarks' yardstick): sim/depth_rays.h.
 
 }  // namespace lkcalib::sim

@@ -6,6 +6,7 @@
 #include <immintrin.h>
 #pragma GCC diagnostic pop
 
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 
@@ -104,7 +105,8 @@ LKCALIB_AVX512 void StoreRows8(__m512i values, int width, int u0, int v0, std::u
   alignas(16) std::uint8_t bytes[16];
   _mm_store_si128(reinterpret_cast<__m128i*>(bytes), packed);
   for (int row = 0; row < 4; ++row)
-    std::memcpy(first + static_cast<std::size_t>(row) * width, bytes + 4 * row, 4);
+    std::memcpy(first + static_cast<std::size_t>(row) * width,
+                bytes + static_cast<std::ptrdiff_t>(4 * row), 4);
 }
 
 }  // namespace
@@ -213,8 +215,8 @@ __attribute__((target("avx512f"))) void CastBareTileAvx512(const TileRays& rays,
   alignas(64) float tfar[16];
   _mm512_store_ps(tfar, _mm512_load_ps(rayhit->ray.tfar));
   for (int row = 0; row < 4; ++row) {
-    std::memcpy(distances + static_cast<std::size_t>(v0 + row) * width + u0, tfar + 4 * row,
-                4 * sizeof(float));
+    std::memcpy(distances + static_cast<std::size_t>(v0 + row) * width + u0,
+                tfar + static_cast<std::ptrdiff_t>(4 * row), 4 * sizeof(float));
   }
 }
 

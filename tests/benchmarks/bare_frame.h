@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/depth_rays.h"
 #include "sim/simulator.h"
 
 namespace lkcalib::sim::bench {

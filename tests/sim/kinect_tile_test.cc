@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/depth_rays.h"
 #include "sim/kinect_model.h"
 #include "sim/sim_test_util.h"
 
