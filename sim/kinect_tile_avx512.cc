@@ -92,11 +92,12 @@ LKCALIB_AVX512 void StoreRows16(__m512i values, int width, int u0, int v0, std::
   const __m128i rows01 = _mm256_castsi256_si128(packed);
   const __m128i rows23 = _mm256_extracti128_si256(packed, 1);
   std::uint16_t* const first = out + static_cast<std::size_t>(v0) * width + u0;
+  // _mm_storel_epi64 stores through an unaligned 64-bit type: no alignment is assumed.
   _mm_storel_epi64(reinterpret_cast<__m128i*>(first), rows01);
-  _mm_storeh_pd(reinterpret_cast<double*>(first + width), _mm_castsi128_pd(rows01));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(first + width), _mm_unpackhi_epi64(rows01, rows01));
   _mm_storel_epi64(reinterpret_cast<__m128i*>(first + 2 * static_cast<std::size_t>(width)), rows23);
-  _mm_storeh_pd(reinterpret_cast<double*>(first + 3 * static_cast<std::size_t>(width)),
-                _mm_castsi128_pd(rows23));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(first + 3 * static_cast<std::size_t>(width)),
+                   _mm_unpackhi_epi64(rows23, rows23));
 }
 
 LKCALIB_AVX512 void StoreRows8(__m512i values, int width, int u0, int v0, std::uint8_t* out) {

@@ -49,6 +49,15 @@ bool TargetConfig::Check(std::string* error) const {
       return false;
     }
   }
+  if ((pattern == "aprilgrid" || (pattern == "charuco" && ArucoDictionaryIndex(dictionary) >= 0)) &&
+      square < std::min(width, height)) {
+    // Each tag or marker drawn needs a code of its own in the dictionary.
+    const std::string shortfall = DictionaryShortfall(BoardTargetOf(*this));
+    if (!shortfall.empty()) {
+      *error = "target.dictionary: " + shortfall;
+      return false;
+    }
+  }
   if (pattern == "charuco" && ArucoDictionaryIndex(dictionary) < 0) {
     *error =
         "target.dictionary: expected one of OpenCV's ArUco dictionaries, got '" + dictionary + "'";

@@ -173,6 +173,19 @@ TEST(ReadSimulationConfig, UnknownKeysAndBadValuesNameTheField) {
             std::string::npos);
   EXPECT_NE(error_of("format: lkcalib-sim/1\nposes: 0\n").find("poses: expected 1..1000"),
             std::string::npos);
+  // A board with more tags or markers than its dictionary has codes (6 x 6 tags of
+  // tag16h5's 30; 10 x 10 squares, 50 markers, of DICT_4X4_50's 50 fit, 12 x 12 do not).
+  EXPECT_NE(error_of("format: lkcalib-sim/1\ntarget: {pattern: aprilgrid, width: 0.8, height: "
+                     "0.8, square: 0.1, tag_spacing: 0.3, dictionary: tag16h5}\n")
+                .find("target.dictionary: tag16h5 has 30 tags, the grid needs 36"),
+            std::string::npos);
+  EXPECT_EQ(error_of("format: lkcalib-sim/1\ntarget: {pattern: aprilgrid, width: 0.8, height: "
+                     "0.8, square: 0.1, tag_spacing: 0.3, dictionary: tag36h11}\n"),
+            "");
+  EXPECT_NE(error_of("format: lkcalib-sim/1\ntarget: {pattern: charuco, width: 0.96, height: "
+                     "0.96, square: 0.08, dictionary: DICT_4X4_50}\n")
+                .find("target.dictionary: DICT_4X4_50 has 50 markers, the board needs 72"),
+            std::string::npos);
 }
 
 }  // namespace

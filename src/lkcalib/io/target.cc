@@ -54,6 +54,24 @@ int ArucoDictionaryIndex(const std::string& name) {
 
 int AprilTagFamilyCodes(const std::string& name) { return CodesOf(kTagFamilies, name); }
 
+std::string DictionaryShortfall(const BoardTarget& board) {
+  if (board.kind == BoardTarget::Kind::kCharuco) {
+    const int codes = CodesOf(kArucoDictionaries, board.dictionary);
+    const int markers = board.rows * board.cols / 2;  // the white squares carry the markers
+    if (markers <= codes) return "";
+    return board.dictionary + " has " + std::to_string(codes) + " markers, the board needs " +
+           std::to_string(markers);
+  }
+  if (board.kind == BoardTarget::Kind::kAprilgrid) {
+    const int codes = AprilTagFamilyCodes(board.dictionary);
+    const int tags = board.rows * board.cols;
+    if (tags <= codes) return "";
+    return board.dictionary + " has " + std::to_string(codes) + " tags, the grid needs " +
+           std::to_string(tags);
+  }
+  return "";
+}
+
 namespace {
 
 void Require(const YamlSection& section, const char* key, const std::string& kind) {
@@ -146,10 +164,8 @@ BoardTarget ParseTarget(const std::string& text, const std::string& source) {
     if (codes == 0)
       context.Fail("dictionary", "expected one of " + NamesOf(kArucoDictionaries) + ", got '" +
                                      target.dictionary + "'");
-    const int markers = target.rows * target.cols / 2;  // the white squares carry the markers
-    if (markers > codes)
-      context.Fail("dictionary", target.dictionary + " has " + std::to_string(codes) +
-                                     " markers, the board needs " + std::to_string(markers));
+    const std::string shortfall = DictionaryShortfall(target);
+    if (!shortfall.empty()) context.Fail("dictionary", shortfall);
   } else {
     only({"tag", "spacing", "dictionary"}, "an aprilgrid");
     for (const char* key : {"tag", "spacing"}) Require(top, key, kind);
@@ -161,10 +177,8 @@ BoardTarget ParseTarget(const std::string& text, const std::string& source) {
     if (codes == 0)
       context.Fail("dictionary", "expected one of " + NamesOf(kTagFamilies) + ", got '" +
                                      target.dictionary + "'");
-    if (target.rows * target.cols > codes)
-      context.Fail("dictionary", target.dictionary + " has " + std::to_string(codes) +
-                                     " tags, the grid needs " +
-                                     std::to_string(target.rows * target.cols));
+    const std::string shortfall = DictionaryShortfall(target);
+    if (!shortfall.empty()) context.Fail("dictionary", shortfall);
   }
   return target;
 }

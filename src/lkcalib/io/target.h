@@ -50,6 +50,11 @@ int ArucoDictionaryIndex(const std::string& name);
 // is not one.
 int AprilTagFamilyCodes(const std::string& name);
 
+// Empty when the board's dictionary has a code for each of its markers (a ChArUco board's
+// white squares, an aprilgrid's tags; a chessboard has none), else what is short, e.g.
+// "tag16h5 has 30 tags, the grid needs 36". The dictionary's name must be a known one.
+std::string DictionaryShortfall(const BoardTarget& board);
+
 // InputError "FILE: FIELD: expected ..., got ..." on a bad file.
 BoardTarget ReadTarget(const std::string& path);
 BoardTarget ParseTarget(const std::string& text, const std::string& source);
