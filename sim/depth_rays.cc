@@ -47,7 +47,7 @@ void CastBareDepthRays(const Scene& scene, const RigidTransform& world_from_dept
                            config.width, distances->data());
         continue;
       }
-      FillTile(world_from_depth, config, u0, v0, nullptr, nullptr, &tile);
+      FillTile(rays, config.width, config.height, u0, v0, nullptr, nullptr, &tile);
       rtcIntersect16(tile.valid, scene.handle(), &context, &tile.rayhit);
       for (int i = 0; i < 16; ++i) {
         if (!tile.valid[i]) continue;

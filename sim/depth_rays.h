@@ -33,30 +33,29 @@ struct RayTile {
   alignas(64) int valid[16];
 };
 
-// Fills a 4x4 tile of primary rays at pixel (u0, v0); direction z = 1 in the depth frame
-// so that the hit distance is the depth z. Jitter offsets in px, or null.
-inline void FillTile(const RigidTransform& world_from_depth, const DepthCameraConfig& config,
-                     int u0, int v0, const float* jitter_u, const float* jitter_v, RayTile* tile) {
-  const Eigen::Matrix3f rotation = world_from_depth.rotation.cast<float>();
-  const Eigen::Vector3f origin = world_from_depth.translation.cast<float>();
-  // Rays through the unit's true pinhole (its own focal length when set).
-  const float inv_fx = static_cast<float>(1.0 / (config.unit_fx > 0 ? config.unit_fx : config.fx));
-  const float inv_fy = static_cast<float>(1.0 / (config.unit_fy > 0 ? config.unit_fy : config.fy));
+// Fills a 4x4 tile of primary rays at pixel (u0, v0) of a width x height frame; direction
+// z = 1 in the depth frame so that the hit distance is the depth z. Jitter offsets in px,
+// or null. The rotation's rows are summed r0 x + (r1 y + r2 1), the order of Eigen's
+// Matrix3f product the committed captures were made with (the AVX-512 tile's too).
+inline void FillTile(const TileRays& rays, int width, int height, int u0, int v0,
+                     const float* jitter_u, const float* jitter_v, RayTile* tile) {
   RTCRay16& ray = tile->rayhit.ray;
   for (int i = 0; i < 16; ++i) {
     const int u = u0 + i % kTile, v = v0 + i / kTile;
-    tile->valid[i] = (u < config.width && v < config.height) ? -1 : 0;
+    tile->valid[i] = (u < width && v < height) ? -1 : 0;
     const float du = jitter_u ? jitter_u[i] : 0.0f, dv = jitter_v ? jitter_v[i] : 0.0f;
-    const Eigen::Vector3f direction_in_depth((u + du - static_cast<float>(config.cx)) * inv_fx,
-                                             (v + dv - static_cast<float>(config.cy)) * inv_fy,
-                                             1.0f);
-    const Eigen::Vector3f direction = rotation * direction_in_depth;
-    ray.org_x[i] = origin.x();
-    ray.org_y[i] = origin.y();
-    ray.org_z[i] = origin.z();
-    ray.dir_x[i] = direction.x();
-    ray.dir_y[i] = direction.y();
-    ray.dir_z[i] = direction.z();
+    const float x = (u + du - rays.cx) * rays.inv_fx, y = (v + dv - rays.cy) * rays.inv_fy;
+    float direction[3];
+    for (int e = 0; e < 3; ++e) {
+      const float* const r = rays.rotation[e];
+      direction[e] = r[0] * x + (r[1] * y + r[2] * 1.0f);
+    }
+    ray.org_x[i] = rays.origin[0];
+    ray.org_y[i] = rays.origin[1];
+    ray.org_z[i] = rays.origin[2];
+    ray.dir_x[i] = direction[0];
+    ray.dir_y[i] = direction[1];
+    ray.dir_z[i] = direction[2];
     ray.tnear[i] = 0.0f;
     ray.tfar[i] = std::numeric_limits<float>::infinity();
     ray.mask[i] = 0xFFFFFFFFu;
@@ -90,7 +89,8 @@ void ForEachTileRow(int tile_rows, int threads, const Body& body) {
   for (std::thread& worker : workers) worker.join();
 }
 
-// FillTile's constants for the AVX-512 tiles (sim/kinect_tile.h).
+// A frame's ray constants (FillTile's and the AVX-512 tile's): the rotation and origin in
+// float, the unit's pinhole (its own focal length when set).
 TileRays TileRaysOf(const RigidTransform& world_from_depth, const DepthCameraConfig& config);
 
 }  // namespace internal

@@ -171,13 +171,8 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
   const bool axial = config.nguyen_axial_noise;
   // Edge mode: the jittered ray picks the surface, the pixel's own ray gives the depth.
   const bool edge_jitter = jitter_sigma > 0 && config.lateral_jitter_mode == "edge";
-  const Eigen::Matrix3f rotation_f = world_from_depth.rotation.cast<float>();
-  float r[3][3];
-  for (int e = 0; e < 9; ++e) r[e / 3][e % 3] = rotation_f(e / 3, e % 3);
-  const float inv_unit_fx =
-      static_cast<float>(1.0 / (config.unit_fx > 0 ? config.unit_fx : config.fx));
-  const float inv_unit_fy =
-      static_cast<float>(1.0 / (config.unit_fy > 0 ? config.unit_fy : config.fy));
+  // The frame's rays (sim/depth_rays.h), for both paths.
+  const internal::TileRays rays = TileRaysOf(world_from_depth, config);
 
   // The AVX-512 tiles (sim/kinect_tile.h): the same bits sixteen lanes at a time, for
   // full tiles without the axial noise option.
@@ -186,7 +181,7 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
   std::vector<float> bound_fields[11];
   std::vector<std::int32_t> mm_of_level32, raw_of_level32, target_of_geometry32;
   if (wide) {
-    wide_tile.rays = TileRaysOf(world_from_depth, config);
+    wide_tile.rays = rays;
     wide_tile.width = width;
     wide_tile.jitter_key = jitter_key;
     wide_tile.jitter_table = jitter_table.data();
@@ -214,191 +209,188 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
   }
 
   // Pointers captured by value: no reload through the closure in the inner loops.
-  ForEachTileRow(
-      tile_rows, threads, [=, &scene, &world_from_depth, &config, &wide_tile](int tile_row) {
-        if (tile_row < first_tile_row || tile_row > last_tile_row) return;
-        RTCIntersectContext context;
-        InitCoherentContext(&context);
-        RayTile tile;
-        float jitter_u[16], jitter_v[16], disparity_noise[16], scaled[16];
-        std::uint32_t jitter_bits[16], noise_bits[16];
-        for (int tile_column = first_tile_column; tile_column <= last_tile_column; ++tile_column) {
-          const int u0 = tile_column * kTile, v0 = tile_row * kTile;
-          if (wide && u0 + kTile <= width && v0 + kTile <= config.height) {
-            internal::RenderTileAvx512(wide_tile, scene.handle(), &context, &tile.rayhit,
-                                       tile.valid, u0, v0);
-            continue;
+  ForEachTileRow(tile_rows, threads, [=, &scene, &config, &wide_tile](int tile_row) {
+    if (tile_row < first_tile_row || tile_row > last_tile_row) return;
+    RTCIntersectContext context;
+    InitCoherentContext(&context);
+    RayTile tile;
+    float jitter_u[16], jitter_v[16], disparity_noise[16], scaled[16];
+    std::uint32_t jitter_bits[16], noise_bits[16];
+    for (int tile_column = first_tile_column; tile_column <= last_tile_column; ++tile_column) {
+      const int u0 = tile_column * kTile, v0 = tile_row * kTile;
+      if (wide && u0 + kTile <= width && v0 + kTile <= config.height) {
+        internal::RenderTileAvx512(wide_tile, scene.handle(), &context, &tile.rayhit, tile.valid,
+                                   u0, v0);
+        continue;
+      }
+      // Integer hashing for the 16 lanes first (vectorisable), then the table loads. One
+      // 32-bit draw gives the two jitter offsets and the disparity noise (three 10-bit
+      // cells of 1024 quantiles); the axial noise, when on, has its own draw.
+      for (int row = 0; row < kTile; ++row) {  // a tile row is 4 consecutive pixels
+        Hash32x4(jitter_key, static_cast<std::uint32_t>((v0 + row) * width + u0),
+                 jitter_bits + static_cast<std::ptrdiff_t>(4 * row));
+      }
+      for (int i = 0; i < 16; ++i) {
+        jitter_u[i] = jitter_table[jitter_bits[i] >> 22];
+        jitter_v[i] = jitter_table[(jitter_bits[i] >> 12) & 0x3FF];
+        disparity_noise[i] = noise_table[(jitter_bits[i] >> 2) & 0x3FF];
+      }
+      FillTile(rays, width, config.height, u0, v0, jitter_sigma > 0 ? jitter_u : nullptr,
+               jitter_sigma > 0 ? jitter_v : nullptr, &tile);
+      rtcIntersect16(tile.valid, scene.handle(), &context, &tile.rayhit);
+      if (edge_jitter) {
+        // The pixel's own ray o + s d0 meets the tangent plane of the surface the jittered
+        // ray o + t dj hit (normal n) at s = t (n . dj) / (n . d0); both directions have
+        // z = 1 in the depth frame, so s is the depth. At grazing incidence (the ratio far
+        // from 1) the jittered depth is kept; so it is when the own ray's point is off the
+        // surface (past its edge): the pixel then shows the edge the jitter moved onto it,
+        // at the edge's depth, and never a point of the plane's extension in free space
+        // (the underside of a table top seen from below would put points in front of it).
+        // Four lanes at a time in SSE2, each operation the one Eigen did in scalar (its sums
+        // of three products as x0 + (x1 + x2)), so the bits are the same; the lanes the
+        // test rejects keep their depth through a select.
+        RTCRay16& ray = tile.rayhit.ray;
+        const RTCHit16& hit = tile.rayhit.hit;
+        for (int q = 0; q < 16; q += 4) {
+          // The lanes' rectangles straight into registers (a vector load of values just
+          // stored one by one would wait for store forwarding).
+          const Bounds* lane_bounds[4];
+          std::int32_t lane_hit[4];
+          for (int k = 0; k < 4; ++k) {
+            const int i = q + k;
+            const bool hits = tile.valid[i] && hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+            lane_hit[k] = hits ? -1 : 0;
+            lane_bounds[k] = &bounds_of_geometry[hits ? hit.geomID[i] : 0];
           }
-          // Integer hashing for the 16 lanes first (vectorisable), then the table loads. One
-          // 32-bit draw gives the two jitter offsets and the disparity noise (three 10-bit
-          // cells of 1024 quantiles); the axial noise, when on, has its own draw.
-          for (int row = 0; row < kTile; ++row) {  // a tile row is 4 consecutive pixels
-            Hash32x4(jitter_key, static_cast<std::uint32_t>((v0 + row) * width + u0),
-                     jitter_bits + static_cast<std::ptrdiff_t>(4 * row));
+          // Usually the four lanes see one surface: then one value for all.
+          const bool one_surface = lane_bounds[0] == lane_bounds[1] &&
+                                   lane_bounds[0] == lane_bounds[2] &&
+                                   lane_bounds[0] == lane_bounds[3];
+          const auto gather = [&lane_bounds, one_surface](auto field) {
+            if (one_surface) return _mm_set1_ps(field(*lane_bounds[0]));
+            return _mm_setr_ps(field(*lane_bounds[0]), field(*lane_bounds[1]),
+                               field(*lane_bounds[2]), field(*lane_bounds[3]));
+          };
+          __m128 m[6], o[3];
+          for (int e = 0; e < 6; ++e)
+            m[e] = gather([e](const Bounds& b) { return b.surface_from_world(e / 3, e % 3); });
+          for (int e = 0; e < 3; ++e) o[e] = gather([e](const Bounds& b) { return b.origin(e); });
+          const __m128 w = gather([](const Bounds& b) { return b.width; });
+          const __m128 h = gather([](const Bounds& b) { return b.height; });
+          const auto sum3 = [](__m128 x0, __m128 x1, __m128 x2) {
+            return _mm_add_ps(x0, _mm_add_ps(x1, x2));
+          };
+          const __m128 zero = _mm_setzero_ps();
+          const __m128 a_u = _mm_mul_ps(_mm_loadu_ps(jitter_u + q), _mm_set1_ps(rays.inv_fx));
+          const __m128 a_v = _mm_mul_ps(_mm_loadu_ps(jitter_v + q), _mm_set1_ps(rays.inv_fy));
+          __m128 own[3], dir[3];
+          const float* const dirs[3] = {ray.dir_x, ray.dir_y, ray.dir_z};
+          for (int e = 0; e < 3; ++e) {  // own = jittered - R (a_u, a_v, 0)
+            dir[e] = _mm_load_ps(dirs[e] + q);
+            own[e] = _mm_sub_ps(dir[e], sum3(_mm_mul_ps(_mm_set1_ps(rays.rotation[e][0]), a_u),
+                                             _mm_mul_ps(_mm_set1_ps(rays.rotation[e][1]), a_v),
+                                             _mm_mul_ps(_mm_set1_ps(rays.rotation[e][2]), zero)));
           }
-          for (int i = 0; i < 16; ++i) {
-            jitter_u[i] = jitter_table[jitter_bits[i] >> 22];
-            jitter_v[i] = jitter_table[(jitter_bits[i] >> 12) & 0x3FF];
-            disparity_noise[i] = noise_table[(jitter_bits[i] >> 2) & 0x3FF];
+          const __m128 n_x = _mm_load_ps(hit.Ng_x + q), n_y = _mm_load_ps(hit.Ng_y + q),
+                       n_z = _mm_load_ps(hit.Ng_z + q);
+          const __m128 along_jittered =
+              sum3(_mm_mul_ps(n_x, dir[0]), _mm_mul_ps(n_y, dir[1]), _mm_mul_ps(n_z, dir[2]));
+          const __m128 along_own =
+              sum3(_mm_mul_ps(n_x, own[0]), _mm_mul_ps(n_y, own[1]), _mm_mul_ps(n_z, own[2]));
+          const __m128 ratio =
+              _mm_and_ps(_mm_cmpneq_ps(along_own, zero), _mm_div_ps(along_jittered, along_own));
+          const __m128 tfar = _mm_load_ps(ray.tfar + q);
+          const __m128 s = _mm_mul_ps(tfar, ratio);
+          const float* const origins[3] = {ray.org_x, ray.org_y, ray.org_z};
+          __m128 p[3];
+          for (int e = 0; e < 3; ++e) {
+            p[e] = _mm_sub_ps(_mm_add_ps(_mm_load_ps(origins[e] + q), _mm_mul_ps(s, own[e])), o[e]);
           }
-          FillTile(world_from_depth, config, u0, v0, jitter_sigma > 0 ? jitter_u : nullptr,
-                   jitter_sigma > 0 ? jitter_v : nullptr, &tile);
-          rtcIntersect16(tile.valid, scene.handle(), &context, &tile.rayhit);
-          if (edge_jitter) {
-            // The pixel's own ray o + s d0 meets the tangent plane of the surface the jittered
-            // ray o + t dj hit (normal n) at s = t (n . dj) / (n . d0); both directions have
-            // z = 1 in the depth frame, so s is the depth. At grazing incidence (the ratio far
-            // from 1) the jittered depth is kept; so it is when the own ray's point is off the
-            // surface (past its edge): the pixel then shows the edge the jitter moved onto it,
-            // at the edge's depth, and never a point of the plane's extension in free space
-            // (the underside of a table top seen from below would put points in front of it).
-            // Four lanes at a time in SSE2, each operation the one Eigen did in scalar (its sums
-            // of three products as x0 + (x1 + x2)), so the bits are the same; the lanes the
-            // test rejects keep their depth through a select.
-            RTCRay16& ray = tile.rayhit.ray;
-            const RTCHit16& hit = tile.rayhit.hit;
-            for (int q = 0; q < 16; q += 4) {
-              // The lanes' rectangles straight into registers (a vector load of values just
-              // stored one by one would wait for store forwarding).
-              const Bounds* lane_bounds[4];
-              std::int32_t lane_hit[4];
-              for (int k = 0; k < 4; ++k) {
-                const int i = q + k;
-                const bool hits = tile.valid[i] && hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-                lane_hit[k] = hits ? -1 : 0;
-                lane_bounds[k] = &bounds_of_geometry[hits ? hit.geomID[i] : 0];
-              }
-              // Usually the four lanes see one surface: then one value for all.
-              const bool one_surface = lane_bounds[0] == lane_bounds[1] &&
-                                       lane_bounds[0] == lane_bounds[2] &&
-                                       lane_bounds[0] == lane_bounds[3];
-              const auto gather = [&lane_bounds, one_surface](auto field) {
-                if (one_surface) return _mm_set1_ps(field(*lane_bounds[0]));
-                return _mm_setr_ps(field(*lane_bounds[0]), field(*lane_bounds[1]),
-                                   field(*lane_bounds[2]), field(*lane_bounds[3]));
-              };
-              __m128 m[6], o[3];
-              for (int e = 0; e < 6; ++e)
-                m[e] = gather([e](const Bounds& b) { return b.surface_from_world(e / 3, e % 3); });
-              for (int e = 0; e < 3; ++e)
-                o[e] = gather([e](const Bounds& b) { return b.origin(e); });
-              const __m128 w = gather([](const Bounds& b) { return b.width; });
-              const __m128 h = gather([](const Bounds& b) { return b.height; });
-              const auto sum3 = [](__m128 x0, __m128 x1, __m128 x2) {
-                return _mm_add_ps(x0, _mm_add_ps(x1, x2));
-              };
-              const __m128 zero = _mm_setzero_ps();
-              const __m128 a_u = _mm_mul_ps(_mm_loadu_ps(jitter_u + q), _mm_set1_ps(inv_unit_fx));
-              const __m128 a_v = _mm_mul_ps(_mm_loadu_ps(jitter_v + q), _mm_set1_ps(inv_unit_fy));
-              __m128 own[3], dir[3];
-              const float* const dirs[3] = {ray.dir_x, ray.dir_y, ray.dir_z};
-              for (int e = 0; e < 3; ++e) {  // own = jittered - R (a_u, a_v, 0)
-                dir[e] = _mm_load_ps(dirs[e] + q);
-                own[e] = _mm_sub_ps(dir[e], sum3(_mm_mul_ps(_mm_set1_ps(r[e][0]), a_u),
-                                                 _mm_mul_ps(_mm_set1_ps(r[e][1]), a_v),
-                                                 _mm_mul_ps(_mm_set1_ps(r[e][2]), zero)));
-              }
-              const __m128 n_x = _mm_load_ps(hit.Ng_x + q), n_y = _mm_load_ps(hit.Ng_y + q),
-                           n_z = _mm_load_ps(hit.Ng_z + q);
-              const __m128 along_jittered =
-                  sum3(_mm_mul_ps(n_x, dir[0]), _mm_mul_ps(n_y, dir[1]), _mm_mul_ps(n_z, dir[2]));
-              const __m128 along_own =
-                  sum3(_mm_mul_ps(n_x, own[0]), _mm_mul_ps(n_y, own[1]), _mm_mul_ps(n_z, own[2]));
-              const __m128 ratio =
-                  _mm_and_ps(_mm_cmpneq_ps(along_own, zero), _mm_div_ps(along_jittered, along_own));
-              const __m128 tfar = _mm_load_ps(ray.tfar + q);
-              const __m128 s = _mm_mul_ps(tfar, ratio);
-              const float* const origins[3] = {ray.org_x, ray.org_y, ray.org_z};
-              __m128 p[3];
-              for (int e = 0; e < 3; ++e) {
-                p[e] = _mm_sub_ps(_mm_add_ps(_mm_load_ps(origins[e] + q), _mm_mul_ps(s, own[e])),
-                                  o[e]);
-              }
-              const __m128 local_x =
-                  sum3(_mm_mul_ps(m[0], p[0]), _mm_mul_ps(m[1], p[1]), _mm_mul_ps(m[2], p[2]));
-              const __m128 local_y =
-                  sum3(_mm_mul_ps(m[3], p[0]), _mm_mul_ps(m[4], p[1]), _mm_mul_ps(m[5], p[2]));
-              const __m128 slack = _mm_set1_ps(1e-4f);  // m, float rounding at the border
-              const __m128 minus_slack = _mm_set1_ps(-1e-4f);
-              __m128 keep = _mm_castsi128_ps(
-                  _mm_setr_epi32(lane_hit[0], lane_hit[1], lane_hit[2], lane_hit[3]));
-              keep = _mm_and_ps(keep, _mm_and_ps(_mm_cmpgt_ps(ratio, _mm_set1_ps(0.5f)),
-                                                 _mm_cmplt_ps(ratio, _mm_set1_ps(2.0f))));
-              keep = _mm_and_ps(keep, _mm_and_ps(_mm_cmpge_ps(local_x, minus_slack),
-                                                 _mm_cmple_ps(local_x, _mm_add_ps(w, slack))));
-              keep = _mm_and_ps(keep, _mm_and_ps(_mm_cmpge_ps(local_y, minus_slack),
-                                                 _mm_cmple_ps(local_y, _mm_add_ps(h, slack))));
-              _mm_store_ps(ray.tfar + q, _mm_or_ps(_mm_and_ps(keep, s), _mm_andnot_ps(keep, tfar)));
-            }
+          const __m128 local_x =
+              sum3(_mm_mul_ps(m[0], p[0]), _mm_mul_ps(m[1], p[1]), _mm_mul_ps(m[2], p[2]));
+          const __m128 local_y =
+              sum3(_mm_mul_ps(m[3], p[0]), _mm_mul_ps(m[4], p[1]), _mm_mul_ps(m[5], p[2]));
+          const __m128 slack = _mm_set1_ps(1e-4f);  // m, float rounding at the border
+          const __m128 minus_slack = _mm_set1_ps(-1e-4f);
+          __m128 keep =
+              _mm_castsi128_ps(_mm_setr_epi32(lane_hit[0], lane_hit[1], lane_hit[2], lane_hit[3]));
+          keep = _mm_and_ps(keep, _mm_and_ps(_mm_cmpgt_ps(ratio, _mm_set1_ps(0.5f)),
+                                             _mm_cmplt_ps(ratio, _mm_set1_ps(2.0f))));
+          keep = _mm_and_ps(keep, _mm_and_ps(_mm_cmpge_ps(local_x, minus_slack),
+                                             _mm_cmple_ps(local_x, _mm_add_ps(w, slack))));
+          keep = _mm_and_ps(keep, _mm_and_ps(_mm_cmpge_ps(local_y, minus_slack),
+                                             _mm_cmple_ps(local_y, _mm_add_ps(h, slack))));
+          _mm_store_ps(ray.tfar + q, _mm_or_ps(_mm_and_ps(keep, s), _mm_andnot_ps(keep, tfar)));
+        }
+      }
+      if (axial) {
+        for (int i = 0; i < 16; ++i) {
+          noise_bits[i] = Hash32(
+              noise_key, static_cast<std::uint32_t>((v0 + i / kTile) * width + u0 + i % kTile));
+        }
+        for (int i = 0; i < 16; ++i) {
+          if (!tile.valid[i] || tile.rayhit.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+          const int u = u0 + i % kTile, v = v0 + i / kTile;
+          const double z = tile.rayhit.ray.tfar[i];
+          // Incidence from the geometric normal, in the depth frame.
+          const Eigen::Vector3d normal =
+              depth_from_world_rotation * Eigen::Vector3d(tile.rayhit.hit.Ng_x[i],
+                                                          tile.rayhit.hit.Ng_y[i],
+                                                          tile.rayhit.hit.Ng_z[i]);
+          const Eigen::Vector3d direction((u - config.cx) / config.fx, (v - config.cy) / config.fy,
+                                          1.0);
+          const double cos_theta = std::abs(normal.normalized().dot(direction.normalized()));
+          const double theta = std::acos(std::min(1.0, cos_theta));
+          double sigma = 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4);
+          if (theta > 60.0 * 3.14159265358979323846 / 180.0) {
+            const double rest = 3.14159265358979323846 / 2 - theta;
+            sigma += 0.0001 / std::sqrt(z) * theta * theta / std::max(rest * rest, 1e-6);
           }
-          if (axial) {
-            for (int i = 0; i < 16; ++i) {
-              noise_bits[i] = Hash32(
-                  noise_key, static_cast<std::uint32_t>((v0 + i / kTile) * width + u0 + i % kTile));
-            }
-            for (int i = 0; i < 16; ++i) {
-              if (!tile.valid[i] || tile.rayhit.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
-              const int u = u0 + i % kTile, v = v0 + i / kTile;
-              const double z = tile.rayhit.ray.tfar[i];
-              // Incidence from the geometric normal, in the depth frame.
-              const Eigen::Vector3d normal =
-                  depth_from_world_rotation * Eigen::Vector3d(tile.rayhit.hit.Ng_x[i],
-                                                              tile.rayhit.hit.Ng_y[i],
-                                                              tile.rayhit.hit.Ng_z[i]);
-              const Eigen::Vector3d direction((u - config.cx) / config.fx,
-                                              (v - config.cy) / config.fy, 1.0);
-              const double cos_theta = std::abs(normal.normalized().dot(direction.normalized()));
-              const double theta = std::acos(std::min(1.0, cos_theta));
-              double sigma = 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4);
-              if (theta > 60.0 * 3.14159265358979323846 / 180.0) {
-                const double rest = 3.14159265358979323846 / 2 - theta;
-                sigma += 0.0001 / std::sqrt(z) * theta * theta / std::max(rest * rest, 1e-6);
-              }
-              tile.rayhit.ray.tfar[i] =
-                  static_cast<float>(z + sigma * cells[(noise_bits[i] >> 4) & 0xFFF]);
-            }
-          }
-          // k = round(s (b f / z + noise)) for the 16 lanes (misses have z = inf: 0 + noise).
-          for (int i = 0; i < 16; ++i) {
-            scaled[i] = steps_bf / tile.rayhit.ray.tfar[i] + disparity_noise[i];
-          }
-          // Level 0 is the invalid one (0 mm, raw 2047); misses and out-of-range give it.
-          int level[16];
-          for (int i = 0; i < 16; ++i) {
-            const bool hit = tile.rayhit.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-            const bool in_range = hit && scaled[i] > 0.5f && scaled[i] < max_scaled;
-            // Round half up: scaled > 0.5 here, so the cast is the floor of a positive number.
-            // NOLINTNEXTLINE(bugprone-incorrect-roundings)
-            level[i] = in_range ? static_cast<int>(scaled[i] + 0.5f) : 0;
-          }
-          const bool full_tile = u0 + kTile <= width && v0 + kTile <= config.height;
-          if (full_tile && !want_raw && !want_mask) {
-            // The common case of a sensor-only frame: four stores of four pixels.
-            for (int row = 0; row < kTile; ++row) {
-              std::uint16_t* out = depth_out + static_cast<size_t>(v0 + row) * width + u0;
-              for (int column = 0; column < kTile; ++column)
-                out[column] = mm_of_level[level[row * kTile + column]];
-            }
-            continue;
-          }
-          for (int row = 0; row < kTile; ++row) {
-            if (v0 + row >= config.height) break;
-            const size_t row_start = static_cast<size_t>(v0 + row) * width + u0;
-            const int columns = std::min(kTile, width - u0);
-            for (int column = 0; column < columns; ++column) {
-              const int i = row * kTile + column;
-              depth_out[row_start + column] = mm_of_level[level[i]];
-              if (want_raw) raw_out[row_start + column] = raw_of_level[level[i]];
-              if (want_mask) {
-                // Target mask from the surface hit, whatever the depth's validity.
-                const unsigned geometry = tile.rayhit.hit.geomID[i];
-                mask_out[row_start + column] =
-                    geometry != RTC_INVALID_GEOMETRY_ID ? target_of_geometry[geometry] : 0;
-              }
-            }
+          tile.rayhit.ray.tfar[i] =
+              static_cast<float>(z + sigma * cells[(noise_bits[i] >> 4) & 0xFFF]);
+        }
+      }
+      // k = round(s (b f / z + noise)) for the 16 lanes (misses have z = inf: 0 + noise).
+      for (int i = 0; i < 16; ++i) {
+        scaled[i] = steps_bf / tile.rayhit.ray.tfar[i] + disparity_noise[i];
+      }
+      // Level 0 is the invalid one (0 mm, raw 2047); misses and out-of-range give it.
+      int level[16];
+      for (int i = 0; i < 16; ++i) {
+        const bool hit = tile.rayhit.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+        const bool in_range = hit && scaled[i] > 0.5f && scaled[i] < max_scaled;
+        // Round half up: scaled > 0.5 here, so the cast is the floor of a positive number.
+        // NOLINTNEXTLINE(bugprone-incorrect-roundings)
+        level[i] = in_range ? static_cast<int>(scaled[i] + 0.5f) : 0;
+      }
+      const bool full_tile = u0 + kTile <= width && v0 + kTile <= config.height;
+      if (full_tile && !want_raw && !want_mask) {
+        // The common case of a sensor-only frame: four stores of four pixels.
+        for (int row = 0; row < kTile; ++row) {
+          std::uint16_t* out = depth_out + static_cast<size_t>(v0 + row) * width + u0;
+          for (int column = 0; column < kTile; ++column)
+            out[column] = mm_of_level[level[row * kTile + column]];
+        }
+        continue;
+      }
+      for (int row = 0; row < kTile; ++row) {
+        if (v0 + row >= config.height) break;
+        const size_t row_start = static_cast<size_t>(v0 + row) * width + u0;
+        const int columns = std::min(kTile, width - u0);
+        for (int column = 0; column < columns; ++column) {
+          const int i = row * kTile + column;
+          depth_out[row_start + column] = mm_of_level[level[i]];
+          if (want_raw) raw_out[row_start + column] = raw_of_level[level[i]];
+          if (want_mask) {
+            // Target mask from the surface hit, whatever the depth's validity.
+            const unsigned geometry = tile.rayhit.hit.geomID[i];
+            mask_out[row_start + column] =
+                geometry != RTC_INVALID_GEOMETRY_ID ? target_of_geometry[geometry] : 0;
           }
         }
-      });
+      }
+    }
+  });
 }
 
 }  // namespace lkcalib::sim
