@@ -80,15 +80,21 @@ struct TargetDirection {
   }
 };
 
-// How many points (x, y) are within `threshold` of the line through p with unit normal n:
-// |(x - p_x) n_x + (y - p_y) n_y| < threshold, is_inlier's arithmetic. Built for AVX-512
-// too and chosen at run time (no FMA: the same count).
+// Whether (x, y) is within `threshold` of the line through p with unit normal n:
+// |(x - p_x) n_x + (y - p_y) n_y| < threshold (Eigen's (q - p) . n of 2-vectors).
+inline bool NearLine(double x, double y, double p_x, double p_y, double n_x, double n_y,
+                     double threshold) {
+  return std::abs((x - p_x) * n_x + (y - p_y) * n_y) < threshold;
+}
+
+// How many of n points are NearLine. Built for AVX-512 too and chosen at run time (no FMA:
+// the same count).
 __attribute__((target_clones("avx512f", "default"))) size_t CountNearLine(
     const double* __restrict x, const double* __restrict y, size_t n, double p_x, double p_y,
     double n_x, double n_y, double threshold) {
   size_t count = 0;
   for (size_t i = 0; i < n; ++i)
-    count += std::abs((x[i] - p_x) * n_x + (y[i] - p_y) * n_y) < threshold ? 1 : 0;
+    count += NearLine(x[i], y[i], p_x, p_y, n_x, n_y, threshold) ? 1 : 0;
   return count;
 }
 
@@ -107,9 +113,6 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
        ++round) {
     // RANSAC for the line with most inliers among the remaining points: each hypothesis
     // counted, the first with the largest count kept, its inliers listed once at the end.
-    const auto is_inlier = [&](size_t i, const Eigen::Vector2d& p, const Eigen::Vector2d& normal) {
-      return std::abs((remaining[i].second - p).dot(normal)) < options.ransac_threshold;
-    };
     // The hypotheses are counted on the points' coordinates in two arrays (CountNearLine).
     xs.resize(remaining.size());
     ys.resize(remaining.size());
@@ -134,7 +137,9 @@ std::optional<std::array<int, 2>> FindTargetBeams(const LaserScanRecord& scan,
     if (best_count > 0) {
       best_inliers.reserve(best_count);
       for (size_t i = 0; i < remaining.size(); ++i) {
-        if (is_inlier(i, best_p, best_normal)) best_inliers.push_back(static_cast<int>(i));
+        if (NearLine(xs[i], ys[i], best_p.x(), best_p.y(), best_normal.x(), best_normal.y(),
+                     options.ransac_threshold))
+          best_inliers.push_back(static_cast<int>(i));
       }
     }
     if (static_cast<int>(best_inliers.size()) < options.min_points) break;
