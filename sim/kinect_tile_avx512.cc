@@ -50,7 +50,7 @@ LKCALIB_AVX512 __m512i TileHash(std::uint32_t key, int width, int u0, int v0) {
   return _mm512_xor_epi32(x, _mm512_srli_epi32(x, 16));
 }
 
-// FillTile's rays (kinect_model.cc): direction ((u + du - cx) / fx, (v + dv - cy) / fy, 1)
+// FillTile's rays (sim/depth_rays.h): direction ((u + du - cx) / fx, (v + dv - cy) / fy, 1)
 // rotated into the world, from the depth frame's origin; all sixteen lanes valid.
 LKCALIB_AVX512 void FillTile(const TileRays& rays, int u0, int v0, __m512 du, __m512 dv,
                              RTCRayHit16* rayhit, int* valid, __m512 direction[3]) {

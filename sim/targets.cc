@@ -49,15 +49,6 @@ bool TargetConfig::Check(std::string* error) const {
       return false;
     }
   }
-  if ((pattern == "aprilgrid" || (pattern == "charuco" && ArucoDictionaryIndex(dictionary) >= 0)) &&
-      square < std::min(width, height)) {
-    // Each tag or marker drawn needs a code of its own in the dictionary.
-    const std::string shortfall = DictionaryShortfall(BoardTargetOf(*this));
-    if (!shortfall.empty()) {
-      *error = "target.dictionary: " + shortfall;
-      return false;
-    }
-  }
   if (pattern == "charuco" && ArucoDictionaryIndex(dictionary) < 0) {
     *error =
         "target.dictionary: expected one of OpenCV's ArUco dictionaries, got '" + dictionary + "'";
@@ -78,6 +69,13 @@ bool TargetConfig::Check(std::string* error) const {
   }
   if (!(albedo_black >= 0 && albedo_black < albedo_white && albedo_white <= 1)) {
     *error = "target.albedo_black/albedo_white: expected 0 <= black < white <= 1";
+    return false;
+  }
+  // Each tag or marker drawn needs a code of its own in the dictionary (checked last: the
+  // board's layout and dictionary are valid by now).
+  const std::string shortfall = DictionaryShortfall(BoardTargetOf(*this));
+  if (!shortfall.empty()) {
+    *error = "target.dictionary: " + shortfall;
     return false;
   }
   return true;
