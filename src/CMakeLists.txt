@@ -116,7 +116,7 @@ lkcalib_stage(lkcalib_pipeline
           lkcalib/pipeline/laser_noise_dataset.cc lkcalib/pipeline/extract_color.cc
           lkcalib/pipeline/color_overlay.cc lkcalib/pipeline/camera_intrinsics.cc
           lkcalib/pipeline/calibrate_rig.cc lkcalib/pipeline/html_report.cc
-          lkcalib/pipeline/capture_guide.cc
+          lkcalib/pipeline/capture_guide.cc lkcalib/pipeline/plan_capture.cc
           ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.cc
   PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction lkcalib_fusion lkcalib_capture lkcalib_vision
   PRIVATE opencv_core opencv_imgproc)

@@ -1,20 +1,10 @@
 // `lkcalib plan [--correspondences FILE] [--rig calibration.yaml] [--poses K] [--count N]`:
-// where to hold the board next (calib/pose_planning.h), from the poses taken so far (the
-// first K of the correspondences; --poses 0 plans a whole capture before the first pose),
-// at the rig's current estimate: the --rig file's method, else rt on the poses, else the
-// sensors taken to face the same way.
-#include <cmath>
-#include <iomanip>
+// where to hold the board next; the flags into PlanCaptureOptions (pipeline/plan_capture.h).
 #include <iostream>
 #include <memory>
-#include <sstream>
 
-#include "lkcalib/calib/pose_planning.h"
 #include "lkcalib/cli/commands.h"
-#include "lkcalib/common/error.h"
-#include "lkcalib/io/calibration.h"
-#include "lkcalib/io/correspondences.h"
-#include "lkcalib/pipeline/capture_guide.h"
+#include "lkcalib/pipeline/plan_capture.h"
 
 namespace lkcalib {
 
@@ -53,99 +43,17 @@ CommandRunner AddPlanCommand(CLI::App* app) {
       ->expected(2)
       ->capture_default_str();
   return [args] {
-    PlanningSetup setup;
-    setup.board_width = args->board[0];
-    setup.board_height = args->board[1];
-    if (!(setup.board_width > 0.05 && setup.board_height > 0.05))
-      throw InputError("--board: expected a width and height above 0.05 m");
-    if (args->image[0] < 16 || args->image[1] < 16)
-      throw InputError("--image: expected a width and height of 16 px or more");
-    if (args->count < 1) throw InputError("--count: expected 1 or more");
-    std::vector<PoseObservation> poses;
-    bool principal_point = false;
-    if (!args->correspondences.empty() && args->poses != 0) {
-      const CorrespondenceSet set = ReadCorrespondences(args->correspondences);
-      poses = set.poses;
-      if (args->poses > static_cast<int>(poses.size())) {
-        throw InputError(args->correspondences + ": poses: " + std::to_string(poses.size()) +
-                         " poses, --poses asks for the first " + std::to_string(args->poses));
-      }
-      if (args->poses > 0) poses.resize(args->poses);
-      if (set.depth_camera) {
-        SetPlanningPinhole(*set.depth_camera, &setup.depth);
-        principal_point = true;
-      }
-    }
-    setup.depth.width = args->image[0];
-    setup.depth.height = args->image[1];
-    if (!principal_point) {
-      setup.depth.cx = 0.5 * (setup.depth.width - 1);
-      setup.depth.cy = 0.5 * (setup.depth.height - 1);
-    }
-    std::string source;
-    RigidTransform estimate;
-    if (!args->rig.empty()) {
-      const CalibrationFile calibration = ReadCalibration(args->rig);
-      calibration.RequireDepthFrame("plan");
-      estimate = calibration.Method(args->method, "--method").depth_from_laser;
-      source = args->rig + " (" + args->method + ")";
-    } else {
-      estimate = PlanningEstimate(poses, &source);
-    }
-    const double range_sigma = UseObservedRangeNoise(poses, estimate, &setup);
-    const int count = args->poses == 0 && args->count == 1 ? 20 : args->count;
-    std::cout << "estimate: " << source << "; laser range sigma " << std::fixed
-              << std::setprecision(1) << 1000 * range_sigma
-              << " mm at 2 m (the URG-04LX's, or the residuals' RMS when larger)\n";
-    const double target = args->poses == 0 ? args->target_mm : 0;
-    double rotation = 0, translation = 0, scale_sd = 0, offset_sd = 0;
-    std::vector<PlanStep> steps;
-    bool determined = false;
-    const bool unit = args->model == "rt-depth";
-    if (unit) {
-      const Eigen::Matrix<double, 8, 8> information =
-          CaptureUnitInformation(poses, estimate, setup);
-      determined = UnitSigmasOf(information, &rotation, &translation, &scale_sd, &offset_sd);
-      steps = PlanPosesWithUnit(information, estimate, setup, count, target);
-    } else {
-      const Eigen::Matrix<double, 6, 6> information = CaptureInformation(poses, estimate, setup);
-      determined = SigmasOf(information, &rotation, &translation);
-      steps = PlanPoses(information, estimate, setup, count, target);
-    }
-    const auto unit_text = [unit](double scale, double offset) {
-      std::ostringstream out;
-      if (unit && std::isfinite(scale) && std::isfinite(offset)) {
-        out << std::fixed << std::setprecision(2) << ", unit scale " << 100 * scale << " %, offset "
-            << std::setprecision(3) << offset << " px";
-      } else if (unit) {
-        out << ", the unit not yet determined";
-      }
-      return out.str();
-    };
-    if (determined) {
-      std::cout << std::fixed << std::setprecision(3) << "now, " << poses.size()
-                << " poses: 1-sigma rotation " << rotation << " deg, translation "
-                << std::setprecision(1) << translation << " mm" << unit_text(scale_sd, offset_sd)
-                << "\n";
-    } else {
-      std::cout << "now, " << poses.size() << " poses: the "
-                << (unit ? "extrinsic and the depth unit are" : "extrinsic is")
-                << " not yet determined\n";
-    }
-    if (steps.empty())
-      throw InputError("plan: no candidate pose has the whole board in the depth view");
-    for (size_t i = 0; i < steps.size(); ++i) {
-      std::cout << "pose " << poses.size() + i + 1 << ": " << steps[i].instruction;
-      if (std::isfinite(steps[i].translation_sigma_mm)) {
-        std::cout << std::fixed << std::setprecision(3) << "; after it 1-sigma rotation "
-                  << steps[i].rotation_sigma_deg << " deg, translation " << std::setprecision(1)
-                  << steps[i].translation_sigma_mm << " mm"
-                  << unit_text(steps[i].scale_sd, steps[i].offset_sd_px) << "\n";
-      } else {
-        std::cout << "; after it not yet determined (each pose gives 2 equations on the "
-                  << (unit ? "8" : "6") << " unknowns)\n";
-      }
-    }
+    PlanCaptureOptions options;
+    options.correspondences = args->correspondences;
+    options.rig = args->rig;
+    options.method = args->method;
+    options.model = args->model;
+    options.poses = args->poses;
+    options.count = args->count;
+    options.target_sigma_mm = args->target_mm;
+    options.board = {args->board[0], args->board[1]};
+    options.image = {args->image[0], args->image[1]};
+    PlanCapture(options, std::cout);
     return 0;
   };
 }
