@@ -2,6 +2,7 @@
 // where to hold the board next; the flags into PlanCaptureOptions (pipeline/plan_capture.h).
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/pipeline/plan_capture.h"
@@ -9,14 +10,11 @@
 namespace lkcalib {
 
 CommandRunner AddPlanCommand(CLI::App* app) {
-  struct Args {
-    std::string correspondences, rig, method = "rt", model = "rt";
-    int poses = -1, count = 1;
-    double target_mm = 5.0;
-    std::vector<double> board{0.8, 0.8};
-    std::vector<int> image{640, 480};
-  };
-  auto args = std::make_shared<Args>();
+  // The flags straight into the stage's options; the two pairs through vectors (CLI11's
+  // expected(2)).
+  auto args = std::make_shared<PlanCaptureOptions>();
+  auto board = std::make_shared<std::vector<double>>(std::vector<double>{0.8, 0.8});
+  auto image = std::make_shared<std::vector<int>>(std::vector<int>{640, 480});
   app->add_option("--correspondences", args->correspondences,
                   "lkcalib-correspondences/1: the poses taken so far (extract)");
   app->add_option("--rig", args->rig,
@@ -27,7 +25,7 @@ CommandRunner AddPlanCommand(CLI::App* app) {
                   "Use only the first K poses of the correspondences (0: plan a whole capture)");
   app->add_option("--count", args->count,
                   "Poses to suggest (with --poses 0: at most this many, 20 by default)");
-  app->add_option("--target-sigma-mm", args->target_mm,
+  app->add_option("--target-sigma-mm", args->target_sigma_mm,
                   "Stop once the translation 1-sigma (sqrt of the trace) reaches this, mm")
       ->capture_default_str();
   app->add_option("--model", args->model,
@@ -36,23 +34,16 @@ CommandRunner AddPlanCommand(CLI::App* app) {
                   "the unit too")
       ->check(CLI::IsMember({"rt", "rt-depth"}))
       ->capture_default_str();
-  app->add_option("--board", args->board, "The board's width and height, m")
+  app->add_option("--board", *board, "The board's width and height, m")
       ->expected(2)
       ->capture_default_str();
-  app->add_option("--image", args->image, "The depth image's width and height, px")
+  app->add_option("--image", *image, "The depth image's width and height, px")
       ->expected(2)
       ->capture_default_str();
-  return [args] {
-    PlanCaptureOptions options;
-    options.correspondences = args->correspondences;
-    options.rig = args->rig;
-    options.method = args->method;
-    options.model = args->model;
-    options.poses = args->poses;
-    options.count = args->count;
-    options.target_sigma_mm = args->target_mm;
-    options.board = {args->board[0], args->board[1]};
-    options.image = {args->image[0], args->image[1]};
+  return [args, board, image] {
+    PlanCaptureOptions options = *args;
+    options.board = {(*board)[0], (*board)[1]};
+    options.image = {(*image)[0], (*image)[1]};
     PlanCapture(options, std::cout);
     return 0;
   };
