@@ -46,6 +46,7 @@ pkg_check_modules(APRILTAG IMPORTED_TARGET GLOBAL apriltag)
 if(NOT APRILTAG_FOUND)
   message(WARNING "libapriltag not found (Debian libapriltag-dev): aprilgrid boards are refused")
 endif()
+find_package(JPEG REQUIRED)  # the Kinect toolbox's colour frames: libjpeg directly, as PNG
 find_package(PNG REQUIRED)  # depth PNGs: libpng directly (OpenCV imgcodecs pulls GDAL)
 
 # Only the components lkcalib links (no io: its config pulls VTK, whose VTK::mpi target

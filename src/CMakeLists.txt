@@ -48,7 +48,7 @@ lkcalib_stage(lkcalib_correspondences SOURCES lkcalib/correspondences/pose_obser
               PUBLIC lkcalib_geometry)
 lkcalib_stage(lkcalib_sensor SOURCES lkcalib/sensor/region_of_interest.cc lkcalib/sensor/laser_scan.cc
               lkcalib/sensor/laser_noise.cc
-              lkcalib/sensor/pinhole_camera.cc PUBLIC lkcalib_common Eigen3::Eigen)
+              lkcalib/sensor/pinhole_camera.cc lkcalib/sensor/depth_unit.cc PUBLIC lkcalib_common Eigen3::Eigen)
 # Exact plane-line correspondences of a simulated rig with stated noise, and the one
 # target pose sampler (no Embree): tests, benchmarks, sweeps and `lkcalib generate`.
 lkcalib_stage(lkcalib_synthetic
@@ -60,9 +60,9 @@ lkcalib_stage(lkcalib_io
           lkcalib/io/correspondences.cc lkcalib/io/dataset.cc lkcalib/io/dataset_write.cc
           lkcalib/io/dataset_files.cc
           lkcalib/io/png.cc lkcalib/io/camera_info_yaml.cc lkcalib/io/target.cc lkcalib/io/csv.cc
-          lkcalib/io/prior_file.cc
+          lkcalib/io/prior_file.cc lkcalib/io/depth_unit_file.cc lkcalib/io/jpeg.cc
   PUBLIC lkcalib_correspondences lkcalib_sensor yaml-cpp
-  PRIVATE PNG::PNG)
+  PRIVATE PNG::PNG JPEG::JPEG)
 
 # The solvers: every file pair in calib/solvers/ (README, "Adding a solver").
 file(GLOB LKCALIB_SOLVER_SOURCES CONFIGURE_DEPENDS lkcalib/calib/solvers/*.cc)
@@ -224,6 +224,7 @@ lkcalib_stage(lkcalib_import
           lkcalib/import/rosbag2_sqlite.cc lkcalib/import/color_messages.cc
           lkcalib/import/ros1_bag_check.cc
           lkcalib/import/file_import.cc lkcalib/import/pcd_scan.cc lkcalib/import/import_request.cc
+          lkcalib/import/kinect_toolbox_import.cc
   PUBLIC lkcalib_io
   PRIVATE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES}
           ${roslz4_LIBRARIES} PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB BZip2::BZip2

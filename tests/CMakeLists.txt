@@ -33,7 +33,8 @@ lkcalib_test(calib_test
 lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wallis_test.cc
   eval/calibration_report_test.cc)
 # The camera model against OpenCV's projections (the reference of both distortion models).
-lkcalib_test(sensor_test sensor/pinhole_camera_test.cc sensor/laser_noise_test.cc)
+lkcalib_test(sensor_test sensor/pinhole_camera_test.cc sensor/laser_noise_test.cc
+             sensor/depth_unit_test.cc)
 target_link_libraries(sensor_test PRIVATE opencv_calib3d)
 lkcalib_test(extraction_test extraction/extraction_test.cc extraction/floor_plane_test.cc
              extraction/target_search_test.cc extraction/pcl_plane_model_test.cc)
@@ -43,7 +44,8 @@ target_compile_definitions(extraction_test PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(extraction_test PRIVATE pcl_common pcl_sample_consensus)
 lkcalib_test(io_test io/correspondences_test.cc io/atomic_file_test.cc io/calibration_test.cc
              io/dataset_test.cc io/camera_info_yaml_test.cc io/target_test.cc io/color_png_test.cc
-             io/calibration_export_test.cc io/yaml_section_test.cc io/prior_file_test.cc)
+             io/calibration_export_test.cc io/yaml_section_test.cc io/prior_file_test.cc
+             io/depth_unit_file_test.cc io/jpeg_test.cc)
 # The URDF export parsed back by urdfdom, the parser ROS uses (Debian liburdfdom-dev).
 find_package(urdfdom REQUIRED)
 target_link_libraries(io_test PRIVATE urdfdom::urdfdom_model)
@@ -54,9 +56,10 @@ lkcalib_test(cli_test cli/calibrate_command_test.cc cli/calibrate_camera_frame_t
 lkcalib_test(fusion_test fusion/fuse_scan_test.cc fusion/fusion_metrics_test.cc)
 target_link_libraries(fusion_test PRIVATE lkcalib_fusion)
 lkcalib_test(import_test import/import_test.cc import/rosbag2_sqlite_test.cc
-             import/color_messages_test.cc)
-target_link_libraries(import_test PRIVATE lkcalib_import SQLite::SQLite3)
-lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc real_data/pcd_reader_test.cc)
+             import/color_messages_test.cc import/kinect_toolbox_import_test.cc)
+target_link_libraries(import_test PRIVATE lkcalib_import SQLite::SQLite3 opencv_imgcodecs)
+lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc real_data/pcd_reader_test.cc
+             real_data/kinect_herrera_search_test.cc)
 # PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is
 # found first (a fresh machine fails to configure otherwise: docs/design.md, "Dependencies").
 find_package(MPI COMPONENTS C)

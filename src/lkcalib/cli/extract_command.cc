@@ -3,10 +3,14 @@
 // lkcalib-correspondences/1. The options carry the names of a config's `extraction:` map.
 // `--depth-correction calib.yaml` applies the depth unit's error rt-depth found to every
 // depth point first; the correspondences then name the corrected focal length.
+// `--depth-unit unit.yaml` converts every pose's raw disparity through that depth unit
+// (io/depth_unit_file.h) instead of reading the stored depth. A dataset without a laser gives
+// planes-only correspondences.
 #include <iostream>
 #include <memory>
 
 #include "lkcalib/cli/commands.h"
+#include "lkcalib/io/depth_unit_file.h"
 #include "lkcalib/pipeline/extract_color.h"
 #include "lkcalib/pipeline/extract_dataset.h"
 
@@ -19,6 +23,7 @@ CommandRunner AddExtractCommand(CLI::App* app) {
     ExtractionOptions options;
     std::string depth_correction;
     std::string depth_correction_method = "rt-depth";
+    std::string depth_unit;
     std::string camera = "depth";
     std::string target, intrinsics;
     double max_rms_px = 1.0;
@@ -55,6 +60,9 @@ CommandRunner AddExtractCommand(CLI::App* app) {
   app->add_option("--depth-correction-method", args->depth_correction_method,
                   "The method of that file whose depth_correction to apply")
       ->capture_default_str();
+  app->add_option("--depth-unit", args->depth_unit,
+                  "Depth unit (lkcalib-depth-unit/1 or the Kinect toolbox's YAML): every pose's "
+                  "raw disparity converted with it instead of the stored depth");
   app->add_option("--camera", args->camera,
                   "Which camera's planes: depth (RANSAC on the depth image) or color (the "
                   "board's pose in the colour image)")
@@ -79,6 +87,7 @@ CommandRunner AddExtractCommand(CLI::App* app) {
                                 std::cout);
       return 0;
     }
+    if (!args->depth_unit.empty()) args->options.depth_unit = ReadDepthUnit(args->depth_unit);
     ExtractDatasetToFile(args->dataset, args->out, args->options, args->depth_correction,
                          args->depth_correction_method, std::cout);
     return 0;

@@ -1,4 +1,5 @@
-// `lkcalib import` (import/import_request.h): a ROS 1 bag, a ROS 2 MCAP or sqlite3 bag, or TUM,
+// `lkcalib import` (import/import_request.h): a ROS 1 bag, a ROS 2 MCAP or sqlite3 bag, a Kinect
+// calibration toolbox folder, or TUM,
 // rostopic CSV and PCD files into a lkcalib-dataset/2 folder; flags to ImportRequest.
 #include <iostream>
 #include <memory>
@@ -18,6 +19,14 @@ CommandRunner AddImportCommand(CLI::App* app) {
   app->add_option("--laser-csv", args->laser_csv,
                   "`rostopic echo -p` LaserScan CSV files (each row a scan)");
   app->add_option("--pcd", args->pcd, "Folder of 2-D scans as PCD files (one file a scan)");
+  app->add_option("--kinect-toolbox", args->kinect_toolbox,
+                  "Folder in the Kinect calibration toolbox's layout (NNNN-d.pgm, NNNN-c1.jpg)");
+  app->add_option("--depth-unit", args->depth_unit,
+                  "With --kinect-toolbox: the depth unit (lkcalib-depth-unit/1 or the toolbox's "
+                  "YAML) the raw disparity is converted with (default: nominal Kinect)");
+  app->add_option("--roi-polygons", args->roi_polygons,
+                  "With --kinect-toolbox: YAML map NNNN-d.pgm: [[u, v], ...] of the target's "
+                  "polygons, written as the poses' ROIs");
   app->add_option("--color-images", args->color_images,
                   "Folder of colour PNGs, one a pose (named by ns timestamps: paired by time)");
   app->add_option("--color-intrinsics", args->color_intrinsics,

@@ -75,6 +75,26 @@ std::vector<Eigen::Vector3d> BackProject(const DepthImage& depth, const DepthInt
   points.reserve(static_cast<size_t>(std::max(0, u_end - u_begin)) *
                  static_cast<size_t>(std::max(0, v_end - v_begin)));
   const bool polygon = roi && !box;
+  if (k.distortion != LensDistortion::kNone) {
+    // Each pixel on its undistorted ray (a real unit's lens: the Kinect toolbox's dkc).
+    const std::vector<Eigen::Vector2d>& rays = UndistortedRays(k);
+    points.resize(points.capacity());
+    size_t kept = 0;
+    for (int v = v_begin; v < v_end; ++v) {
+      for (int u = u_begin; u < u_end; ++u) {
+        const size_t i = static_cast<size_t>(v) * depth.width + u;
+        const std::uint16_t value = depth.values[i];
+        if (value == 0 || (polygon && !roi->Contains(u, v)) || u >= k.width || v >= k.height)
+          continue;
+        const Eigen::Vector2d& ray = rays[static_cast<size_t>(v) * k.width + u];
+        if (!std::isfinite(ray.x())) continue;
+        const double z = value * k.depth_scale;
+        points[kept++] = Eigen::Vector3d(z * ray.x(), z * ray.y(), z);
+      }
+    }
+    points.resize(kept);
+    return points;
+  }
   const int columns = std::max(0, u_end - u_begin);
   std::vector<double> xs(columns), ys(columns), zs(columns);
   // Every pixel's point is written at `kept`, which moves on only past a valid one.

@@ -10,6 +10,12 @@ bool ExtractionOptions::Check(std::string* error) const {
     *error = "depth correction: expected a positive scale and b fx and a finite offset";
     return false;
   }
+  if (depth_unit && !depth_unit->Check(error)) return false;
+  if (depth_unit && depth_correction) {
+    *error = "a depth unit and a depth correction: expected one (write rt-depth's result as a "
+             "depth unit, or correct the nominal unit)";
+    return false;
+  }
   if (target_size && !((*target_size)[0] > 0 && (*target_size)[1] > 0)) {
     *error = "target size: expected a positive width and height, m";
     return false;
@@ -61,6 +67,12 @@ PoseExtraction ExtractPose(int id, const DepthImage& depth, const DepthIntrinsic
     return extraction;
   }
   extraction.plane = *plane;
+  if (scan.ranges.empty()) {  // no laser: the plane alone
+    extraction.ok = true;
+    extraction.observation.id = id;
+    extraction.observation.plane_in_camera = plane->plane_in_depth;
+    return extraction;
+  }
   const std::optional<std::array<int, 2>> line_beams = beams || !found ? beams : found->beams;
   const std::optional<LineFit> line =
       FitTargetLine(scan, line_beams, plane->centroid, options.line, &extraction.problem);

@@ -15,6 +15,7 @@
 #include "lkcalib/extraction/target_search.h"
 #include "lkcalib/geometry/depth_correction.h"
 #include "lkcalib/sensor/depth_image.h"
+#include "lkcalib/sensor/depth_unit.h"
 #include "lkcalib/sensor/laser_scan.h"
 
 namespace lkcalib {
@@ -35,6 +36,9 @@ struct ExtractionOptions {
   // scored against this size (width, height, m) when known.
   TargetSearchOptions search;
   std::optional<std::array<double, 2>> target_size;
+  // `extract --depth-unit`: the depth unit (sensor/depth_unit.h) every pose's raw disparity
+  // is converted with instead of its stored depth (a dataset with raw files).
+  std::optional<DepthUnit> depth_unit;
   bool Check(std::string* error) const;
 };
 
@@ -54,7 +58,8 @@ struct PoseExtraction {
   std::optional<std::array<int, 4>> found_box;
 };
 
-// `beams`, when given, is the target's beam interval (the user's, or the ground truth's);
+// A scan without beams (a capture without a laser) gives the plane alone: ok with no laser
+// points, a planes-only correspondence. `beams`, when given, is the target's beam interval (the user's, or the ground truth's);
 // otherwise it is searched for by line RANSAC near the depth plane's centroid. `found`, a
 // candidate of the target search, stands for the ROI: the points of its box near its plane,
 // its laser segment unless `beams` are given.

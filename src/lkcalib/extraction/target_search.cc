@@ -17,6 +17,9 @@ constexpr double kPi = 3.14159265358979323846;
 // The grid the segmentation runs on: every stride-th pixel's point, with its pixel.
 struct GridCloud {
   int width = 0, height = 0;            // grid size
+  // The grid cells' box that has any valid point (a Kinect's rightmost 8 columns never do):
+  // the frame's edge, where a segment may continue out of view.
+  int valid_min_u = 0, valid_min_v = 0, valid_max_u = -1, valid_max_v = -1;
   std::vector<Eigen::Vector3d> points;  // valid grid points
   std::vector<int> cell;                // per point, its grid cell v * width + u
   std::vector<int> point_of_cell;       // per cell, its point or -1
@@ -27,19 +30,80 @@ GridCloud BackProjectGrid(const DepthImage& depth, const DepthIntrinsics& k, int
   grid.width = (depth.width + stride - 1) / stride;
   grid.height = (depth.height + stride - 1) / stride;
   grid.point_of_cell.assign(static_cast<size_t>(grid.width) * grid.height, -1);
+  const bool distorted = k.distortion != LensDistortion::kNone && k.width == depth.width &&
+                         k.height == depth.height;
+  const std::vector<Eigen::Vector2d>* rays = distorted ? &UndistortedRays(k) : nullptr;
   for (int gv = 0; gv < grid.height; ++gv) {
     for (int gu = 0; gu < grid.width; ++gu) {
       const int u = gu * stride, v = gv * stride;
-      const std::uint16_t value = depth.values[static_cast<size_t>(v) * depth.width + u];
+      const size_t pixel = static_cast<size_t>(v) * depth.width + u;
+      const std::uint16_t value = depth.values[pixel];
       if (value == 0) continue;
+      if (rays && !std::isfinite((*rays)[pixel].x())) continue;
       const double z = value * k.depth_scale;
       const int cell = gv * grid.width + gu;
       grid.point_of_cell[cell] = static_cast<int>(grid.points.size());
-      grid.points.emplace_back(z * (u - k.cx) / k.fx, z * (v - k.cy) / k.fy, z);
+      if (rays)
+        grid.points.emplace_back(z * (*rays)[pixel].x(), z * (*rays)[pixel].y(), z);
+      else
+        grid.points.emplace_back(z * (u - k.cx) / k.fx, z * (v - k.cy) / k.fy, z);
       grid.cell.push_back(cell);
+      if (grid.valid_max_u < 0) {
+        grid.valid_min_u = grid.valid_max_u = gu;
+        grid.valid_min_v = grid.valid_max_v = gv;
+      }
+      grid.valid_min_u = std::min(grid.valid_min_u, gu);
+      grid.valid_max_u = std::max(grid.valid_max_u, gu);
+      grid.valid_min_v = std::min(grid.valid_min_v, gv);
+      grid.valid_max_v = std::max(grid.valid_max_v, gv);
     }
   }
   return grid;
+}
+
+// How a segment's outline meets its surroundings: from each member with a neighbour outside
+// the segment, up to 3 grid steps outwards to the first valid point not in it, whose depth
+// is compared with the segment's plane along that point's ray. Nearer by more than `gap`: the
+// segment is seen behind it (an occluder); farther: the segment stands in front.
+struct Outline {
+  int occluded = 0, in_front = 0;
+  bool at_frame_edge = false;  // reaches the frame's valid extent (cut by the field of view)
+};
+
+Outline MeasureOutline(const GridCloud& grid, const std::vector<int>& members, const Plane& plane,
+                       const std::vector<char>& member) {
+  Outline outline;
+  for (int p : members) {
+    const int gu = grid.cell[p] % grid.width, gv = grid.cell[p] / grid.width;
+    if (gu <= grid.valid_min_u + 1 || gu >= grid.valid_max_u - 1 || gv <= grid.valid_min_v + 1 ||
+        gv >= grid.valid_max_v - 1)
+      outline.at_frame_edge = true;
+    const int steps[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+    for (const auto& [du, dv] : steps) {
+      const int nu = gu + du, nv = gv + dv;
+      if (nu < 0 || nv < 0 || nu >= grid.width || nv >= grid.height) continue;
+      const int first = grid.point_of_cell[nv * grid.width + nu];
+      if (first >= 0 && member[first]) continue;  // inside the segment: not the outline
+      for (int step = 1; step <= 3; ++step) {
+        const int su = gu + step * du, sv = gv + step * dv;
+        if (su < 0 || sv < 0 || su >= grid.width || sv >= grid.height) break;
+        const int q = grid.point_of_cell[sv * grid.width + su];
+        if (q < 0) continue;
+        if (member[q]) break;
+        const Eigen::Vector3d& point = grid.points[q];
+        const Eigen::Vector3d ray = point / point.z();
+        const double along = plane.normal.dot(ray);
+        if (!(std::abs(along) > 1e-6)) break;
+        const double z_plane = plane.distance / along;
+        // 5 cm, or four of the depth steps a Kinect has there (z^2 / (8 b f), b f ~ 43 m px).
+        const double gap = std::max(0.05, 4.0 * z_plane * z_plane / 345.0);
+        if (point.z() < z_plane - gap) ++outline.occluded;
+        if (point.z() > z_plane + gap || z_plane < 0) ++outline.in_front;
+        break;
+      }
+    }
+  }
+  return outline;
 }
 
 // The spread of values between their 1st and 99th percentiles, scaled to the full extent of
@@ -61,7 +125,8 @@ double LogRatio(double measured, double expected) {
 }
 
 // The measures and errors of one segment (the grid points `members`).
-TargetCandidate Measure(const GridCloud& grid, const std::vector<int>& members, int stride,
+TargetCandidate Measure(const GridCloud& grid, const std::vector<int>& members,
+                        const std::vector<char>& member, int stride,
                         const DepthIntrinsics& k, const LaserScanRecord& scan,
                         const std::vector<std::array<int, 2>>& scan_segments,
                         const std::optional<std::array<double, 2>>& target_size,
@@ -104,15 +169,31 @@ TargetCandidate Measure(const GridCloud& grid, const std::vector<int>& members, 
   c.expected_rms = z * z * disparity_sigma / baseline_focal;
   c.flatness_error = std::max(0.0, c.plane.rms / c.expected_rms - 1.0);
 
+  const Outline outline = MeasureOutline(grid, members, c.plane.plane_in_depth, member);
+  c.cut_by_frame = outline.at_frame_edge;
+  const int sides = outline.occluded + outline.in_front;
+  c.occluded_share = sides > 0 ? static_cast<double>(outline.occluded) / sides : 0.0;
+  c.outline_samples = sides;
   if (target_size) {
+    // A segment the frame's edge cuts may be smaller than the target, down to half of it
+    // in each extent (a quarter of its area), never larger.
+    const auto error = [&c](double measured, double expected, double least) {
+      if (!c.cut_by_frame || measured >= expected) return LogRatio(measured, expected);
+      return measured >= least * expected ? 0.0 : LogRatio(measured, least * expected);
+    };
     const double w = (*target_size)[0], h = (*target_size)[1];
-    const double upright = std::max(LogRatio(c.width, w), LogRatio(c.height, h));
-    const double turned = std::max(LogRatio(c.width, h), LogRatio(c.height, w));
+    const double upright = std::max(error(c.width, w, 0.5), error(c.height, h, 0.5));
+    const double turned = std::max(error(c.width, h, 0.5), error(c.height, w, 0.5));
     c.size_error = std::min(upright, turned);
-    c.area_error = LogRatio(c.area, w * h);
+    c.area_error = error(c.area, w * h, 0.25);
   }
-  c.beams = NearestScanSegment(scan, scan_segments, c.plane.centroid, line_options);
-  if (c.beams) {
+  // A capture without a laser (a depth camera against a colour camera): the segment is
+  // scored on the depth data alone.
+  const bool laser = !scan.ranges.empty();
+  if (laser) c.beams = NearestScanSegment(scan, scan_segments, c.plane.centroid, line_options);
+  if (!laser) {
+    c.laser_error = 0.0;
+  } else if (c.beams) {
     const std::vector<std::pair<int, Eigen::Vector2d>> points = ScanPoints(scan);
     const Eigen::Vector2d* first = nullptr;
     const Eigen::Vector2d* last = nullptr;
@@ -126,13 +207,24 @@ TargetCandidate Measure(const GridCloud& grid, const std::vector<int>& members, 
   } else {
     c.laser_error = std::numeric_limits<double>::infinity();
   }
+  // A board is a rectangle: its area fills the box of its extents (a corner of a ceiling or
+  // a wall between furniture does not).
+  c.fill = c.width > 0 && c.height > 0 ? c.area / (c.width * c.height) : 0.0;
+  const double fill_error = c.fill >= 1.0 ? 0.0 : std::log(1.0 / std::max(c.fill, 1e-6));
   c.score = c.size_error + c.area_error + c.flatness_error + c.view_angle_deg / 90.0 +
-            std::min(c.laser_error, 10.0);
+            std::min(c.laser_error, 10.0) + fill_error;
 
   std::ostringstream why;
   why << std::fixed << std::setprecision(2);
   if (c.view_angle_deg > options.max_view_angle_deg) {
     why << "seen at " << std::setprecision(0) << c.view_angle_deg << " deg (a floor or side wall)";
+  } else if (c.fill < options.min_fill) {
+    why << "its area fills " << std::setprecision(0) << 100 * c.fill
+        << " % of its extents (not a rectangle)";
+  } else if (c.outline_samples >= options.min_outline_samples &&
+             c.occluded_share > options.max_occluded_share) {
+    why << "seen behind nearer things along " << std::setprecision(0) << 100 * c.occluded_share
+        << " % of its outline (background, not a board held in front)";
   } else if (target_size && c.size_error > std::log(options.size_tolerance)) {
     why << "its " << c.width << " x " << c.height << " m is not the target's " << (*target_size)[0]
         << " x " << (*target_size)[1] << " m";
@@ -142,9 +234,9 @@ TargetCandidate Measure(const GridCloud& grid, const std::vector<int>& members, 
   } else if (c.plane.rms > options.flatness_tolerance * c.expected_rms) {
     why << "not flat: rms " << std::setprecision(1) << 1000 * c.plane.rms << " mm, expected "
         << 1000 * c.expected_rms << " mm";
-  } else if (!c.beams) {
+  } else if (laser && !c.beams) {
     why << "no laser segment near it";
-  } else if (c.laser_error > std::log(options.laser_tolerance)) {
+  } else if (laser && c.laser_error > std::log(options.laser_tolerance)) {
     why << "the laser crosses it along " << c.laser_length << " m, its width is " << c.width
         << " m";
   } else {
@@ -169,6 +261,8 @@ bool TargetSearchOptions::Check(std::string* error) const {
   if (stride < 1 || max_planes < 1 || !(plane_threshold > 0) || min_segment_points < 3 ||
       !(size_tolerance > 1) || !(area_tolerance > 1) || !(laser_tolerance > 1) ||
       !(flatness_tolerance > 1) || !(disparity_noise_px > 0) ||
+      !(max_occluded_share > 0 && max_occluded_share <= 1) || min_outline_samples < 1 ||
+      !(min_fill >= 0 && min_fill < 1) ||
       !(max_view_angle_deg > 0 && max_view_angle_deg < 90)) {
     *error =
         "target search: expected stride >= 1, planes >= 1, a threshold > 0, tolerances > 1, a "
@@ -194,6 +288,7 @@ std::vector<TargetCandidate> FindTargetCandidates(
   for (size_t i = 0; i < remaining.size(); ++i) remaining[i] = static_cast<int>(i);
   std::vector<char> inlier(grid.points.size(), 0);   // this round's plane, by point
   std::vector<char> taken(grid.points.size(), 0);    // in a segment already
+  std::vector<char> member(grid.points.size(), 0);   // in the segment being measured
   std::vector<int> visited(grid.points.size(), -1);  // the last flood fill that saw it
   int fill = 0;
   // Grid neighbours on one surface: at most 3 depth steps (z^2 / (8 b f) each), a surface
@@ -269,8 +364,10 @@ std::vector<TargetCandidate> FindTargetCandidates(
       for (int q : members) inlier[q] = 0;
       if (static_cast<int>(members.size()) < options.min_segment_points) continue;
       for (int q : members) taken[q] = 1;
-      candidates.push_back(Measure(grid, members, options.stride, intrinsics, scan, scan_segments,
-                                   target_size, options, line_options));
+      for (int q : members) member[q] = 1;
+      candidates.push_back(Measure(grid, members, member, options.stride, intrinsics, scan,
+                                   scan_segments, target_size, options, line_options));
+      for (int q : members) member[q] = 0;
     }
     // This round's inliers leave with what the segments took (their plane was found: the
     // fragments too small to be a segment are not the target's).
@@ -331,7 +428,8 @@ std::string DescribeCandidate(const TargetCandidate& c) {
   out << std::fixed << std::setprecision(2) << "plane d " << c.plane.plane_in_depth.distance
       << " m, " << c.width << " x " << c.height << " m, " << c.area << " m^2, "
       << std::setprecision(0) << c.view_angle_deg << " deg, rms " << std::setprecision(1)
-      << 1000 * c.plane.rms << " mm";
+      << 1000 * c.plane.rms << " mm, fill " << std::setprecision(2) << c.fill << ", hidden "
+      << std::setprecision(0) << 100 * c.occluded_share << " %" << (c.cut_by_frame ? ", cut" : "");
   if (c.beams) {
     out << std::setprecision(2) << ", laser " << c.laser_length << " m (beams " << (*c.beams)[0]
         << "-" << (*c.beams)[1] << ")";

@@ -12,7 +12,12 @@
 //            (sigma_z = z^2 sigma_d / (b f), with the 1/8 px disparity step's z^2 / (8 b f)
 //            / sqrt(12));
 //   laser    a straight laser segment near its bearing and range (FindTargetBeams) whose
-//            length fits its horizontal extent: the scan plane cuts a board along its width;
+//            length fits its horizontal extent: the scan plane cuts a board along its width
+//            (not scored when the scan is empty: a capture without a laser);
+//   fill     a board is a rectangle: its area fills the box of its extents;
+//   outline  a board is held in front of what is behind it: a segment that nearer things
+//            hide along most of its outline is background; one the frame's edge cuts may
+//            be smaller than the target (its size is then only an upper bound);
 //   motion   across the poses of a capture the target moves: a segment whose plane and
 //            centroid recur in half of the other poses is scenery (MarkStaticCandidates).
 // A candidate is convincing when every measure is within its tolerance; the best
@@ -42,6 +47,12 @@ struct TargetSearchOptions {
   double laser_tolerance = 1.5;      // largest ratio of the laser chord to the horizontal extent
   double flatness_tolerance = 3.0;   // largest rms over the expected depth noise
   double disparity_noise_px = 0.06;  // the depth noise's disparity sigma (Kinect: 0.06 px)
+  // A segment seen behind nearer things along more than this share of its outline is
+  // background (a wall between furniture), when at least `min_outline_samples` outline
+  // points were compared.
+  double max_occluded_share = 0.5;
+  double min_fill = 0.6;  // least share of its extents' box its area fills
+  int min_outline_samples = 12;
   bool Check(std::string* error) const;
 };
 
@@ -58,6 +69,12 @@ struct TargetCandidate {
   // The errors: |log(measured / expected)| (size: the worse extent; flatness: the excess
   // over 1 of rms / expected, 0 when below).
   double size_error = 0, area_error = 0, laser_error = 0, flatness_error = 0;
+  // The outline: cut by the frame's edge (then a smaller size than the target's is no error),
+  // and the share of its compared outline points where something nearer hides it.
+  bool cut_by_frame = false;
+  double fill = 0;  // area / (width x height)
+  double occluded_share = 0;
+  int outline_samples = 0;
   bool static_scenery = false;  // MarkStaticCandidates: recurs across the poses
   int recurrences = 0;          // in how many other poses
   double score = 0;             // the sum of the errors and the view angle / 90 deg

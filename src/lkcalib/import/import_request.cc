@@ -7,10 +7,12 @@
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/import/file_import.h"
+#include "lkcalib/import/kinect_toolbox_import.h"
 #include "lkcalib/import/mcap_recording.h"
 #include "lkcalib/import/ros1_bag.h"
 #include "lkcalib/import/rosbag2_sqlite.h"
 #include "lkcalib/io/camera_info_yaml.h"
+#include "lkcalib/io/depth_unit_file.h"
 
 namespace lkcalib {
 namespace {
@@ -58,9 +60,49 @@ void PrintPoses(const Dataset& dataset, const std::vector<ImportedPose>& poses, 
     log << "note: extract skips the poses without both devices\n";
 }
 
+void ImportKinectToolboxFolder(const ImportRequest& request, std::ostream& log,
+                               std::ostream& notes) {
+  const bool others = !request.bag.empty() || !request.mcap.empty() || !request.db3.empty() ||
+                      !request.tum.empty() || !request.laser_csv.empty() || !request.pcd.empty() ||
+                      !request.color_images.empty();
+  if (others)
+    throw InputError("--kinect-toolbox: expected alone (its folder holds both cameras' frames)");
+  KinectToolboxImportOptions options;
+  options.folder = request.kinect_toolbox;
+  options.polygons = request.roi_polygons;
+  if (!request.depth_unit.empty()) {
+    options.depth_unit = ReadDepthUnit(request.depth_unit);
+    options.depth_unit_file = request.depth_unit;
+  }
+  if (!request.color_intrinsics.empty())
+    options.color_intrinsics = ReadCameraInfoYaml(request.color_intrinsics).camera;
+  const KinectToolboxImport result = ImportKinectToolbox(options, request.out);
+  notes << result.note;
+  const DatasetStream* depth = result.dataset.Find(StreamKind::kDepth);
+  const DatasetStream* color = result.dataset.Find(StreamKind::kColor);
+  int depth_frames = 0, color_frames = 0, rois = 0;
+  for (const DatasetPose& pose : result.dataset.poses) {
+    depth_frames += depth && pose.Has(depth->name);
+    color_frames += color && pose.Has(color->name);
+    rois += pose.roi ? 1 : 0;
+  }
+  log << "wrote " << request.out << ": " << result.dataset.poses.size() << " poses, "
+      << depth_frames << " raw disparity frames, " << color_frames << " colour frames";
+  if (color) log << " (" << color->camera.width << " x " << color->camera.height << ")";
+  if (!request.roi_polygons.empty()) log << ", " << rois << " with the toolbox's polygon";
+  log << "; no laser\n";
+}
+
 }  // namespace
 
 void ImportToDataset(ImportRequest request, std::ostream& log, std::ostream& notes) {
+  if (!request.kinect_toolbox.empty()) {
+    ImportKinectToolboxFolder(request, log, notes);
+    return;
+  }
+  if (!request.depth_unit.empty() || !request.roi_polygons.empty())
+    throw InputError(std::string(request.depth_unit.empty() ? "--roi-polygons" : "--depth-unit") +
+                     ": expected with --kinect-toolbox");
   const int recordings = !request.bag.empty() + !request.mcap.empty() + !request.db3.empty();
   const bool files = !request.tum.empty() || !request.laser_csv.empty() || !request.pcd.empty() ||
                      !request.color_images.empty();

@@ -1,6 +1,7 @@
 // `lkcalib import`: a recording or plain files into a lkcalib-dataset/2 folder. One source
 // of both devices (--bag: ros1_bag.h, --mcap: mcap_recording.h, --db3: rosbag2_sqlite.h,
 // through stream_import.h), or
+// a Kinect calibration toolbox folder (--kinect-toolbox: kinect_toolbox_import.h), or
 // files of one device each (--tum for depth or --color-images; --laser-csv or --pcd for the
 // laser), paired by
 // time (file_import.h). The output folder must be new or empty; nothing is written before
@@ -18,6 +19,9 @@ namespace lkcalib {
 struct ImportRequest {
   std::string bag, mcap, db3;          // a recording (db3: a .db3 file or a rosbag2 folder)
   std::string tum, pcd;                // or files: a TUM RGB-D folder, a folder of PCD scans
+  std::string kinect_toolbox;          // or a folder in the Kinect calibration toolbox's layout
+  std::string depth_unit;              // its depth unit (lkcalib-depth-unit/1 or the toolbox's)
+  std::string roi_polygons;            // its hand-drawn polygons, the poses' ROIs
   std::string color_images;            // a folder of colour PNGs, one a pose
   std::string color_intrinsics;        // their camera_info YAML (optional)
   std::vector<std::string> laser_csv;  // `rostopic echo -p` LaserScan CSV files

@@ -5,6 +5,7 @@
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/depth_unit_file.h"
 #include "lkcalib/io/png.h"
 
 namespace lkcalib {
@@ -20,7 +21,7 @@ void RequireEmptyOutput(const std::string& out) {
 }
 
 Dataset WriteImportedDataset(const std::string& out, Dataset header,
-                             const std::vector<ImportedPose>& poses) {
+                             const std::vector<ImportedPose>& poses, const DepthUnit* depth_unit) {
   RequireEmptyOutput(out);
   if (poses.empty()) throw InputError(out + ": poses: the input gave no pose to write");
   header.folder = out;
@@ -36,15 +37,22 @@ Dataset WriteImportedDataset(const std::string& out, Dataset header,
     if (!pose.depth && !pose.color && !pose.laser)
       throw InputError(out + ": pose " + std::to_string(i) +
                        ": expected a depth frame, a colour frame or a laser scan");
-    char name[32];
-    std::snprintf(name, sizeof(name), "%03zu", i);
     DatasetPose entry;
-    entry.id = static_cast<int>(i);
+    entry.id = pose.id >= 0 ? pose.id : static_cast<int>(i);
+    char name[32];
+    std::snprintf(name, sizeof(name), "%03d", entry.id);
     if (pose.depth) {
       const std::string& file = entry.files[header.Depth().name] =
           std::string("depth/") + name + ".png";
       WritePng16(header.Path(file), pose.depth->width, pose.depth->height, pose.depth->values);
+      if (pose.raw_depth) {
+        const std::string& raw = entry.raw[header.Depth().name] =
+            std::string("depth/") + name + "_raw.png";
+        WritePng16(header.Path(raw), pose.raw_depth->width, pose.raw_depth->height,
+                   pose.raw_depth->values);
+      }
     }
+    entry.roi = pose.roi;
     if (pose.color && color) {
       const std::string& file = entry.files[color->name] = std::string("color/") + name + ".png";
       WriteFileAtomically(header.Path(file),
@@ -61,6 +69,11 @@ Dataset WriteImportedDataset(const std::string& out, Dataset header,
       }
     }
     header.poses.push_back(entry);
+  }
+  if (depth_unit && depth) {
+    WriteDepthUnit(header.Path("depth_unit.yaml"), *depth_unit);
+    for (DatasetStream& stream : header.streams)
+      if (stream.kind == StreamKind::kDepth) stream.depth_unit = "depth_unit.yaml";
   }
   WriteManifest(header);
   return header;

@@ -40,7 +40,8 @@ const YamlFieldTable<Header> kHeaderFields = {
      "into the depth frame)"},
 };
 
-PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContext& file) {
+PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContext& file,
+                          bool planes_only) {
   const YamlContext at_index = file.At("poses[" + std::to_string(index) + "]");
   if (!node.IsMap()) at_index.Fail("pose", "a map with id, plane, laser_points", node);
   PoseObservation pose;
@@ -51,8 +52,12 @@ PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContex
 
   const YAML::Node points = context.Require(node, "", "laser_points");
   if (!points.IsSequence()) context.Fail("laser_points", "a list of [x, y] points", points);
-  if (points.size() < 2) {
-    context.Fail("laser_points", "at least 2 points on the target", points);
+  if (points.size() < 2 && !(planes_only && points.size() == 0)) {
+    context.Fail("laser_points",
+                 planes_only ? "no point (a planes-only pose) or at least 2 on the target"
+                             : "at least 2 points on the target (an empty list is a planes-only "
+                               "file, of a capture without a laser: lkcalib rig takes it)",
+                 points);
   }
   pose.points_in_laser.reserve(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
@@ -75,7 +80,8 @@ PoseObservation ParsePose(const YAML::Node& node, size_t index, const YamlContex
 
 }  // namespace
 
-CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source) {
+CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source,
+                                       bool planes_only) {
   const YAML::Node root = LoadYamlMap(text, source, "a map with format and poses");
   const YamlContext file(source, "");
   YAML::Node resolved(YAML::NodeType::Map);  // not kept
@@ -123,7 +129,7 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
   }
   std::set<int> ids;
   for (size_t j = 0; j < poses.size(); ++j) {
-    PoseObservation pose = ParsePose(poses[j], j, file);
+    PoseObservation pose = ParsePose(poses[j], j, file, planes_only);
     if (!ids.insert(pose.id).second) {
       file.At("pose " + std::to_string(pose.id))
           .Fail("id", "expected unique pose ids, got a duplicate");
@@ -149,8 +155,8 @@ CorrespondenceSet ParseCorrespondences(const std::string& text, const std::strin
   return set;
 }
 
-CorrespondenceSet ReadCorrespondences(const std::string& path) {
-  return ParseCorrespondences(ReadWholeFile(path, "correspondence file"), path);
+CorrespondenceSet ReadCorrespondences(const std::string& path, bool planes_only) {
+  return ParseCorrespondences(ReadWholeFile(path, "correspondence file"), path, planes_only);
 }
 
 std::string FormatCorrespondences(const CorrespondenceSet& set) {

@@ -45,8 +45,11 @@ inline double NominalBaselineFocal(const CorrespondenceSet& set) {
 
 inline constexpr char kCorrespondenceFormat[] = "lkcalib-correspondences/1";
 
-CorrespondenceSet ReadCorrespondences(const std::string& path);
-CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source);
+// `planes_only`: a pose may have no laser points (`laser_points: []`, what extract writes for
+// a capture without a laser; lkcalib rig reads such files). Otherwise every pose needs 2.
+CorrespondenceSet ReadCorrespondences(const std::string& path, bool planes_only = false);
+CorrespondenceSet ParseCorrespondences(const std::string& text, const std::string& source,
+                                       bool planes_only = false);
 
 // YAML text with every number printed to round-trip exactly; planes in CameraFrame().
 std::string FormatCorrespondences(const CorrespondenceSet& set);

@@ -92,13 +92,41 @@ const YamlFieldTable<LaserGeometry> kLaserFields = {
     {"range_max", &LaserGeometry::range_max, "m, > range_min", -kAny, kAny, kRequired},
 };
 
+// A camera stream's `distortion` and `coefficients` (none when absent).
+void ParseDistortion(const YAML::Node& node, const YamlContext& file, const std::string& field,
+                     PinholeCamera* camera) {
+  if (!node["distortion"]) return;
+  const std::string name = file.String(node["distortion"], field + ".distortion");
+  const std::optional<LensDistortion> model = ParseLensDistortion(name);
+  if (!model)
+    file.Fail(field + ".distortion", "expected none, plumb_bob or equidistant, got '" + name + "'");
+  camera->distortion = *model;
+  const int count = CoefficientCount(*model);
+  if (count > 0) {
+    const std::vector<double> c = file.FiniteVector(file.Require(node, field, "coefficients"),
+                                                    field + ".coefficients", count);
+    std::copy(c.begin(), c.end(), camera->coefficients.begin());
+  }
+}
+
 void ParseDepth(const YAML::Node& node, const YamlContext& file, const std::string& field,
-                const std::set<std::string>& more, DepthIntrinsics* d) {
+                const std::set<std::string>& more, DepthIntrinsics* d,
+                std::string* depth_unit = nullptr) {
   YAML::Node resolved(YAML::NodeType::Map);  // not kept
   const YamlFieldTable<DepthIntrinsics> fields = DepthFields();
-  YamlSection(node, file, field, KeysOf(fields, more), resolved).Read(fields, d);
+  std::set<std::string> keys = KeysOf(fields, more);
+  if (depth_unit) keys.insert({"distortion", "coefficients", "depth_unit"});
+  YamlSection(node, file, field, keys, resolved).Read(fields, d);
   if (d->width <= 0 || d->height <= 0 || !(d->fx > 0) || !(d->fy > 0) || !(d->depth_scale > 0)) {
     file.Fail(field, "expected positive width, height, fx, fy and depth_scale");
+  }
+  if (!depth_unit) return;
+  ParseDistortion(node, file, field, d);
+  std::string error;
+  if (!d->Check(&error)) file.Fail(field, error);
+  if (node["depth_unit"]) {
+    *depth_unit = file.String(node["depth_unit"], field + ".depth_unit");
+    if (depth_unit->empty()) file.Fail(field + ".depth_unit", "expected a file name");
   }
 }
 
@@ -128,20 +156,7 @@ void ParseColor(const YAML::Node& node, const YamlContext& file, const std::stri
   YamlSection(node, file, field, keys, resolved).Read(fields, camera);
   if (!*known && node["distortion"])
     file.Fail(field + ".distortion", "expected fx, fy, cx and cy with a distortion model");
-  if (node["distortion"]) {
-    const std::string name = file.String(node["distortion"], field + ".distortion");
-    const std::optional<LensDistortion> model = ParseLensDistortion(name);
-    if (!model)
-      file.Fail(field + ".distortion",
-                "expected none, plumb_bob or equidistant, got '" + name + "'");
-    camera->distortion = *model;
-    const int count = CoefficientCount(*model);
-    if (count > 0) {
-      const std::vector<double> c = file.FiniteVector(file.Require(node, field, "coefficients"),
-                                                      field + ".coefficients", count);
-      std::copy(c.begin(), c.end(), camera->coefficients.begin());
-    }
-  }
+  ParseDistortion(node, file, field, camera);
   std::string error;
   if (!camera->Check(&error)) file.Fail(field, error);
 }
@@ -159,7 +174,7 @@ DatasetStream ParseStream(const std::string& name, const YAML::Node& node,
   const std::string kind = file.String(file.Require(node, field, "kind"), field + ".kind");
   if (kind == "depth") {
     stream.kind = StreamKind::kDepth;
-    ParseDepth(node, file, field, {"kind"}, &stream.depth);
+    ParseDepth(node, file, field, {"kind"}, &stream.depth, &stream.depth_unit);
   } else if (kind == "laser") {
     stream.kind = StreamKind::kLaser;
     ParseLaser(node, file, field, {"kind"}, &stream.laser);

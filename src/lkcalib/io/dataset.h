@@ -41,6 +41,9 @@ struct DatasetStream {
   DepthIntrinsics depth;  // kDepth
   LaserGeometry laser;    // kLaser
   PinholeCamera camera;   // kColor
+  // kDepth: the relative path of the depth unit (lkcalib-depth-unit/1) its depth values were
+  // converted from its raw files with; empty when not stated.
+  std::string depth_unit;
   // kColor: false when the manifest gives only the image size (an import without
   // intrinsics): `camera-intrinsics` finds them, `extract --camera color` asks for them.
   bool intrinsics_known = true;

@@ -16,14 +16,26 @@ void FormatPinhole(const PinholeCamera& c, std::ostream& out) {
       << ", fy: " << RoundTrip(c.fy) << ", cx: " << RoundTrip(c.cx) << ", cy: " << RoundTrip(c.cy);
 }
 
+void FormatDistortion(const PinholeCamera& c, std::ostream& out) {
+  out << ", distortion: " << ToString(c.distortion);
+  const int count = CoefficientCount(c.distortion);
+  if (count > 0) {
+    out << ", coefficients: [";
+    for (int k = 0; k < count; ++k) out << (k ? ", " : "") << RoundTrip(c.coefficients[k]);
+    out << "]";
+  }
+}
+
 std::string FormatStream(const DatasetStream& stream) {
   std::ostringstream out;
   out << "{kind: " << ToString(stream.kind) << ", ";
   if (stream.kind == StreamKind::kDepth) {
     const DepthIntrinsics& d = stream.depth;
     FormatPinhole(d, out);
+    if (d.distortion != LensDistortion::kNone) FormatDistortion(d, out);
     out << ", baseline: " << RoundTrip(d.baseline) << ", depth_scale: " << RoundTrip(d.depth_scale);
     if (d.raw_offset > 0) out << ", raw_offset: " << RoundTrip(d.raw_offset);
+    if (!stream.depth_unit.empty()) out << ", depth_unit: " << stream.depth_unit;
     out << "}   # PNG value x depth_scale = m";
   } else if (stream.kind == StreamKind::kLaser) {
     const LaserGeometry& l = stream.laser;
@@ -39,13 +51,7 @@ std::string FormatStream(const DatasetStream& stream) {
       return out.str();
     }
     FormatPinhole(c, out);
-    out << ", distortion: " << ToString(c.distortion);
-    const int count = CoefficientCount(c.distortion);
-    if (count > 0) {
-      out << ", coefficients: [";
-      for (int k = 0; k < count; ++k) out << (k ? ", " : "") << RoundTrip(c.coefficients[k]);
-      out << "]";
-    }
+    FormatDistortion(c, out);
     out << "}   # pixels";
   }
   return out.str();

@@ -8,17 +8,50 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/io/calibration.h"
+#include "lkcalib/io/png.h"
 
 namespace lkcalib {
+
+namespace {
+
+// A pose's depth frame: its stored depth, or with a depth unit its raw disparity converted
+// through it (the pose must have the raw file).
+DepthImage DepthFrame(const Dataset& dataset, const DatasetPose& pose,
+                      const DepthIntrinsics& intrinsics, const ExtractionOptions& options) {
+  const std::string depth_file = dataset.DepthFile(pose);
+  if (!options.depth_unit) return ReadDepthPng(dataset.Path(depth_file), intrinsics);
+  const DatasetStream& stream = dataset.Depth();
+  const auto raw = pose.raw.find(stream.name);
+  if (raw == pose.raw.end())
+    throw InputError(dataset.Path("dataset.yaml") + ": pose " + std::to_string(pose.id) +
+                     ": raw: expected the depth stream's raw disparity file to convert with the "
+                     "depth unit, there is none");
+  const GrayImage image = ReadGrayPng(dataset.Path(raw->second));
+  if (image.width != options.depth_unit->camera.width ||
+      image.height != options.depth_unit->camera.height)
+    throw InputError(dataset.Path(raw->second) + ": size " + std::to_string(image.width) + " x " +
+                     std::to_string(image.height) + ": expected the depth unit's " +
+                     std::to_string(options.depth_unit->camera.width) + " x " +
+                     std::to_string(options.depth_unit->camera.height));
+  DepthImage values;
+  values.width = image.width;
+  values.height = image.height;
+  values.values = image.values;
+  return options.depth_unit->DepthFromRaw(values, intrinsics.depth_scale);
+}
+
+}  // namespace
 
 ExtractionResult ExtractDataset(const Dataset& dataset, const ExtractionOptions& options,
                                 int keep_cloud_of) {
   ExtractionResult result;
-  // The dataset's depth and laser streams; a dataset of one device has no pose with both,
-  // and every pose is skipped.
+  // The dataset's depth and laser streams. Without a laser stream every pose with a depth
+  // frame gives its plane alone (planes-only correspondences, for lkcalib rig).
   const DatasetStream* depth_stream = dataset.Find(StreamKind::kDepth);
   const DatasetStream* laser_stream = dataset.Find(StreamKind::kLaser);
-  const DepthIntrinsics intrinsics = depth_stream ? depth_stream->depth : DepthIntrinsics();
+  const bool planes_only = laser_stream == nullptr;
+  DepthIntrinsics intrinsics = depth_stream ? depth_stream->depth : DepthIntrinsics();
+  if (options.depth_unit) intrinsics = options.depth_unit->Intrinsics(intrinsics.depth_scale);
   const LaserGeometry geometry = laser_stream ? laser_stream->laser : LaserGeometry();
   result.correspondences.depth_camera = intrinsics;  // for rt-depth
   if (options.depth_correction) {
@@ -36,27 +69,28 @@ ExtractionResult ExtractDataset(const Dataset& dataset, const ExtractionOptions&
     const DatasetPose& pose = dataset.poses[j];
     const std::string depth_file = dataset.DepthFile(pose);
     const std::string laser_file = dataset.LaserFile(pose);
-    if (pose.roi || depth_file.empty() || laser_file.empty()) continue;
+    if (pose.roi || depth_file.empty() || (laser_file.empty() && !planes_only)) continue;
     search[j] = 1;
-    candidates[j] =
-        FindTargetCandidates(ReadDepthPng(dataset.Path(depth_file), intrinsics), intrinsics,
-                             ReadLaserCsv(dataset.Path(laser_file), geometry), target_size,
-                             options.search, options.line);
+    candidates[j] = FindTargetCandidates(
+        DepthFrame(dataset, pose, intrinsics, options), intrinsics,
+        planes_only ? LaserScanRecord() : ReadLaserCsv(dataset.Path(laser_file), geometry),
+        target_size, options.search, options.line);
   }
   MarkStaticCandidates(&candidates);
   for (size_t j = 0; j < dataset.poses.size(); ++j) {
     const DatasetPose& pose = dataset.poses[j];
     const std::string depth_file = dataset.DepthFile(pose);
     const std::string laser_file = dataset.LaserFile(pose);
-    if (depth_file.empty() || laser_file.empty()) {  // a recorded pose with one device only
+    if (depth_file.empty() || (laser_file.empty() && !planes_only)) {  // one device only
       PoseExtraction skipped;
       skipped.id = pose.id;
       skipped.problem = depth_file.empty() ? "no depth frame" : "no laser scan";
       result.poses.push_back(std::move(skipped));
       continue;
     }
-    const DepthImage depth = ReadDepthPng(dataset.Path(depth_file), intrinsics);
-    const LaserScanRecord scan = ReadLaserCsv(dataset.Path(laser_file), geometry);
+    const DepthImage depth = DepthFrame(dataset, pose, intrinsics, options);
+    const LaserScanRecord scan =
+        planes_only ? LaserScanRecord() : ReadLaserCsv(dataset.Path(laser_file), geometry);
     const std::optional<std::array<int, 2>> beams =
         pose.TargetBeams(options.use_ground_truth_beams);
     PoseExtraction extraction =
@@ -170,9 +204,12 @@ std::string FormatExtractionLines(const ExtractionResult& result) {
     }
     out << std::fixed << std::setprecision(3) << "plane d " << pose.plane.plane_in_depth.distance
         << " m, inliers " << std::setprecision(2) << 100 * pose.plane.inlier_ratio << " %, rms "
-        << std::setprecision(1) << 1000 * pose.plane.rms << " mm; laser beams "
-        << pose.line.beams[0] << "-" << pose.line.beams[1] << ", " << pose.line.points.size()
-        << " points, line rms " << 1000 * pose.line.rms << " mm\n";
+        << std::setprecision(1) << 1000 * pose.plane.rms << " mm";
+    if (pose.observation.points_in_laser.empty())
+      out << "; no laser\n";
+    else
+      out << "; laser beams " << pose.line.beams[0] << "-" << pose.line.beams[1] << ", "
+          << pose.line.points.size() << " points, line rms " << 1000 * pose.line.rms << " mm\n";
     if (pose.searched) {
       const std::array<int, 4>& box = *pose.found_box;
       out << "          found without an ROI, box [" << box[0] << ", " << box[1] << ", " << box[2]
@@ -199,7 +236,9 @@ ExtractionResult ExtractDatasetToFile(const std::string& dataset_folder, const s
   ExtractionResult result = ExtractDataset(dataset, options);
   log << FormatExtractionLines(result);
   if (result.correspondences.poses.empty()) {
-    throw InputError(dataset_folder + ": poses: no pose gave both a plane and a laser line");
+    throw InputError(dataset_folder + (dataset.Find(StreamKind::kLaser)
+                                           ? ": poses: no pose gave both a plane and a laser line"
+                                           : ": poses: no pose gave a plane"));
   }
   WriteCorrespondences(out, result.correspondences);
   log << "wrote " << out << " (" << result.correspondences.poses.size() << " of "
