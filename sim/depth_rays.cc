@@ -1,5 +1,7 @@
 #include "sim/depth_rays.h"
 
+#include <cmath>
+
 namespace lkcalib::sim {
 namespace internal {
 
@@ -14,6 +16,26 @@ TileRays TileRaysOf(const RigidTransform& world_from_depth, const DepthCameraCon
   rays.inv_fx = static_cast<float>(1.0 / (config.unit_fx > 0 ? config.unit_fx : config.fx));
   rays.inv_fy = static_cast<float>(1.0 / (config.unit_fy > 0 ? config.unit_fy : config.fy));
   return rays;
+}
+
+void SnapTileHits(const double* exact_planes, RTCRayHit16* rayhit, const int* valid) {
+  RTCRay16& ray = rayhit->ray;
+  RTCHit16& hit = rayhit->hit;
+  for (int i = 0; i < 16; ++i) {
+    if (!valid[i] || hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+    const double* plane = exact_planes + 4 * static_cast<size_t>(hit.geomID[i]);
+    if (std::isnan(plane[0])) continue;
+    const double dx = ray.dir_x[i], dy = ray.dir_y[i], dz = ray.dir_z[i];
+    const double ox = ray.org_x[i], oy = ray.org_y[i], oz = ray.org_z[i];
+    const double along = plane[0] * dx + (plane[1] * dy + plane[2] * dz);
+    if (!(std::abs(along) > 1e-12)) continue;
+    const double t = (plane[3] - (plane[0] * ox + (plane[1] * oy + plane[2] * oz))) / along;
+    if (!(t > 0)) continue;
+    ray.tfar[i] = static_cast<float>(t);
+    hit.Ng_x[i] = static_cast<float>(plane[0]);
+    hit.Ng_y[i] = static_cast<float>(plane[1]);
+    hit.Ng_z[i] = static_cast<float>(plane[2]);
+  }
 }
 
 }  // namespace internal

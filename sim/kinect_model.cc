@@ -139,6 +139,18 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
     bounds.push_back(b);
   }
   const Bounds* const bounds_of_geometry = bounds.data();
+  // Per geometry, its exact plane (internal::SnapTileHits): normal and n . origin.
+  std::vector<double> exact_planes;
+  for (unsigned id = 0; scene.IsValidGeometry(id); ++id) {
+    const Rectangle* rectangle = scene.RectangleOf(id);
+    if (rectangle == nullptr) {
+      exact_planes.insert(exact_planes.end(), 4, std::nan(""));
+      continue;
+    }
+    const Eigen::Vector3d n = rectangle->world_from_surface.rotation.col(2);
+    exact_planes.insert(exact_planes.end(),
+                        {n.x(), n.y(), n.z(), n.dot(rectangle->world_from_surface.translation)});
+  }
   const double steps = config.subpixel_steps;
 
   // Raw pointers: the output buffers cannot alias the tables, and the compiler cannot
@@ -195,6 +207,7 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
       bound_fields[10].push_back(b.height);
     }
     for (int k = 0; k < 11; ++k) wide_tile.bounds[k] = bound_fields[k].data();
+    wide_tile.exact_planes = exact_planes.data();
     wide_tile.steps_bf = steps_bf;
     wide_tile.max_scaled = max_scaled;
     mm_of_level32.assign(level_mm.begin(), level_mm.end());
@@ -238,6 +251,7 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
       FillTile(rays, width, config.height, u0, v0, jitter_sigma > 0 ? jitter_u : nullptr,
                jitter_sigma > 0 ? jitter_v : nullptr, &tile);
       rtcIntersect16(tile.valid, scene.handle(), &context, &tile.rayhit);
+      internal::SnapTileHits(exact_planes.data(), &tile.rayhit, tile.valid);
       if (edge_jitter) {
         // The pixel's own ray o + s d0 meets the tangent plane of the surface the jittered
         // ray o + t dj hit (normal n) at s = t (n . dj) / (n . d0); both directions have

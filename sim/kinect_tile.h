@@ -32,6 +32,9 @@ struct TileConstants {
   // Per geometry, its rectangle: rows 0 and 1 of surface_from_world (6), the origin (3),
   // width, height.
   const float* bounds[11] = {};
+  // Per geometry, its exact plane in world coordinates: the unit normal (3) and n . p for a
+  // point p on it (4 doubles; NaN when the geometry is not a rectangle): SnapTileHits.
+  const double* exact_planes = nullptr;
   float steps_bf = 0, max_scaled = 0;
   const std::int32_t* mm_of_level = nullptr;
   const std::int32_t* raw_of_level = nullptr;
@@ -44,6 +47,15 @@ struct TileConstants {
 // True when the CPU (and the OS) run AVX-512F, unless LKCALIB_SIM_PORTABLE is set in the
 // environment (then the portable path runs everywhere: tests compare the two).
 bool UseAvx512Tiles();
+
+// Each hit lane's distance and normal replaced by its surface's exact plane's (the distance
+// t = (n . p - n . o) / (n . d) in double from the ray's float origin and direction, then
+// rounded to float; the normal the plane's unit normal), as Scene::Intersect refines a
+// single ray. Embree's own tfar and Ng differ in their last bits with the kernel its CPU
+// dispatch picks (AVX-512, AVX2, SSE: approximate reciprocals, fused multiply-adds), and a
+// depth quantised to millimetres flips where they do; this is the same scalar code on every
+// path and CPU. Called by both tile paths right after rtcIntersect16.
+void SnapTileHits(const double* exact_planes, RTCRayHit16* rayhit, const int* valid);
 
 // One full tile at pixel (u0, v0) into the constants' outputs. `rayhit` and `valid`:
 // 64-byte aligned scratch.

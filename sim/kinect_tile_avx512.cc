@@ -129,6 +129,7 @@ __attribute__((target("avx512f"))) void RenderTileAvx512(const TileConstants& c,
   FillTile(c.rays, u0, v0, c.jitter ? jitter_u : zero, c.jitter ? jitter_v : zero, rayhit, valid,
            direction);
   rtcIntersect16(valid, scene, context, rayhit);
+  SnapTileHits(c.exact_planes, rayhit, valid);  // scalar, the portable path's code
 
   RTCRay16& ray = rayhit->ray;
   const RTCHit16& hit = rayhit->hit;

@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper.yaml --out results/paper"
-date: 2026-12-17T20:03:55Z
+date: 2026-12-21T18:24:59Z
 lkcalib_version: 0.1.0
-git_revision: 54c15922a459ef77c2d66ed4dc0244c67f7278b0   # of the source tree when the build was configured
+git_revision: 74c2d4c948b8527a912138fe4ea2c42a60703e9e   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1
