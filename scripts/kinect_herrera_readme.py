@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """results/real/kinect_herrera/README.md from the files scripts/kinect_herrera wrote.
 
-Usage: kinect_herrera_readme.py OUT_FOLDER  (prints the README)
+Usage: kinect_herrera_readme.py OUT_FOLDER DATA_FOLDER  (prints the README)
 """
 import csv
 import os
@@ -14,8 +14,72 @@ def read(folder, name):
         return f.read()
 
 
+def toolbox_matrix(path, key):
+    """The data of an !!opencv-matrix of the toolbox's YAML (save_calib_yml.m's layout)."""
+    text = open(path).read()
+    m = re.search(r"^" + key + r": !!opencv-matrix.*?data: \[([^\]]*)\]", text, re.S | re.M)
+    return [float(x) for x in m.group(1).split(",")]
+
+
+def view_rms(text):
+    return {int(m.group(1)): float(m.group(2))
+            for m in re.finditer(r"pose +(\d+): \d+ points, rms ([0-9.]+) px", text)}
+
+
+def intrinsics_section(folder, data):
+    text = read(folder, "camera_intrinsics.txt")
+    ours = {}
+    for key in ("fx", "fy", "cx", "cy"):
+        m = re.search(r"^  " + key + r" = ([-0-9.]+) \+- ([0-9.]+) px", text, re.M)
+        ours[key] = (float(m.group(1)), float(m.group(2)))
+    rms = re.search(r"reprojection rms ([0-9.]+) px over (\d+) views", text)
+    views = [float(v) for v in re.findall(r"pose +\d+: 48 points, rms ([0-9.]+) px", text)]
+    out = ["## The colour camera's intrinsics\n",
+           "`lkcalib camera-intrinsics` on the 38 colour frames (1280 x 1024) with the board of "
+           "`experiments/real/kinect_herrera/target.yaml` (8 x 6 inner corners, 40 mm): "
+           f"reprojection rms {rms.group(1)} px over {rms.group(2)} views, each view "
+           f"{min(views):.3f}-{max(views):.3f} px (`camera_intrinsics.txt`). Against the toolbox's "
+           "`rK1` (the toolbox fits the colour camera jointly with the depth camera):\n",
+           "| | lkcalib (1-sigma) | full_set.yml | difference | small_set.yml | difference |",
+           "|---|---|---|---|---|---|"]
+    index = {"fx": 0, "fy": 4, "cx": 2, "cy": 5}
+    full = toolbox_matrix(os.path.join(data, "full_set.yml"), "rK1")
+    small = toolbox_matrix(os.path.join(data, "small_set.yml"), "rK1")
+    for key in ("fx", "fy", "cx", "cy"):
+        value, sigma = ours[key]
+        a, b = full[index[key]], small[index[key]]
+        if key in ("fx", "fy"):
+            da, db = f"{100 * (value - a) / a:+.2f} %", f"{100 * (value - b) / b:+.2f} %"
+        else:
+            da, db = f"{value - a:+.1f} px", f"{value - b:+.1f} px"
+        out.append(f"| {key} | {value:.2f} ({sigma:.2f}) | {a:.2f} | {da} | {b:.2f} | {db} |")
+    out.append("")
+    window = read(folder, "window11/camera_intrinsics.txt")
+    wrms = re.search(r"reprojection rms ([0-9.]+) px over (\d+) views", window)
+    wfx = re.search(r"^  fx = ([-0-9.]+)", window, re.M).group(1)
+    wcy = re.search(r"^  cy = ([-0-9.]+)", window, re.M).group(1)
+    bad = {k: v for k, v in view_rms(window).items() if v > 1.0}
+    mine = view_rms(text)
+    out.append("### Why a new user's calibration of these frames is off\n")
+    out.append("OpenCV's `findChessboardCorners` followed by `cornerSubPix` with the usual fixed "
+               "11 px half-window (a 23 x 23 px window) is what tutorials do. On these frames it "
+               f"gives a reprojection rms of {wrms.group(1)} px over {wrms.group(2)} views, fx "
+               f"{wfx} and cy {wcy} (`window11/camera_intrinsics.txt`: `camera-intrinsics "
+               "--corner-window 11`), because "
+               f"{len(bad)} views reproject more than 1 px off: " +
+               ", ".join(f"{k} ({v:.2f} px; {mine.get(k, float('nan')):.2f} px with ours)" for k, v in sorted(bad.items())) +
+               ". These are the far and strongly turned boards, whose corners are 8-21 px apart "
+               "in the image: a window wider than the spacing spans the neighbouring corners, and "
+               "cornerSubPix pulls corners onto their neighbours. "
+               "`camera-intrinsics` refines each board in a half-window of half its smallest "
+               "corner spacing (2-11 px; vision/board_detection.cc), and the sector-based detector "
+               "where the classic one finds nothing (frame 37); then every view is kept and none "
+               "needs leaving out.\n")
+    return out
+
+
 def main():
-    folder = sys.argv[1]
+    folder, data = sys.argv[1], sys.argv[2]
     rows = list(csv.DictReader(open(os.path.join(folder, "board_planes.csv"))))
     summary = read(folder, "board_planes.txt").strip()
     search = read(folder, "search.txt")
@@ -75,6 +139,7 @@ def main():
                    ". `search.txt` names the segment taken and the runner-up for each.\n")
     out.append(f"Of the 38 board frames, {len(found)} were found and {len(within)} are within 2 deg "
                "and 2 cm of the polygon's plane.\n")
+    out += intrinsics_section(folder, data)
     print("\n".join(out))
 
 

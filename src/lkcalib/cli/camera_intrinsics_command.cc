@@ -20,6 +20,10 @@ CommandRunner AddCameraIntrinsicsCommand(CLI::App* app) {
       ->capture_default_str();
   app->add_option("--camera-name", args->camera_name, "camera_name in the file")
       ->capture_default_str();
+  app->add_option("--corner-window", args->corner_window_px,
+                  "Chessboard corners refined in this fixed half-window, px (default 0: half "
+                  "the corner spacing, which a small board needs)")
+      ->check(CLI::Range(0, 50));
   app->add_option("--out", args->out, "camera_info YAML to write")->required();
   return [args] {
     CalibrateDatasetIntrinsics(*args, std::cout);

@@ -28,7 +28,7 @@ IntrinsicsResult CalibrateDatasetIntrinsics(const CameraIntrinsicsRequest& reque
     if (image.width != color->camera.width || image.height != color->camera.height)
       throw InputError(file + ": size: expected " + std::to_string(color->camera.width) + "x" +
                        std::to_string(color->camera.height) + " as the stream's");
-    BoardDetection detection = DetectBoard(image, target);
+    BoardDetection detection = DetectBoard(image, target, request.corner_window_px);
     log << "pose " << std::setw(3) << pose.id << ": "
         << (detection.found ? std::to_string(detection.ids.size()) + " board points"
                             : "skipped: " + detection.problem)

@@ -16,6 +16,7 @@ struct CameraIntrinsicsRequest {
   std::string target;             // lkcalib-target/1; default DATASET/target.yaml
   std::string model = "pinhole";  // pinhole (plumb_bob) or fisheye (equidistant)
   std::string camera_name = "camera";
+  int corner_window_px = 0;  // 0: half the corner spacing (vision/board_detection.h)
   std::string out;
 };
 

@@ -21,16 +21,19 @@ cv::Mat GreyMat(const ColorImage& image, std::vector<std::uint8_t>* storage) {
 // Refines chessboard corners in place with a window of half the smallest spacing between
 // neighbours (`neighbour_pairs`, index pairs of adjacent points), 2 to 11 px a side.
 void RefineCorners(const cv::Mat& grey, const std::vector<std::pair<int, int>>& neighbour_pairs,
-                   std::vector<cv::Point2f>* corners) {
+                   std::vector<cv::Point2f>* corners, int fixed_half = 0) {
   double spacing = 1e9;
   for (const auto& [a, b] : neighbour_pairs)
     spacing = std::min(spacing, static_cast<double>(cv::norm((*corners)[a] - (*corners)[b])));
-  const int half = std::clamp(static_cast<int>(std::min(spacing * 0.5, 12.0)) - 1, 2, 11);
+  const int half = fixed_half > 0
+                       ? fixed_half
+                       : std::clamp(static_cast<int>(std::min(spacing * 0.5, 12.0)) - 1, 2, 11);
   cv::cornerSubPix(grey, *corners, cv::Size(half, half), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 0.01));
 }
 
-BoardDetection DetectChessboard(const cv::Mat& grey, const BoardTarget& target) {
+BoardDetection DetectChessboard(const cv::Mat& grey, const BoardTarget& target,
+                                int corner_window_px) {
   BoardDetection detection;
   const cv::Size pattern(target.cols, target.rows);
   std::vector<cv::Point2f> corners;
@@ -42,7 +45,7 @@ BoardDetection DetectChessboard(const cv::Mat& grey, const BoardTarget& target) 
       for (int c = 0; c + 1 < target.cols; ++c)
         pairs.emplace_back(r * target.cols + c, r * target.cols + c + 1);
     }
-    RefineCorners(grey, pairs, &corners);
+    RefineCorners(grey, pairs, &corners, corner_window_px);
   } else {
     // The sector-based detector is sub-pixel accurate by itself.
     found = cv::findChessboardCornersSB(grey, pattern, corners,
@@ -175,13 +178,14 @@ bool CanDetect(BoardTarget::Kind kind) {
   return kind != BoardTarget::Kind::kAprilgrid || AprilgridDetectionAvailable();
 }
 
-BoardDetection DetectBoard(const ColorImage& image, const BoardTarget& target) {
+BoardDetection DetectBoard(const ColorImage& image, const BoardTarget& target,
+                           int corner_window_px) {
   std::vector<std::uint8_t> storage;
   const cv::Mat grey = GreyMat(image, &storage);
   try {
     switch (target.kind) {
       case BoardTarget::Kind::kChessboard:
-        return DetectChessboard(grey, target);
+        return DetectChessboard(grey, target, corner_window_px);
       case BoardTarget::Kind::kCharuco:
         return DetectCharuco(grey, target);
       case BoardTarget::Kind::kAprilgrid:

@@ -36,7 +36,11 @@ struct BoardDetection {
 // fewer than six on a ChArUco board or an aprilgrid is reported as not found.
 inline constexpr int kMinBoardPoints = 6;
 
-BoardDetection DetectBoard(const ColorImage& image, const BoardTarget& target);
+// `corner_window_px`: a chessboard's corners refined by cornerSubPix in a fixed half-window of
+// that many pixels instead of half the smallest corner spacing (0, the default). A fixed
+// window wider than half the spacing pulls a small board's corners onto their neighbours.
+BoardDetection DetectBoard(const ColorImage& image, const BoardTarget& target,
+                           int corner_window_px = 0);
 
 // Whether this build can detect boards of that kind (aprilgrid needs libapriltag).
 bool CanDetect(BoardTarget::Kind kind);
