@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
     raw.width = unit.camera.width;
     raw.height = std::min(unit.camera.height, 2);
     raw.values.assign(static_cast<size_t>(raw.width) * raw.height, 0);
-    for (size_t i = 0; i < raw.values.size(); ++i) raw.values[i] = static_cast<std::uint16_t>(i % 2048);
+    for (size_t i = 0; i < raw.values.size(); ++i)
+      raw.values[i] = static_cast<std::uint16_t>(i % 2048);
     lkcalib::DepthUnit without_map = unit;
     without_map.distortion.reset();
     without_map.DepthFromRaw(raw, 0.001);

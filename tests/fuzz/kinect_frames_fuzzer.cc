@@ -9,8 +9,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);
-  lkcalib_fuzz::ExpectParsedOrInputError(
-      "fuzz.pgm", [&] { lkcalib::DecodeKinectRawPgm(bytes, "fuzz.pgm"); });
+  lkcalib_fuzz::ExpectParsedOrInputError("fuzz.pgm",
+                                         [&] { lkcalib::DecodeKinectRawPgm(bytes, "fuzz.pgm"); });
   lkcalib_fuzz::ExpectParsedOrInputError("fuzz.jpg", [&] {
     const std::array<int, 2> wh = lkcalib::JpegSize(bytes, "fuzz.jpg");
     if (static_cast<double>(wh[0]) * wh[1] <= 4e6) lkcalib::DecodeColorJpeg(bytes, "fuzz.jpg");

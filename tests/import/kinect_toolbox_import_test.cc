@@ -50,7 +50,7 @@ TEST(KinectToolboxImport, ImportsRawAndColour) {
   Write((in / "0000-d.pgm").string(), Pgm(640, 480, 2048, 900));
   Jpeg((in / "0000-c1.jpg").string(), 1280, 1024);
   Write((in / "0002-d.pgm").string(), Pgm(640, 480, 2047, 700));  // a pose of depth alone
-  Jpeg((in / "0003-c1.jpg").string(), 1280, 1024);                 // and of colour alone
+  Jpeg((in / "0003-c1.jpg").string(), 1280, 1024);                // and of colour alone
   Write((in / "notes.txt").string(), "ignored");
   Write((in / "polygons.yaml").string(), "0000-d.pgm: [[10, 10], [600, 12], [590, 400]]\n");
   KinectToolboxImportOptions options;
@@ -118,15 +118,17 @@ TEST(KinectToolboxImport, BadFramesAreRefusedAndNothingIsWritten) {
   Jpeg((in / "0001-c1.jpg").string(), 640, 480);
   KinectToolboxImportOptions options;
   options.folder = in.string();
-  const std::string message = InputErrorOf([&] { ImportKinectToolbox(options, folder.Path("out")); });
-  EXPECT_NE(message.find("0001-c1.jpg: image size 640 x 480: expected 1280 x 1024"), std::string::npos)
+  const std::string message =
+      InputErrorOf([&] { ImportKinectToolbox(options, folder.Path("out")); });
+  EXPECT_NE(message.find("0001-c1.jpg: image size 640 x 480: expected 1280 x 1024"),
+            std::string::npos)
       << message;
   EXPECT_FALSE(fs::exists(folder.Path("out")));
 }
 
 TEST(KinectToolboxImport, TheRealUnit) {
-  const fs::path data = fs::path(LKCALIB_SOURCE_DIR) / ".." / "shared" / "data" / "real" /
-                        "kinect_herrera";
+  const fs::path data =
+      fs::path(LKCALIB_SOURCE_DIR) / ".." / "shared" / "data" / "real" / "kinect_herrera";
   if (!fs::exists(data / "0000-d.pgm")) GTEST_SKIP() << data << " is absent";
   TempFolder folder;
   KinectToolboxImportOptions options;

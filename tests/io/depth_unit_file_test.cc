@@ -86,15 +86,17 @@ TEST(KinectToolboxYaml, ReadsTheToolboxLayout) {
   EXPECT_DOUBLE_EQ(unit.c1, -0.002859);
   ASSERT_TRUE(unit.distortion);
   EXPECT_DOUBLE_EQ(unit.distortion->alpha1, 0.003853);
-  EXPECT_FLOAT_EQ(unit.distortion->beta[7], 2.5f);          // row-major: row 1, column 3
-  EXPECT_TRUE(std::isnan(unit.distortion->beta[4]));        // exactly 1.0: never fitted
+  EXPECT_FLOAT_EQ(unit.distortion->beta[7], 2.5f);    // row-major: row 1, column 3
+  EXPECT_TRUE(std::isnan(unit.distortion->beta[4]));  // exactly 1.0: never fitted
   EXPECT_EQ(c.unknown_map_pixels, 1);
-  EXPECT_NEAR(*unit.sigmas.fx, 0.560565 / 3, 1e-12);        // err_* are 3 sigma
+  EXPECT_NEAR(*unit.sigmas.fx, 0.560565 / 3, 1e-12);  // err_* are 3 sigma
   EXPECT_NEAR(*unit.sigmas.c0, 0.001188 / 3, 1e-12);
   ASSERT_TRUE(c.camera_from_depth);
   EXPECT_NEAR(c.camera_from_depth->translation.x(), -0.024883, 1e-12);
   EXPECT_NEAR((c.camera_from_depth->rotation * c.camera_from_depth->rotation.transpose() -
-               Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
+               Eigen::Matrix3d::Identity())
+                  .norm(),
+              0.0, 1e-12);
   EXPECT_FALSE(c.color);
   // The depth unit reader takes the same file.
   EXPECT_DOUBLE_EQ(ParseDepthUnit(kToolboxSmall, "small.yml").c0, 3.124994);
@@ -141,7 +143,9 @@ TEST(DepthUnitFile, BadInputNamesTheFileAndField) {
   ASSERT_NE(at, std::string::npos);
   std::string bad = text;
   bad.replace(at, 5, "dt: u");
-  EXPECT_NE(InputErrorOf([&] { ParseKinectToolboxYaml(bad, "b.yml"); }).find("b.yml: dc.dt: expected f or d"),
+  EXPECT_NE(InputErrorOf([&] {
+              ParseKinectToolboxYaml(bad, "b.yml");
+            }).find("b.yml: dc.dt: expected f or d"),
             std::string::npos);
   bad = text;
   bad.replace(text.find("rows: 3\n   cols: 4"), 18, "rows: 2\n   cols: 4");
@@ -150,8 +154,9 @@ TEST(DepthUnitFile, BadInputNamesTheFileAndField) {
   bad = text;
   bad.replace(bad.find("-0.002859"), 9, "0.0028590");
   EXPECT_NE(InputErrorOf([&] { ParseDepthUnit(bad, "b.yml"); }).find("c1 < 0"), std::string::npos);
-  EXPECT_NE(InputErrorOf([&] { ParseDepthUnit("format: lkcalib-depth-unit/9\n", "u.yaml"); })
-                .find("u.yaml: format: expected lkcalib-depth-unit/1"),
+  EXPECT_NE(InputErrorOf([&] {
+              ParseDepthUnit("format: lkcalib-depth-unit/9\n", "u.yaml");
+            }).find("u.yaml: format: expected lkcalib-depth-unit/1"),
             std::string::npos);
   EXPECT_NE(InputErrorOf([&] { ParseDepthUnit("a: 1\n", "u.yaml"); }).find("u.yaml: format"),
             std::string::npos);
@@ -161,18 +166,20 @@ TEST(DepthUnitFile, BadInputNamesTheFileAndField) {
          "cy: 1}\ndisparity: {c0: 3.1, c1: -0.0028}\ndisparity_distortion: {map: m.pfm, alpha: "
          "[2.6, 0.004]}\n";
   std::ofstream(folder.Path("m.pfm"), std::ios::binary) << "Pf\n2 2\n-1\n" << std::string(12, '\0');
-  EXPECT_NE(InputErrorOf([&] { ReadDepthUnit(folder.Path("u.yaml")); })
-                .find("m.pfm: PFM raster: expected 16 bytes"),
+  EXPECT_NE(InputErrorOf([&] {
+              ReadDepthUnit(folder.Path("u.yaml"));
+            }).find("m.pfm: PFM raster: expected 16 bytes"),
             std::string::npos);
   std::ofstream(folder.Path("m.pfm"), std::ios::binary) << "Pf\n3 2\n-1\n" << std::string(24, '\0');
-  EXPECT_NE(InputErrorOf([&] { ReadDepthUnit(folder.Path("u.yaml")); }).find("PFM size: expected 2 x 2"),
-            std::string::npos);
+  EXPECT_NE(
+      InputErrorOf([&] { ReadDepthUnit(folder.Path("u.yaml")); }).find("PFM size: expected 2 x 2"),
+      std::string::npos);
 }
 
 // The real unit of ../shared/data/real/kinect_herrera: both of the toolbox's results.
 TEST(KinectToolboxYaml, TheRealUnitsResults) {
-  const fs::path folder = fs::path(LKCALIB_SOURCE_DIR) / ".." / "shared" / "data" / "real" /
-                          "kinect_herrera";
+  const fs::path folder =
+      fs::path(LKCALIB_SOURCE_DIR) / ".." / "shared" / "data" / "real" / "kinect_herrera";
   if (!fs::exists(folder / "full_set.yml")) GTEST_SKIP() << folder << " is absent";
   for (const char* name : {"full_set.yml", "small_set.yml"}) {
     const KinectToolboxCalibration c = ReadKinectToolboxYaml((folder / name).string());
@@ -189,8 +196,10 @@ TEST(KinectToolboxYaml, TheRealUnitsResults) {
     // Depth at 2 m through the model: the raw value there is about 1000 kdu.
     EXPECT_NEAR(c.depth.RawOf(2.0), 918, 30);
   }
-  for (const char* name : {"pjinkim_02_disparity_distortion.yml", "xw1120_disparity_distortion.yml"}) {
-    const KinectToolboxCalibration c = ReadKinectToolboxYaml((folder / "other_units" / name).string());
+  for (const char* name :
+       {"pjinkim_02_disparity_distortion.yml", "xw1120_disparity_distortion.yml"}) {
+    const KinectToolboxCalibration c =
+        ReadKinectToolboxYaml((folder / "other_units" / name).string());
     EXPECT_FALSE(c.intrinsics_in_file);
     ASSERT_TRUE(c.depth.distortion);
     EXPECT_GT(c.unknown_map_pixels, 0) << name;  // their never-fitted pixels hold 1.0

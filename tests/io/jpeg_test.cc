@@ -32,9 +32,9 @@ TEST(Jpeg, DecodesAsOpenCvDoes) {
   for (int channels : {1, 3}) {
     for (int progressive : {0, 1}) {
       std::vector<std::uint8_t> bytes;
-      ASSERT_TRUE(cv::imencode(".jpg", Pattern(channels), bytes,
-                               {cv::IMWRITE_JPEG_QUALITY, 85, cv::IMWRITE_JPEG_PROGRESSIVE,
-                                progressive}));
+      ASSERT_TRUE(
+          cv::imencode(".jpg", Pattern(channels), bytes,
+                       {cv::IMWRITE_JPEG_QUALITY, 85, cv::IMWRITE_JPEG_PROGRESSIVE, progressive}));
       const std::string data(bytes.begin(), bytes.end());
       const ColorImage image = DecodeColorJpeg(data, "p.jpg");
       cv::Mat reference = cv::imdecode(bytes, cv::IMREAD_COLOR);  // BGR
@@ -54,11 +54,13 @@ TEST(Jpeg, CorruptAndTruncatedFilesAreRefused) {
   std::vector<std::uint8_t> bytes;
   ASSERT_TRUE(cv::imencode(".jpg", Pattern(3), bytes));
   const std::string data(bytes.begin(), bytes.end());
-  EXPECT_NE(testing::InputErrorOf([&] { DecodeColorJpeg(data.substr(0, data.size() / 2), "t.jpg"); })
-                .find("t.jpg: JPEG: "),
+  EXPECT_NE(testing::InputErrorOf([&] {
+              DecodeColorJpeg(data.substr(0, data.size() / 2), "t.jpg");
+            }).find("t.jpg: JPEG: "),
             std::string::npos);
-  EXPECT_NE(testing::InputErrorOf([&] { DecodeColorJpeg("\x89PNG....", "n.jpg"); })
-                .find("n.jpg: not a JPEG file"),
+  EXPECT_NE(testing::InputErrorOf([&] {
+              DecodeColorJpeg("\x89PNG....", "n.jpg");
+            }).find("n.jpg: not a JPEG file"),
             std::string::npos);
   std::string corrupt = data;
   for (size_t i = corrupt.size() / 2; i < corrupt.size() / 2 + 40; ++i) corrupt[i] = '\xFF';

@@ -20,8 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(KinectHerreraSearch, FindsTheBoardOnRealFrames) {
-  const fs::path data = fs::path(LKCALIB_SOURCE_DIR) / ".." / "shared" / "data" / "real" /
-                        "kinect_herrera";
+  const fs::path data =
+      fs::path(LKCALIB_SOURCE_DIR) / ".." / "shared" / "data" / "real" / "kinect_herrera";
   if (!fs::exists(data / "0000-d.pgm")) GTEST_SKIP() << data << " is absent";
   testing::TempFolder folder;
   KinectToolboxImportOptions import;
@@ -47,8 +47,9 @@ TEST(KinectHerreraSearch, FindsTheBoardOnRealFrames) {
     const double angle = std::acos(std::min(1.0, a.normal.dot(b.normal))) * 180 / 3.14159265358979;
     const bool ok = angle <= 2.0 && std::abs(a.distance - b.distance) <= 0.02;
     within += ok;
-    if (!ok) std::printf("frame %d: %.2f deg, %.1f mm off\n", pose.id, angle,
-                         1000 * std::abs(a.distance - b.distance));
+    if (!ok)
+      std::printf("frame %d: %.2f deg, %.1f mm off\n", pose.id, angle,
+                  1000 * std::abs(a.distance - b.distance));
   }
   EXPECT_GE(within, 34);
 }

@@ -12,8 +12,9 @@ bool ExtractionOptions::Check(std::string* error) const {
   }
   if (depth_unit && !depth_unit->Check(error)) return false;
   if (depth_unit && depth_correction) {
-    *error = "a depth unit and a depth correction: expected one (write rt-depth's result as a "
-             "depth unit, or correct the nominal unit)";
+    *error =
+        "a depth unit and a depth correction: expected one (write rt-depth's result as a "
+        "depth unit, or correct the nominal unit)";
     return false;
   }
   if (target_size && !((*target_size)[0] > 0 && (*target_size)[1] > 0)) {

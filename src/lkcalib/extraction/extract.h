@@ -59,10 +59,10 @@ struct PoseExtraction {
 };
 
 // A scan without beams (a capture without a laser) gives the plane alone: ok with no laser
-// points, a planes-only correspondence. `beams`, when given, is the target's beam interval (the user's, or the ground truth's);
-// otherwise it is searched for by line RANSAC near the depth plane's centroid. `found`, a
-// candidate of the target search, stands for the ROI: the points of its box near its plane,
-// its laser segment unless `beams` are given.
+// points, a planes-only correspondence. `beams`, when given, is the target's beam interval (the
+// user's, or the ground truth's); otherwise it is searched for by line RANSAC near the depth
+// plane's centroid. `found`, a candidate of the target search, stands for the ROI: the points of
+// its box near its plane, its laser segment unless `beams` are given.
 PoseExtraction ExtractPose(int id, const DepthImage& depth, const DepthIntrinsics& intrinsics,
                            const std::optional<RegionOfInterest>& roi, const LaserScanRecord& scan,
                            const std::optional<std::array<int, 2>>& beams,

@@ -30,8 +30,8 @@ GridCloud BackProjectGrid(const DepthImage& depth, const DepthIntrinsics& k, int
   grid.width = (depth.width + stride - 1) / stride;
   grid.height = (depth.height + stride - 1) / stride;
   grid.point_of_cell.assign(static_cast<size_t>(grid.width) * grid.height, -1);
-  const bool distorted = k.distortion != LensDistortion::kNone && k.width == depth.width &&
-                         k.height == depth.height;
+  const bool distorted =
+      k.distortion != LensDistortion::kNone && k.width == depth.width && k.height == depth.height;
   const std::vector<Eigen::Vector2d>* rays = distorted ? &UndistortedRays(k) : nullptr;
   for (int gv = 0; gv < grid.height; ++gv) {
     for (int gu = 0; gu < grid.width; ++gu) {
@@ -126,8 +126,8 @@ double LogRatio(double measured, double expected) {
 
 // The measures and errors of one segment (the grid points `members`).
 TargetCandidate Measure(const GridCloud& grid, const std::vector<int>& members,
-                        const std::vector<char>& member, int stride,
-                        const DepthIntrinsics& k, const LaserScanRecord& scan,
+                        const std::vector<char>& member, int stride, const DepthIntrinsics& k,
+                        const LaserScanRecord& scan,
                         const std::vector<std::array<int, 2>>& scan_segments,
                         const std::optional<std::array<double, 2>>& target_size,
                         const TargetSearchOptions& options,
@@ -262,8 +262,7 @@ bool TargetSearchOptions::Check(std::string* error) const {
       !(size_tolerance > 1) || !(area_tolerance > 1) || !(laser_tolerance > 1) ||
       !(flatness_tolerance > 1) || !(disparity_noise_px > 0) ||
       !(max_occluded_share > 0 && max_occluded_share <= 1) || min_outline_samples < 1 ||
-      !(min_fill >= 0 && min_fill < 1) ||
-      !(max_view_angle_deg > 0 && max_view_angle_deg < 90)) {
+      !(min_fill >= 0 && min_fill < 1) || !(max_view_angle_deg > 0 && max_view_angle_deg < 90)) {
     *error =
         "target search: expected stride >= 1, planes >= 1, a threshold > 0, tolerances > 1, a "
         "view angle in (0, 90) deg";

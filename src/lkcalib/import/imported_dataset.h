@@ -30,11 +30,10 @@ struct ImportedPose {
 };
 
 // Refuses (InputError) an `out` folder that exists and is not empty, and a pose with
-// no device; writes depth/NNN.png (and depth/NNN_raw.png), color/NNN.png, laser/NNN.csv (and laser/NNN_scans.csv,
-// every scan, when the pose keeps them) and the manifest last. `header` gives source and
-// the streams; its poses are ignored.
-// With `depth_unit`, the depth stream's unit is written as depth_unit.yaml (and its map
-// depth_unit.pfm) before the manifest, which names it.
+// no device; writes depth/NNN.png (and depth/NNN_raw.png), color/NNN.png, laser/NNN.csv (and
+// laser/NNN_scans.csv, every scan, when the pose keeps them) and the manifest last. `header` gives
+// source and the streams; its poses are ignored. With `depth_unit`, the depth stream's unit is
+// written as depth_unit.yaml (and its map depth_unit.pfm) before the manifest, which names it.
 Dataset WriteImportedDataset(const std::string& out, Dataset header,
                              const std::vector<ImportedPose>& poses,
                              const DepthUnit* depth_unit = nullptr);

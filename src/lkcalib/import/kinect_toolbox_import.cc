@@ -32,8 +32,7 @@ std::map<int, PoseFiles> ListPoses(const std::string& folder) {
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, error)) {
     const std::string name = entry.path().filename().string();
     size_t digits = 0;
-    while (digits < name.size() && std::isdigit(static_cast<unsigned char>(name[digits])))
-      ++digits;
+    while (digits < name.size() && std::isdigit(static_cast<unsigned char>(name[digits]))) ++digits;
     if (digits == 0 || digits > 6) continue;
     const std::string rest = name.substr(digits);
     if (rest != "-d.pgm" && rest != "-c1.jpg") continue;
@@ -42,14 +41,15 @@ std::map<int, PoseFiles> ListPoses(const std::string& folder) {
   }
   if (error) throw InputError(folder + ": cannot list the folder: " + error.message());
   if (poses.empty())
-    throw InputError(folder + ": expected the toolbox's NNNN-d.pgm or NNNN-c1.jpg files, found none");
+    throw InputError(folder +
+                     ": expected the toolbox's NNNN-d.pgm or NNNN-c1.jpg files, found none");
   return poses;
 }
 
 // `NNNN-d.pgm: [[u, v], ...]` (the toolbox's depth_plane_poly, as the shared data list them).
 std::map<std::string, RegionOfInterest> ReadPolygons(const std::string& path) {
-  const YAML::Node root = LoadYamlMap(ReadWholeFile(path, "the polygons"), path,
-                                      "a map NNNN-d.pgm: [[u, v], ...]");
+  const YAML::Node root =
+      LoadYamlMap(ReadWholeFile(path, "the polygons"), path, "a map NNNN-d.pgm: [[u, v], ...]");
   const YamlContext context(path, "");
   std::map<std::string, RegionOfInterest> polygons;
   for (const auto& entry : root) {
@@ -91,8 +91,7 @@ DepthImage DecodeKinectRawPgm(const std::string& bytes, const std::string& sourc
     while (at < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[at])) &&
            at - start < 7)
       ++at;
-    if (start == at)
-      throw InputError(source + ": PGM header: " + what + ": expected a number");
+    if (start == at) throw InputError(source + ": PGM header: " + what + ": expected a number");
     return std::stoi(bytes.substr(start, at - start));
   };
   if (bytes.size() < 2 || bytes[0] != 'P' || bytes[1] != '5')
@@ -133,8 +132,9 @@ DepthUnit NominalKinectUnit() {
   DepthIntrinsics nominal;  // 640 x 480, 575.8157, (314.5, 235.5), b = 0.075
   nominal.raw_offset = 1090;
   DepthUnit unit = DepthUnitOf(nominal);
-  unit.source = "nominal Kinect v1 (libfreenect and ROS): fx = fy = 575.8157, b = 0.075 m, "
-                "raw offset 1090";
+  unit.source =
+      "nominal Kinect v1 (libfreenect and ROS): fx = fy = 575.8157, b = 0.075 m, "
+      "raw offset 1090";
   return unit;
 }
 
@@ -148,11 +148,13 @@ KinectToolboxImport ImportKinectToolbox(const KinectToolboxImportOptions& option
   KinectToolboxImport result;
   const DepthUnit unit = options.depth_unit ? *options.depth_unit : NominalKinectUnit();
   if (!options.depth_unit)
-    result.note = "note: no --depth-unit: raw disparity converted with the nominal Kinect "
-                  "constants (fx 575.8157, b 0.075 m, offset 1090); the raw files are kept\n";
+    result.note =
+        "note: no --depth-unit: raw disparity converted with the nominal Kinect "
+        "constants (fx 575.8157, b 0.075 m, offset 1090); the raw files are kept\n";
   if (unit.camera.width != kRawWidth || unit.camera.height != kRawHeight)
-    throw InputError(options.depth_unit_file + ": camera: expected the raw frames' 640 x 480, got " +
-                     std::to_string(unit.camera.width) + " x " + std::to_string(unit.camera.height));
+    throw InputError(
+        options.depth_unit_file + ": camera: expected the raw frames' 640 x 480, got " +
+        std::to_string(unit.camera.width) + " x " + std::to_string(unit.camera.height));
   constexpr double kDepthScale = 0.001;
   bool any_depth = false, any_color = false;
   std::array<int, 2> color_size{0, 0};
@@ -161,8 +163,8 @@ KinectToolboxImport ImportKinectToolbox(const KinectToolboxImportOptions& option
     ImportedPose pose;
     pose.id = number;
     if (!pose_files.depth.empty()) {
-      DepthImage raw =
-          DecodeKinectRawPgm(ReadWholeFile(pose_files.depth, "the raw disparity"), pose_files.depth);
+      DepthImage raw = DecodeKinectRawPgm(ReadWholeFile(pose_files.depth, "the raw disparity"),
+                                          pose_files.depth);
       pose.depth = unit.DepthFromRaw(raw, kDepthScale);
       pose.raw_depth = std::move(raw);
       any_depth = true;
@@ -194,9 +196,9 @@ KinectToolboxImport ImportKinectToolbox(const KinectToolboxImportOptions& option
       result.note += "note: " + options.polygons + ": " + name + ": no such raw frame, left out\n";
   }
   Dataset& header = result.dataset;
-  header.source = "imported: Kinect calibration toolbox folder " + options.folder +
-                  "; depth unit: " + (options.depth_unit_file.empty() ? unit.source
-                                                                      : options.depth_unit_file);
+  header.source =
+      "imported: Kinect calibration toolbox folder " + options.folder +
+      "; depth unit: " + (options.depth_unit_file.empty() ? unit.source : options.depth_unit_file);
   if (any_depth) header.AddStream("depth", StreamKind::kDepth).depth = unit.Intrinsics(kDepthScale);
   if (any_color) {
     DatasetStream& color = header.AddStream("color", StreamKind::kColor);

@@ -22,9 +22,9 @@ namespace lkcalib {
 
 struct KinectToolboxImportOptions {
   std::string folder;
-  std::optional<DepthUnit> depth_unit;  // none: NominalKinectUnit()
-  std::string depth_unit_file;          // where it came from, for the manifest's source
-  std::string polygons;                 // optional: toolbox_depth_polygons.yaml
+  std::optional<DepthUnit> depth_unit;            // none: NominalKinectUnit()
+  std::string depth_unit_file;                    // where it came from, for the manifest's source
+  std::string polygons;                           // optional: toolbox_depth_polygons.yaml
   std::optional<PinholeCamera> color_intrinsics;  // none: the colour stream has none
 };
 

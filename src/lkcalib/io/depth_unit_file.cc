@@ -48,8 +48,8 @@ Matrix ParseMatrix(const YAML::Node& node, const YamlContext& context, const std
   m.cols = context.Integer(context.Require(node, field, "cols"), field + ".cols");
   const std::string dt = context.String(context.Require(node, field, "dt"), field + ".dt");
   if (dt != "f" && dt != "d")
-    context.Fail(field + ".dt", "expected f or d (one channel of float or double), got '" + dt +
-                                    "'");
+    context.Fail(field + ".dt",
+                 "expected f or d (one channel of float or double), got '" + dt + "'");
   if ((rows > 0 && m.rows != rows) || (cols > 0 && m.cols != cols) || m.rows <= 0 || m.cols <= 0 ||
       m.rows > 16384 || m.cols > 16384) {
     std::string shape = rows > 0 ? std::to_string(rows) : "r";
@@ -153,11 +153,11 @@ DepthUnit ParseOwnFormat(const YAML::Node& root, const YamlContext& context,
         context.Require(map, "disparity_distortion", "alpha"), "disparity_distortion.alpha", 2);
     distortion.alpha0 = alpha[0];
     distortion.alpha1 = alpha[1];
-    const std::string file =
-        context.String(context.Require(map, "disparity_distortion", "map"), "disparity_distortion.map");
+    const std::string file = context.String(context.Require(map, "disparity_distortion", "map"),
+                                            "disparity_distortion.map");
     if (file.empty() || file[0] == '/' || file.find("..") != std::string::npos)
-      context.Fail("disparity_distortion.map", "expected a file name beside this file, got '" +
-                                                   file + "'");
+      context.Fail("disparity_distortion.map",
+                   "expected a file name beside this file, got '" + file + "'");
     distortion.beta = ReadPfm(FolderOf(source) + file, distortion.width, distortion.height);
     unit.distortion = std::move(distortion);
   }
@@ -285,7 +285,8 @@ DepthUnit ParseDepthUnit(const std::string& text, const std::string& source) {
   if (root["format"]) {
     const std::string format = context.String(root["format"], "format");
     if (format != kDepthUnitFormat)
-      context.Fail("format", std::string("expected ") + kDepthUnitFormat + ", got '" + format + "'");
+      context.Fail("format",
+                   std::string("expected ") + kDepthUnitFormat + ", got '" + format + "'");
     return ParseOwnFormat(root, context, source);
   }
   if (root["dK"] || root["dc"]) return ParseToolboxRoot(root, context, source).depth;
@@ -302,7 +303,8 @@ std::string FormatDepthUnit(const DepthUnit& unit, const std::string& map_file) 
   const PinholeCamera& c = unit.camera;
   out << "format: " << kDepthUnitFormat << "\n";
   out << "# A depth camera's own calibration (datasets/README.md, \"The depth unit\"):\n";
-  out << "# z = 1 / (c1 d_k + c0) m, d_k = d + beta(u, v) exp(alpha0 - alpha1 d), d the raw value\n";
+  out << "# z = 1 / (c1 d_k + c0) m, d_k = d + beta(u, v) exp(alpha0 - alpha1 d), d the raw "
+         "value\n";
   out << "source: \"" << unit.source << "\"\n";
   out << "camera: {width: " << c.width << ", height: " << c.height << ", fx: " << RoundTrip(c.fx)
       << ", fy: " << RoundTrip(c.fy) << ", cx: " << RoundTrip(c.cx) << ", cy: " << RoundTrip(c.cy)
@@ -337,9 +339,9 @@ void WriteDepthUnit(const std::string& path, const DepthUnit& unit) {
     std::string base = BaseName(path);
     const size_t dot = base.rfind('.');
     map_file = (dot == std::string::npos ? base : base.substr(0, dot)) + ".pfm";
-    WriteFileAtomically(FolderOf(path) + map_file,
-                        FormatPfm(unit.distortion->beta, unit.distortion->width,
-                                  unit.distortion->height));
+    WriteFileAtomically(
+        FolderOf(path) + map_file,
+        FormatPfm(unit.distortion->beta, unit.distortion->width, unit.distortion->height));
   }
   WriteFileAtomically(path, FormatDepthUnit(unit, map_file));
 }
@@ -383,23 +385,23 @@ std::vector<float> ParsePfm(const std::string& bytes, const std::string& source,
   const size_t count = static_cast<size_t>(w) * h;
   if (bytes.size() < at || bytes.size() - at != 4 * count)
     throw InputError(source + ": PFM raster: expected " + std::to_string(4 * count) +
-                     " bytes of float32, got " + std::to_string(bytes.size() - std::min(at, bytes.size())));
+                     " bytes of float32, got " +
+                     std::to_string(bytes.size() - std::min(at, bytes.size())));
   const bool little = scale < 0;
   std::vector<float> values(count);
   for (int row = 0; row < h; ++row) {  // the file's first row is the image's bottom row
     for (int u = 0; u < w; ++u) {
-      const unsigned char* b =
-          reinterpret_cast<const unsigned char*>(bytes.data()) + at + 4 * (static_cast<size_t>(row) * w + u);
-      const std::uint32_t word =
-          little ? (std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 |
-                    std::uint32_t(b[3]) << 24)
-                 : (std::uint32_t(b[3]) | std::uint32_t(b[2]) << 8 | std::uint32_t(b[1]) << 16 |
-                    std::uint32_t(b[0]) << 24);
+      const unsigned char* b = reinterpret_cast<const unsigned char*>(bytes.data()) + at +
+                               4 * (static_cast<size_t>(row) * w + u);
+      const std::uint32_t word = little ? (std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 |
+                                           std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24)
+                                        : (std::uint32_t(b[3]) | std::uint32_t(b[2]) << 8 |
+                                           std::uint32_t(b[1]) << 16 | std::uint32_t(b[0]) << 24);
       float value;
       std::memcpy(&value, &word, sizeof value);
       if (std::isinf(value))
-        throw InputError(source + ": PFM raster: row " + std::to_string(h - 1 - row) +
-                         ", column " + std::to_string(u) + ": expected a finite value or NaN");
+        throw InputError(source + ": PFM raster: row " + std::to_string(h - 1 - row) + ", column " +
+                         std::to_string(u) + ": expected a finite value or NaN");
       values[static_cast<size_t>(h - 1 - row) * w + u] = value;
     }
   }

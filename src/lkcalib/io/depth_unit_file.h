@@ -9,10 +9,10 @@
 //    rK1, rkc1, rsize1, the link dR, dt (X_rgb = dR X_depth + dt, m) and the stated
 //    uncertainties err_* (3 sigma); a file of dc, dc_alpha and dc_beta alone (the toolbox's
 //    distortion-only results) takes the nominal Kinect pinhole. Other keys are the toolbox's
-//    own (rK2, color_error_var, depth_error_var) and are not read. Matrices are `!!opencv-matrix` {rows, cols, dt, data};
-//    what OpenCV's reader accepts there (a first line `%YAML:1.0` or `%YAML 1.0`, dt f or d)
-//    this reader does. A map value of exactly 1.0 is a pixel the toolbox never fitted (its
-//    initial value): unknown.
+//    own (rK2, color_error_var, depth_error_var) and are not read. Matrices are `!!opencv-matrix`
+//    {rows, cols, dt, data}; what OpenCV's reader accepts there (a first line `%YAML:1.0` or
+//    `%YAML 1.0`, dt f or d) this reader does. A map value of exactly 1.0 is a pixel the toolbox
+//    never fitted (its initial value): unknown.
 // Every problem is an InputError naming the file and the field.
 #pragma once
 
@@ -29,11 +29,11 @@ inline constexpr char kDepthUnitFormat[] = "lkcalib-depth-unit/1";
 // What the toolbox's file holds beyond the depth unit.
 struct KinectToolboxCalibration {
   DepthUnit depth;
-  std::optional<PinholeCamera> color;              // rK1, rkc1 at rsize1
+  std::optional<PinholeCamera> color;               // rK1, rkc1 at rsize1
   std::optional<RigidTransform> camera_from_depth;  // dR, dt
   // 1-sigma of the link (err_dR as rotation-vector components, rad; err_dt, m), / 3.
   std::optional<std::array<double, 3>> rotation_sigma, translation_sigma;
-  int unknown_map_pixels = 0;  // the map's values of exactly 1.0
+  int unknown_map_pixels = 0;      // the map's values of exactly 1.0
   bool intrinsics_in_file = true;  // false: no dK (a distortion-only result), nominal pinhole
 };
 

@@ -1,9 +1,9 @@
 #include "lkcalib/io/jpeg.h"
 
+#include <jpeglib.h>
+
 #include <csetjmp>
 #include <cstdio>
-
-#include <jpeglib.h>
 
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/read_file.h"

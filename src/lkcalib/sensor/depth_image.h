@@ -3,12 +3,11 @@
 // and what extraction reads.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "lkcalib/sensor/pinhole_camera.h"
 

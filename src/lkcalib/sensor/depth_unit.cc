@@ -33,8 +33,8 @@ DepthImage DepthUnit::DepthFromRaw(const DepthImage& raw, double depth_scale, bo
   depth.width = raw.width;
   depth.height = raw.height;
   depth.values.assign(raw.values.size(), 0);
-  const bool map = with_map && distortion && distortion->width == raw.width &&
-                   distortion->height == raw.height;
+  const bool map =
+      with_map && distortion && distortion->width == raw.width && distortion->height == raw.height;
   for (int v = 0; v < raw.height; ++v) {
     for (int u = 0; u < raw.width; ++u) {
       const size_t i = static_cast<size_t>(v) * raw.width + u;

@@ -46,8 +46,8 @@ struct DepthUnitSigmas {
 };
 
 struct DepthUnit {
-  PinholeCamera camera;                        // the IR image: size, K, lens distortion
-  double c0 = 0.0, c1 = 0.0;                   // z = 1 / (c1 d_k + c0), m^-1 and m^-1 per raw
+  PinholeCamera camera;                           // the IR image: size, K, lens distortion
+  double c0 = 0.0, c1 = 0.0;                      // z = 1 / (c1 d_k + c0), m^-1 and m^-1 per raw
   std::optional<DisparityDistortion> distortion;  // Eq. (5); none: d_k = d
   DepthUnitSigmas sigmas;
   std::string source;  // what made it (free text)
