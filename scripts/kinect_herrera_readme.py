@@ -78,6 +78,32 @@ def intrinsics_section(folder, data):
     return out
 
 
+def noise_section(folder):
+    rows = list(csv.DictReader(open(os.path.join(folder, "board_noise.csv"))))
+    out = ["## The real depth's random error on the board\n",
+           "`scripts/kinect_herrera_noise.py` (`board_noise.csv`): per board frame the robust sigma "
+           "(1.4826 MAD) of the depth about the RANSAC plane in the toolbox's polygon, every pixel "
+           "of the polygon along its undistorted ray (the depth already through the toolbox's "
+           "distortion map), against Khoshelham & Oude Elberink's sigma_z = 1.425e-3 z^2 at the "
+           "polygon's median depth z; and the share of the polygon's pixels without a reading.\n",
+           "| frame | z (m) | view (deg) | sigma (mm) | 1.425e-3 z^2 (mm) | ratio | holes |",
+           "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r['id']} | {r['z_m']} | {r['view_deg']} | {r['sigma_mm']} | "
+                   f"{r['khoshelham_sigma_mm']} | {r['ratio']} | {100 * float(r['holes_share']):.2f} % |")
+    facing = [float(r["ratio"]) for r in rows if float(r["view_deg"]) < 15 and float(r["z_m"]) >= 0.9]
+    facing.sort()
+    median = facing[len(facing) // 2]
+    out.append("")
+    out.append(f"On the boards that face the camera (view under 15 deg) from 0.9 m on, the real "
+               f"sigma is {facing[0]:.2f}-{facing[-1]:.2f} times Khoshelham's (median {median:.2f}): "
+               "outside the +-25 % that the simulated Kinect, anchored on Khoshelham, is checked "
+               "to in `results/sensors/`. Turned boards and the nearest frames are higher still. The "
+               "holes on the nearest frames are mostly the raw frame's 8 rightmost columns, which "
+               "never hold a reading, inside polygons drawn to the image's edge.\n")
+    return out
+
+
 def main():
     folder, data = sys.argv[1], sys.argv[2]
     rows = list(csv.DictReader(open(os.path.join(folder, "board_planes.csv"))))
@@ -139,6 +165,7 @@ def main():
                    ". `search.txt` names the segment taken and the runner-up for each.\n")
     out.append(f"Of the 38 board frames, {len(found)} were found and {len(within)} are within 2 deg "
                "and 2 cm of the polygon's plane.\n")
+    out += noise_section(folder)
     out += intrinsics_section(folder, data)
     print("\n".join(out))
 
