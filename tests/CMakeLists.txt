@@ -58,8 +58,10 @@ target_link_libraries(fusion_test PRIVATE lkcalib_fusion)
 lkcalib_test(import_test import/import_test.cc import/rosbag2_sqlite_test.cc
              import/color_messages_test.cc import/kinect_toolbox_import_test.cc)
 target_link_libraries(import_test PRIVATE lkcalib_import SQLite::SQLite3 opencv_imgcodecs)
+# The real Kinect's 46 frames are imported and searched (about 35 s in Release, several
+# times that under the sanitizers): a longer timeout than the default 120 s.
 lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc real_data/pcd_reader_test.cc
-             real_data/kinect_herrera_search_test.cc)
+             real_data/kinect_herrera_search_test.cc PROPERTIES TIMEOUT 600)
 # PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is
 # found first (a fresh machine fails to configure otherwise: docs/design.md, "Dependencies").
 find_package(MPI COMPONENTS C)

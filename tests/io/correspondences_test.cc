@@ -41,6 +41,27 @@ TEST(ParseCorrespondences, ReadsAValidFileAndCanonicalisesPlanes) {
   EXPECT_DOUBLE_EQ(set.poses[1].plane_in_camera.normal.x(), -0.6);
 }
 
+// A capture without a laser writes its planes alone (laser_points: []): read only when asked
+// for, and every other consumer's error says what such a file is for.
+TEST(ParseCorrespondences, PlanesOnlyPosesOnlyWhenAskedFor) {
+  const std::string text =
+      Replace(kValid, "laser_points: [[1.0, 0.1], [1.0, -0.1]]", "laser_points: []");
+  const CorrespondenceSet set = ParseCorrespondences(text, "c.yaml", /*planes_only=*/true);
+  ASSERT_EQ(set.poses.size(), 2u);
+  EXPECT_TRUE(set.poses[0].points_in_laser.empty());
+  EXPECT_EQ(ParseCorrespondences(FormatCorrespondences(set), "again.yaml", true).poses.size(), 2u);
+  EXPECT_NE(ErrorOf(text).find("pose 0: laser_points: expected at least 2 points on the target "
+                               "(an empty list is a planes-only file"),
+            std::string::npos)
+      << ErrorOf(text);
+  const std::string one =
+      Replace(kValid, "laser_points: [[1.0, 0.1], [1.0, -0.1]]", "laser_points: [[1.0, 0.1]]");
+  EXPECT_NE(testing::InputErrorOf([&] {
+              ParseCorrespondences(one, "c.yaml", true);
+            }).find("no point (a planes-only pose) or at least 2"),
+            std::string::npos);
+}
+
 // Without camera_from_depth, a colour camera's planes stay in its frame: a camera-laser
 // calibration (camera_from_laser), written back as it was read.
 TEST(ParseCorrespondences, CameraFramePlanesWithoutCameraFromDepthStayInTheCamera) {

@@ -5,12 +5,15 @@
 // frame). Skips when the shared folder is absent.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
 
 #include "lkcalib/import/kinect_toolbox_import.h"
 #include "lkcalib/io/depth_unit_file.h"
+#include "lkcalib/io/target.h"
+#include "lkcalib/pipeline/extract_color.h"
 #include "lkcalib/pipeline/extract_dataset.h"
 #include "testing/files.h"
 
@@ -52,6 +55,24 @@ TEST(KinectHerreraSearch, FindsTheBoardOnRealFrames) {
                   1000 * std::abs(a.distance - b.distance));
   }
   EXPECT_GE(within, 34);
+
+  // The colour camera's planes alone (no laser), with the toolbox's intrinsics, on five of
+  // the 38 colour frames (near, far, turned): each gives its board's plane.
+  ColorExtractionOptions color;
+  color.intrinsics = ReadKinectToolboxYaml((data / "full_set.yml").string()).color;
+  Dataset some = with_polygons;
+  some.poses.erase(std::remove_if(some.poses.begin(), some.poses.end(),
+                                  [](const DatasetPose& pose) { return pose.id % 9 != 1; }),
+                   some.poses.end());  // 1, 10, 19, 28, 37
+  const ColorExtractionResult planes = ExtractColorDataset(
+      some,
+      ReadTarget(std::string(LKCALIB_SOURCE_DIR) + "/experiments/real/kinect_herrera/target.yaml"),
+      color);
+  EXPECT_EQ(planes.correspondences.poses.size(), 5u);
+  for (const PoseObservation& pose : planes.correspondences.poses) {
+    EXPECT_TRUE(pose.points_in_laser.empty());
+    EXPECT_TRUE(pose.plane_covariance);
+  }
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ ColorExtractionResult ExtractColorDataset(const Dataset& dataset, const BoardTar
     extraction.id = pose.id;
     const std::string image_file = pose.File(color.name);
     const std::string laser_file = dataset.LaserFile(pose);
-    if (image_file.empty() || laser_file.empty()) {
+    if (image_file.empty() || (laser && laser_file.empty())) {
       extraction.problem = image_file.empty() ? "no colour frame" : "no laser scan";
       result.poses.push_back(std::move(extraction));
       continue;
@@ -75,6 +75,15 @@ ColorExtractionResult ExtractColorDataset(const Dataset& dataset, const BoardTar
       result.poses.push_back(std::move(extraction));
       continue;
     }
+    extraction.observation.id = pose.id;
+    extraction.observation.plane_in_camera = extraction.board.plane_in_camera;
+    extraction.observation.plane_covariance = extraction.board.plane_covariance;
+    if (!laser) {  // a capture without a laser: the board's plane alone
+      extraction.ok = true;
+      result.correspondences.poses.push_back(extraction.observation);
+      result.poses.push_back(std::move(extraction));
+      continue;
+    }
     const LaserScanRecord scan = ReadLaserCsv(dataset.Path(laser_file), laser->laser);
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (int id : extraction.detection.ids)
@@ -88,10 +97,7 @@ ColorExtractionResult ExtractColorDataset(const Dataset& dataset, const BoardTar
       continue;
     }
     extraction.line = *line;
-    extraction.observation.id = pose.id;
-    extraction.observation.plane_in_camera = extraction.board.plane_in_camera;
     extraction.observation.points_in_laser = line->points;
-    extraction.observation.plane_covariance = extraction.board.plane_covariance;
     extraction.ok = true;
     result.correspondences.poses.push_back(extraction.observation);
     result.poses.push_back(std::move(extraction));
@@ -111,9 +117,14 @@ std::string FormatColorExtractionLines(const ColorExtractionResult& result) {
         << " points, rms " << std::setprecision(2) << pose.board.rms_px << " px, plane d "
         << std::setprecision(3) << pose.board.plane_in_camera.distance << " m (1-sigma "
         << std::setprecision(1) << 1000 * pose.board.distance_sigma << " mm, "
-        << std::setprecision(2) << pose.board.normal_sigma * 180.0 / M_PI << " deg); laser beams "
-        << pose.line.beams[0] << "-" << pose.line.beams[1] << ", " << pose.line.points.size()
-        << " points, line rms " << std::setprecision(1) << 1000 * pose.line.rms << " mm\n";
+        << std::setprecision(2) << pose.board.normal_sigma * 180.0 / M_PI << " deg)";
+    if (pose.observation.points_in_laser.empty()) {
+      out << "; no laser\n";
+      continue;
+    }
+    out << "; laser beams " << pose.line.beams[0] << "-" << pose.line.beams[1] << ", "
+        << pose.line.points.size() << " points, line rms " << std::setprecision(1)
+        << 1000 * pose.line.rms << " mm\n";
   }
   return out.str();
 }
@@ -143,7 +154,9 @@ ColorExtractionResult ExtractColorDatasetToFile(const std::string& dataset_folde
   ColorExtractionResult result = ExtractColorDataset(dataset, target, options);
   log << FormatColorExtractionLines(result);
   if (result.correspondences.poses.empty())
-    throw InputError(dataset_folder + ": poses: no pose gave both a board and a laser line");
+    throw InputError(dataset_folder + (dataset.Find(StreamKind::kLaser)
+                                           ? ": poses: no pose gave both a board and a laser line"
+                                           : ": poses: no pose gave a board"));
   WriteCorrespondences(out, result.correspondences);
   log << "wrote " << out << " (" << result.correspondences.poses.size() << " of "
       << result.poses.size() << " poses, planes in the colour camera's frame)\n";
