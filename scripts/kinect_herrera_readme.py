@@ -167,6 +167,14 @@ def main():
                "and 2 cm of the polygon's plane.\n")
     out += noise_section(folder)
     out += intrinsics_section(folder, data)
+    out.append("## Not here yet\n")
+    out.append("camera_from_depth and the depth unit calibrated against the colour camera "
+               "(`lkcalib rig` on these planes-only files), the fixed pattern measured on the "
+               "wall frames against the toolbox's map, the simulated Kinect with this unit's "
+               "distortion and its noise set from the measurement above: the open parts of the "
+               "real-Kinect issue. The planes-only correspondences both cameras need are here "
+               "(`search_planes.yaml`, `polygon_planes.yaml`; `extract --camera color` on the "
+               "same import gives the colour planes).\n")
     print("\n".join(out))
 
 
