@@ -29,7 +29,10 @@ lkcalib_test(calib_test
   calib/pose_planning_test.cc
   calib/pose_rejection_test.cc
   calib/registry_test.cc
-  calib/solver_test.cc)
+  calib/solver_test.cc
+  # Rig.TheCovariancesHoldOverManyCaptures takes 9 s in Release and timed out at the default
+  # 120 s under the sanitizers on a loaded 2-core machine.
+  PROPERTIES TIMEOUT 300)
 lkcalib_test(eval_test eval/summary_test.cc eval/metrics_test.cc eval/kruskal_wallis_test.cc
   eval/calibration_report_test.cc)
 # The camera model against OpenCV's projections (the reference of both distortion models).
