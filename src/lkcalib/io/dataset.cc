@@ -92,23 +92,6 @@ const YamlFieldTable<LaserGeometry> kLaserFields = {
     {"range_max", &LaserGeometry::range_max, "m, > range_min", -kAny, kAny, kRequired},
 };
 
-// A camera stream's `distortion` and `coefficients` (none when absent).
-void ParseDistortion(const YAML::Node& node, const YamlContext& file, const std::string& field,
-                     PinholeCamera* camera) {
-  if (!node["distortion"]) return;
-  const std::string name = file.String(node["distortion"], field + ".distortion");
-  const std::optional<LensDistortion> model = ParseLensDistortion(name);
-  if (!model)
-    file.Fail(field + ".distortion", "expected none, plumb_bob or equidistant, got '" + name + "'");
-  camera->distortion = *model;
-  const int count = CoefficientCount(*model);
-  if (count > 0) {
-    const std::vector<double> c = file.FiniteVector(file.Require(node, field, "coefficients"),
-                                                    field + ".coefficients", count);
-    std::copy(c.begin(), c.end(), camera->coefficients.begin());
-  }
-}
-
 void ParseDepth(const YAML::Node& node, const YamlContext& file, const std::string& field,
                 const std::set<std::string>& more, DepthIntrinsics* d,
                 std::string* depth_unit = nullptr) {
@@ -121,7 +104,7 @@ void ParseDepth(const YAML::Node& node, const YamlContext& file, const std::stri
     file.Fail(field, "expected positive width, height, fx, fy and depth_scale");
   }
   if (!depth_unit) return;
-  ParseDistortion(node, file, field, d);
+  ParseLensDistortionKeys(node, file, field, d);
   std::string error;
   if (!d->Check(&error)) file.Fail(field, error);
   if (node["depth_unit"]) {
@@ -156,7 +139,7 @@ void ParseColor(const YAML::Node& node, const YamlContext& file, const std::stri
   YamlSection(node, file, field, keys, resolved).Read(fields, camera);
   if (!*known && node["distortion"])
     file.Fail(field + ".distortion", "expected fx, fy, cx and cy with a distortion model");
-  ParseDistortion(node, file, field, camera);
+  ParseLensDistortionKeys(node, file, field, camera);
   std::string error;
   if (!camera->Check(&error)) file.Fail(field, error);
 }

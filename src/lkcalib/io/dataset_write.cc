@@ -16,23 +16,13 @@ void FormatPinhole(const PinholeCamera& c, std::ostream& out) {
       << ", fy: " << RoundTrip(c.fy) << ", cx: " << RoundTrip(c.cx) << ", cy: " << RoundTrip(c.cy);
 }
 
-void FormatDistortion(const PinholeCamera& c, std::ostream& out) {
-  out << ", distortion: " << ToString(c.distortion);
-  const int count = CoefficientCount(c.distortion);
-  if (count > 0) {
-    out << ", coefficients: [";
-    for (int k = 0; k < count; ++k) out << (k ? ", " : "") << RoundTrip(c.coefficients[k]);
-    out << "]";
-  }
-}
-
 std::string FormatStream(const DatasetStream& stream) {
   std::ostringstream out;
   out << "{kind: " << ToString(stream.kind) << ", ";
   if (stream.kind == StreamKind::kDepth) {
     const DepthIntrinsics& d = stream.depth;
     FormatPinhole(d, out);
-    if (d.distortion != LensDistortion::kNone) FormatDistortion(d, out);
+    if (d.distortion != LensDistortion::kNone) out << FormatLensDistortionKeys(d);
     out << ", baseline: " << RoundTrip(d.baseline) << ", depth_scale: " << RoundTrip(d.depth_scale);
     if (d.raw_offset > 0) out << ", raw_offset: " << RoundTrip(d.raw_offset);
     if (!stream.depth_unit.empty()) out << ", depth_unit: " << stream.depth_unit;
@@ -51,7 +41,7 @@ std::string FormatStream(const DatasetStream& stream) {
       return out.str();
     }
     FormatPinhole(c, out);
-    FormatDistortion(c, out);
+    out << FormatLensDistortionKeys(c);
     out << "}   # pixels";
   }
   return out.str();

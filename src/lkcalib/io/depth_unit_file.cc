@@ -8,6 +8,7 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/io/atomic_file.h"
+#include "lkcalib/io/geometry_yaml.h"
 #include "lkcalib/io/read_file.h"
 #include "lkcalib/io/yaml_fields.h"
 
@@ -33,7 +34,7 @@ std::string WithoutOpenCvDirective(const std::string& text) {
 }
 
 // An `!!opencv-matrix` {rows, cols, dt, data} (the tag itself is not required: OpenCV
-// reads the map by its keys), data exactly rows x cols finite numbers unless `allow_nan`.
+// reads the map by its keys), data exactly rows x cols finite numbers.
 struct Matrix {
   int rows = 0, cols = 0;
   std::vector<double> data;
@@ -105,20 +106,7 @@ void ParseOwnCamera(const YAML::Node& node, const YamlContext& context, PinholeC
   camera->cx = context.FiniteDouble(context.Require(node, "camera", "cx"), "camera.cx");
   camera->cy = context.FiniteDouble(context.Require(node, "camera", "cy"), "camera.cy");
   camera->distortion = LensDistortion::kNone;
-  if (node["distortion"]) {
-    const std::string name = context.String(node["distortion"], "camera.distortion");
-    const std::optional<LensDistortion> model = ParseLensDistortion(name);
-    if (!model)
-      context.Fail("camera.distortion",
-                   "expected none, plumb_bob or equidistant, got '" + name + "'");
-    camera->distortion = *model;
-    const int count = CoefficientCount(*model);
-    if (count > 0) {
-      const std::vector<double> c = context.FiniteVector(
-          context.Require(node, "camera", "coefficients"), "camera.coefficients", count);
-      std::copy(c.begin(), c.end(), camera->coefficients.begin());
-    }
-  }
+  ParseLensDistortionKeys(node, context, "camera", camera);
   std::string error;
   if (!camera->Check(&error)) context.Fail("camera", error);
 }
@@ -308,14 +296,7 @@ std::string FormatDepthUnit(const DepthUnit& unit, const std::string& map_file) 
   out << "source: \"" << unit.source << "\"\n";
   out << "camera: {width: " << c.width << ", height: " << c.height << ", fx: " << RoundTrip(c.fx)
       << ", fy: " << RoundTrip(c.fy) << ", cx: " << RoundTrip(c.cx) << ", cy: " << RoundTrip(c.cy)
-      << ", distortion: " << ToString(c.distortion);
-  if (CoefficientCount(c.distortion) > 0) {
-    out << ", coefficients: [";
-    for (int k = 0; k < CoefficientCount(c.distortion); ++k)
-      out << (k ? ", " : "") << RoundTrip(c.coefficients[k]);
-    out << "]";
-  }
-  out << "}\n";
+      << FormatLensDistortionKeys(c) << "}\n";
   out << "disparity: {c0: " << RoundTrip(unit.c0) << ", c1: " << RoundTrip(unit.c1) << "}\n";
   if (unit.distortion) {
     out << "disparity_distortion: {map: " << map_file << ", alpha: ["

@@ -1,5 +1,6 @@
 #include "lkcalib/io/geometry_yaml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -66,6 +67,34 @@ RigidTransform ReadNamedTransform(const std::string& path, const std::string& na
   const YAML::Node root = LoadYamlFile(path);
   const YamlContext context(path, "");
   return ParseTransform(context.Require(root, "", name), context, name);
+}
+
+void ParseLensDistortionKeys(const YAML::Node& node, const YamlContext& context,
+                             const std::string& field, PinholeCamera* camera) {
+  if (!node["distortion"]) return;
+  const std::string name = context.String(node["distortion"], field + ".distortion");
+  const std::optional<LensDistortion> model = ParseLensDistortion(name);
+  if (!model)
+    context.Fail(field + ".distortion",
+                 "expected none, plumb_bob or equidistant, got '" + name + "'");
+  camera->distortion = *model;
+  const int count = CoefficientCount(*model);
+  if (count > 0) {
+    const std::vector<double> c = context.FiniteVector(context.Require(node, field, "coefficients"),
+                                                       field + ".coefficients", count);
+    std::copy(c.begin(), c.end(), camera->coefficients.begin());
+  }
+}
+
+std::string FormatLensDistortionKeys(const PinholeCamera& camera) {
+  std::string out = ", distortion: " + ToString(camera.distortion);
+  const int count = CoefficientCount(camera.distortion);
+  if (count > 0) {
+    out += ", coefficients: [";
+    for (int k = 0; k < count; ++k) out += (k ? ", " : "") + RoundTrip(camera.coefficients[k]);
+    out += "]";
+  }
+  return out;
 }
 
 }  // namespace lkcalib

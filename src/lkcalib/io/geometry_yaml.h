@@ -1,7 +1,8 @@
 // The YAML forms of the geometry every lkcalib file shares, read and written in one
 // place: a rigid transform {R: [9 values, row-major], t: [tx, ty, tz]} (docs/design.md; the
 // `depth_from_laser` of ground-truth files and dataset manifests) and a plane
-// {normal: [nx, ny, nz], distance: d} (n . p = d).
+// {normal: [nx, ny, nz], distance: d} (n . p = d); and a camera block's lens distortion keys
+// `distortion: plumb_bob, coefficients: [...]` (camera_info's names, sensor/pinhole_camera.h).
 #pragma once
 
 #include <string>
@@ -9,6 +10,7 @@
 #include "lkcalib/geometry/plane.h"
 #include "lkcalib/geometry/rigid_transform.h"
 #include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/sensor/pinhole_camera.h"
 
 namespace lkcalib {
 
@@ -25,6 +27,13 @@ std::string FormatTransform(const RigidTransform& transform);
 Plane ParsePlane(const YAML::Node& node, const YamlContext& context, const std::string& field);
 // Flow style, every number round-trips: {normal: [...], distance: d}.
 std::string FormatPlane(const Plane& plane);
+
+// `node`'s `distortion` (none, plumb_bob, equidistant) and its `coefficients` into `camera`;
+// nothing when `distortion` is absent. Errors name `field.distortion`, `field.coefficients`.
+void ParseLensDistortionKeys(const YAML::Node& node, const YamlContext& context,
+                             const std::string& field, PinholeCamera* camera);
+// `, distortion: NAME` and, when the model has any, `, coefficients: [...]` (round-trip).
+std::string FormatLensDistortionKeys(const PinholeCamera& camera);
 
 // A file whose top level has `depth_from_laser: {R, t}`.
 RigidTransform ReadDepthFromLaser(const std::string& path);
