@@ -23,11 +23,6 @@ struct DepthIntrinsics : PinholeCamera {
   double raw_offset = 0.0;
 };
 
-// The undistorted rays (x, y) of every pixel of a camera with lens distortion (the point at
-// depth z is z (x, y, 1)), row-major; NaN where Undistort does not converge. Kept for the
-// last camera asked for on each thread (a capture's frames share one).
-const std::vector<Eigen::Vector2d>& UndistortedRays(const PinholeCamera& camera);
-
 // Row-major stored depth values, 0 = invalid; value x depth_scale = metres.
 struct DepthImage {
   int width = 0, height = 0;

@@ -135,4 +135,24 @@ bool PinholeCamera::Check(std::string* error) const {
   return true;
 }
 
+const std::vector<Eigen::Vector2d>& UndistortedRays(const PinholeCamera& camera) {
+  thread_local PinholeCamera cached;
+  thread_local std::vector<Eigen::Vector2d> rays;
+  const bool same = !rays.empty() && cached.width == camera.width &&
+                    cached.height == camera.height && cached.fx == camera.fx &&
+                    cached.fy == camera.fy && cached.cx == camera.cx && cached.cy == camera.cy &&
+                    cached.distortion == camera.distortion &&
+                    cached.coefficients == camera.coefficients;
+  if (same) return rays;
+  cached = camera;
+  rays.assign(static_cast<size_t>(camera.width) * camera.height, Eigen::Vector2d(NAN, NAN));
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const std::optional<Eigen::Vector3d> ray = camera.Unproject(Eigen::Vector2d(u, v));
+      if (ray) rays[static_cast<size_t>(v) * camera.width + u] = ray->head<2>();
+    }
+  }
+  return rays;
+}
+
 }  // namespace lkcalib

@@ -15,6 +15,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace lkcalib {
 
@@ -56,5 +57,10 @@ struct PinholeCamera {
   // coefficients; `error` says which is not.
   bool Check(std::string* error) const;
 };
+
+// The undistorted rays (x, y) of every pixel of a camera with lens distortion (the point at
+// depth z is z (x, y, 1)), row-major; NaN where Undistort does not converge. Kept for the
+// last camera asked for on each thread (a capture's frames share one).
+const std::vector<Eigen::Vector2d>& UndistortedRays(const PinholeCamera& camera);
 
 }  // namespace lkcalib
