@@ -127,6 +127,8 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
     float width = 0.0f, height = 0.0f;
   };
   std::vector<Bounds> bounds;
+  // Per geometry, its exact plane (internal::SnapTileHits): normal and n . origin.
+  std::vector<double> exact_planes;
   for (unsigned id = 0; scene.IsValidGeometry(id); ++id) {
     is_target.push_back(scene.IsTarget(id) ? 255 : 0);
     Bounds b;
@@ -135,22 +137,15 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
       b.origin = rectangle->world_from_surface.translation.cast<float>();
       b.width = static_cast<float>(rectangle->width);
       b.height = static_cast<float>(rectangle->height);
+      const Eigen::Vector3d n = rectangle->world_from_surface.rotation.col(2);
+      exact_planes.insert(exact_planes.end(),
+                          {n.x(), n.y(), n.z(), n.dot(rectangle->world_from_surface.translation)});
+    } else {
+      exact_planes.insert(exact_planes.end(), 4, std::nan(""));
     }
     bounds.push_back(b);
   }
   const Bounds* const bounds_of_geometry = bounds.data();
-  // Per geometry, its exact plane (internal::SnapTileHits): normal and n . origin.
-  std::vector<double> exact_planes;
-  for (unsigned id = 0; scene.IsValidGeometry(id); ++id) {
-    const Rectangle* rectangle = scene.RectangleOf(id);
-    if (rectangle == nullptr) {
-      exact_planes.insert(exact_planes.end(), 4, std::nan(""));
-      continue;
-    }
-    const Eigen::Vector3d n = rectangle->world_from_surface.rotation.col(2);
-    exact_planes.insert(exact_planes.end(),
-                        {n.x(), n.y(), n.z(), n.dot(rectangle->world_from_surface.translation)});
-  }
   const double steps = config.subpixel_steps;
 
   // Raw pointers: the output buffers cannot alias the tables, and the compiler cannot
