@@ -16,7 +16,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 // The grid the segmentation runs on: every stride-th pixel's point, with its pixel.
 struct GridCloud {
-  int width = 0, height = 0;            // grid size
+  int width = 0, height = 0;  // grid size
   // The grid cells' box that has any valid point (a Kinect's rightmost 8 columns never do):
   // the frame's edge, where a segment may continue out of view.
   int valid_min_u = 0, valid_min_v = 0, valid_max_u = -1, valid_max_v = -1;

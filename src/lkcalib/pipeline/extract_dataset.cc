@@ -8,7 +8,6 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/io/calibration.h"
-#include "lkcalib/io/png.h"
 
 namespace lkcalib {
 
@@ -26,17 +25,8 @@ DepthImage DepthFrame(const Dataset& dataset, const DatasetPose& pose,
     throw InputError(dataset.Path("dataset.yaml") + ": pose " + std::to_string(pose.id) +
                      ": raw: expected the depth stream's raw disparity file to convert with the "
                      "depth unit, there is none");
-  const GrayImage image = ReadGrayPng(dataset.Path(raw->second));
-  if (image.width != options.depth_unit->camera.width ||
-      image.height != options.depth_unit->camera.height)
-    throw InputError(dataset.Path(raw->second) + ": size " + std::to_string(image.width) + " x " +
-                     std::to_string(image.height) + ": expected the depth unit's " +
-                     std::to_string(options.depth_unit->camera.width) + " x " +
-                     std::to_string(options.depth_unit->camera.height));
-  DepthImage values;
-  values.width = image.width;
-  values.height = image.height;
-  values.values = image.values;
+  // `intrinsics` are the unit's: its image size is the raw frame's.
+  const DepthImage values = ReadDepthPng(dataset.Path(raw->second), intrinsics);
   return options.depth_unit->DepthFromRaw(values, intrinsics.depth_scale);
 }
 
