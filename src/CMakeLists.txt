@@ -76,6 +76,7 @@ lkcalib_stage(lkcalib_calib
           lkcalib/calib/registry.cc
           lkcalib/calib/robust_estimation.cc lkcalib/calib/pose_rejection.cc lkcalib/calib/prior_solver.cc
           lkcalib/calib/plane_covariance.cc lkcalib/calib/plane_registration.cc lkcalib/calib/rig.cc
+          lkcalib/calib/depth_unit_registration.cc
           lkcalib/calib/rig_joint.cc
           ${LKCALIB_SOLVER_SOURCES}
   PUBLIC lkcalib_correspondences Ceres::ceres)
@@ -115,7 +116,8 @@ lkcalib_stage(lkcalib_pipeline
           lkcalib/pipeline/fuse_dataset.cc lkcalib/pipeline/record_session.cc
           lkcalib/pipeline/laser_noise_dataset.cc lkcalib/pipeline/extract_color.cc
           lkcalib/pipeline/color_overlay.cc lkcalib/pipeline/camera_intrinsics.cc
-          lkcalib/pipeline/calibrate_rig.cc lkcalib/pipeline/html_report.cc
+          lkcalib/pipeline/calibrate_rig.cc lkcalib/pipeline/calibrate_planes_rig.cc
+          lkcalib/pipeline/html_report.cc
           lkcalib/pipeline/capture_guide.cc lkcalib/pipeline/plan_capture.cc
           ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.cc
   PUBLIC lkcalib_io lkcalib_eval lkcalib_extraction lkcalib_fusion lkcalib_capture lkcalib_vision

@@ -25,6 +25,7 @@ lkcalib_test(calib_test
   calib/observability_test.cc
   calib/prior_solver_test.cc
   calib/rig_test.cc
+  calib/depth_unit_registration_test.cc
   calib/plane_covariance_test.cc
   calib/pose_planning_test.cc
   calib/pose_rejection_test.cc

@@ -40,6 +40,40 @@ TEST(FitTargetPlane, FindsTheTargetNotTheFloor) {
   EXPECT_GT(fit->inlier_ratio, 0.5);
 }
 
+// The plane's stated covariance (PlaneFitCovariance) is the spread of its fits: over 400
+// patches of 300 independent noisy points, off the optical axis (so d moves with the tilts),
+// the mean chi2 of the fit's error (n, d) against it, on its 3 degrees of freedom, is 3.
+TEST(PlaneFitCovariance, IsTheSpreadOfTheFits) {
+  const Plane truth = Plane{Eigen::Vector3d(0.3, -0.2, 1.0).normalized(), 2.0}.Canonical();
+  const Eigen::Vector3d a = truth.normal.unitOrthogonal(), b = truth.normal.cross(a);
+  const Eigen::Vector3d centre = truth.distance * truth.normal + 0.5 * a - 0.3 * b;
+  Random random(11);
+  double sum = 0.0;
+  const int trials = 400;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<Eigen::Vector3d> points;
+    std::vector<int> members;
+    for (int i = 0; i < 300; ++i) {
+      points.push_back(centre + random.Uniform(-0.3, 0.3) * a + random.Uniform(-0.15, 0.15) * b +
+                       random.Gaussian(0.004) * truth.normal);
+      members.push_back(i);
+    }
+    const PlaneFit fit = FitPlaneLeastSquares(points, members);
+    const Eigen::Matrix4d covariance = PlaneFitCovariance(points, members);
+    // The error in the tangent directions a, b and along d (the normal's length is fixed).
+    const Eigen::Vector3d error(fit.plane_in_depth.normal.dot(a), fit.plane_in_depth.normal.dot(b),
+                                fit.plane_in_depth.distance - truth.distance);
+    Eigen::Matrix<double, 3, 4> to_error = Eigen::Matrix<double, 3, 4>::Zero();
+    to_error.block<1, 3>(0, 0) = a.transpose();
+    to_error.block<1, 3>(1, 0) = b.transpose();
+    to_error(2, 3) = 1.0;
+    const Eigen::Matrix3d stated = to_error * covariance * to_error.transpose();
+    sum += error.dot(stated.ldlt().solve(error));
+  }
+  EXPECT_NEAR(sum / trials, 3.0, 0.45);
+  EXPECT_EQ(PlaneFitCovariance({Eigen::Vector3d(0, 0, 1)}, {0}), Eigen::Matrix4d::Zero());
+}
+
 TEST(FitPlaneRansac, TooFewPointsGiveNothing) {
   EXPECT_FALSE(FitPlaneRansac({Eigen::Vector3d(0, 0, 1)}, PlaneExtractionOptions()).has_value());
 }

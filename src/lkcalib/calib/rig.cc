@@ -20,21 +20,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 using Matrix12d = Eigen::Matrix<double, 12, 12>;
 
-LinkDifference Difference(const RigidTransform& a, const RigidTransform& b,
-                          const Matrix6d& covariance, double significance) {
-  LinkDifference difference;
-  difference.delta << LogRotation(a.rotation * b.rotation.transpose()),
-      a.translation - b.translation;
-  difference.covariance = covariance;
-  const Eigen::LDLT<Matrix6d> ldlt(covariance);
-  difference.chi2 = difference.delta.dot(ldlt.solve(difference.delta));
-  if (!std::isfinite(difference.chi2) || difference.chi2 < 0.0) difference.chi2 = 0.0;
-  const boost::math::chi_squared distribution(6.0);
-  difference.p = boost::math::cdf(boost::math::complement(distribution, difference.chi2));
-  difference.agrees = difference.p >= significance;
-  return difference;
-}
-
 // camera_from_laser measured against camera_from_depth * depth_from_laser, each link with
 // its covariance.
 LinkDifference Loop(const RigLink links[3], double significance) {
@@ -44,8 +29,8 @@ LinkDifference Loop(const RigLink links[3], double significance) {
   parts.topLeftCorner<6, 6>() = links[kDepthFromLaser].covariance;
   parts.bottomRightCorner<6, 6>() = links[kCameraFromDepth].covariance;
   const Matrix6d covariance = m * parts * m.transpose() + links[kCameraFromLaser].covariance;
-  return Difference(links[kCameraFromDepth].transform * links[kDepthFromLaser].transform,
-                    links[kCameraFromLaser].transform, covariance, significance);
+  return CompareLinks(links[kCameraFromDepth].transform * links[kDepthFromLaser].transform,
+                      links[kCameraFromLaser].transform, covariance, significance);
 }
 
 // The sum of a pose's squared laser residuals at x.
@@ -171,6 +156,21 @@ std::vector<PoseObservation> Without(const std::vector<PoseObservation>& poses,
 
 }  // namespace
 
+LinkDifference CompareLinks(const RigidTransform& a, const RigidTransform& b,
+                            const Matrix6d& covariance, double significance) {
+  LinkDifference difference;
+  difference.delta << LogRotation(a.rotation * b.rotation.transpose()),
+      a.translation - b.translation;
+  difference.covariance = covariance;
+  const Eigen::LDLT<Matrix6d> ldlt(covariance);
+  difference.chi2 = difference.delta.dot(ldlt.solve(difference.delta));
+  if (!std::isfinite(difference.chi2) || difference.chi2 < 0.0) difference.chi2 = 0.0;
+  const boost::math::chi_squared distribution(6.0);
+  difference.p = boost::math::cdf(boost::math::complement(distribution, difference.chi2));
+  difference.agrees = difference.p >= significance;
+  return difference;
+}
+
 double LinkDifference::rotation_deg() const { return delta.head<3>().norm() * 180.0 / kPi; }
 double LinkDifference::translation_mm() const { return 1e3 * delta.tail<3>().norm(); }
 
@@ -269,8 +269,9 @@ RigSolution SolveRig(const std::vector<PoseObservation>& depth_in,
   for (const GivenLink& link : given) {
     GivenLinkTest test;
     test.given = link;
-    test.against_data = Difference(link.transform, separate[link.link].transform,
-                                   separate[link.link].covariance, options.significance);
+    test.against_data =
+        CompareLinks(link.transform, separate[link.link].transform,
+                     separate[link.link].covariance + link.covariance, options.significance);
     RigLink with_it[3] = {separate[0], separate[1], separate[2]};
     with_it[link.link] = {link.transform, Matrix6d::Zero(), link.source};
     test.loop_with_it = Loop(with_it, options.significance);

@@ -72,7 +72,15 @@ struct GivenLink {
   RigLinkIndex link = kCameraFromDepth;
   RigidTransform transform;
   std::string source;  // the file
+  // What its file states of its own uncertainty (the Kinect toolbox's err_dR, err_dt);
+  // zero: taken as exact. Added to the estimate's when the two are compared.
+  Matrix6d covariance = Matrix6d::Zero();
 };
+
+// a - b with `covariance` (of the difference): chi2 on 6 degrees of freedom, p, and whether p
+// is at least `significance`.
+LinkDifference CompareLinks(const RigidTransform& a, const RigidTransform& b,
+                            const Matrix6d& covariance, double significance);
 
 struct GivenLinkTest {
   GivenLink given;

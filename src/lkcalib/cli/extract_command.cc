@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "lkcalib/cli/commands.h"
+#include "lkcalib/common/error.h"
 #include "lkcalib/io/depth_unit_file.h"
 #include "lkcalib/pipeline/extract_color.h"
 #include "lkcalib/pipeline/extract_dataset.h"
@@ -24,6 +25,7 @@ CommandRunner AddExtractCommand(CLI::App* app) {
     std::string depth_correction;
     std::string depth_correction_method = "rt-depth";
     std::string depth_unit;
+    bool no_disparity_map = false;
     std::string camera = "depth";
     std::string target, intrinsics;
     double max_rms_px = 1.0;
@@ -63,6 +65,12 @@ CommandRunner AddExtractCommand(CLI::App* app) {
   app->add_option("--depth-unit", args->depth_unit,
                   "Depth unit (lkcalib-depth-unit/1 or the Kinect toolbox's YAML): every pose's "
                   "raw disparity converted with it instead of the stored depth");
+  app->add_flag("--planes-only", o.planes_only,
+                "Leave the dataset's laser out: every pose's depth plane alone, with its "
+                "covariance (for lkcalib rig without a laser)");
+  app->add_flag("--no-disparity-map", args->no_disparity_map,
+                "With --depth-unit: leave out the unit's per-pixel disparity distortion map "
+                "(d_k = d), to see what it corrects");
   app->add_option("--camera", args->camera,
                   "Which camera's planes: depth (RANSAC on the depth image) or color (the "
                   "board's pose in the colour image)")
@@ -83,11 +91,18 @@ CommandRunner AddExtractCommand(CLI::App* app) {
       color.line = args->options.line;
       color.use_ground_truth_beams = args->options.use_ground_truth_beams;
       color.max_rms_px = args->max_rms_px;
+      color.planes_only = args->options.planes_only;
       ExtractColorDatasetToFile(args->dataset, args->out, args->target, args->intrinsics, color,
                                 std::cout);
       return 0;
     }
-    if (!args->depth_unit.empty()) args->options.depth_unit = ReadDepthUnit(args->depth_unit);
+    if (args->no_disparity_map && args->depth_unit.empty())
+      throw InputError(
+          "--no-disparity-map: expected --depth-unit, the unit whose map to leave out");
+    if (!args->depth_unit.empty()) {
+      args->options.depth_unit = ReadDepthUnit(args->depth_unit);
+      if (args->no_disparity_map) args->options.depth_unit->distortion.reset();
+    }
     ExtractDatasetToFile(args->dataset, args->out, args->options, args->depth_correction,
                          args->depth_correction_method, std::cout);
     return 0;

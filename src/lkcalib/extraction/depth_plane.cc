@@ -153,6 +153,36 @@ PlaneFit FitPlaneLeastSquares(const std::vector<Eigen::Vector3d>& points,
   return fit;
 }
 
+Eigen::Matrix4d PlaneFitCovariance(const std::vector<Eigen::Vector3d>& points,
+                                   const std::vector<int>& members) {
+  Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();
+  if (members.size() < 4) return covariance;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int index : members) centroid += points[index];
+  const double count = static_cast<double>(members.size());
+  centroid /= count;
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (int index : members) {
+    const Eigen::Vector3d q = points[index] - centroid;
+    scatter += q * q.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  const Eigen::Vector3d spread = solver.eigenvalues().cwiseMax(0.0);
+  if (!(spread(1) > 0.0)) return covariance;
+  const double variance = spread(0) / (count - 3.0);
+  // Columns: the plane's change per unit tilt about e1, about e2, per unit shift along n.
+  Eigen::Matrix<double, 4, 3> change = Eigen::Matrix<double, 4, 3>::Zero();
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d e = solver.eigenvectors().col(k + 1);
+    change.block<3, 1>(0, k) = e;
+    change(3, k) = e.dot(centroid);
+  }
+  change(3, 2) = 1.0;
+  const Eigen::Vector3d parts(variance / spread(1), variance / spread(2), variance / count);
+  // (The same for either sign of the plane: (n, d) -> (-n, -d) leaves it unchanged.)
+  return change * parts.asDiagonal() * change.transpose();
+}
+
 std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& points,
                                        const PlaneExtractionOptions& options,
                                        std::vector<int>* inlier_indices) {

@@ -54,6 +54,18 @@ std::optional<PlaneFit> FitTargetPlane(const std::vector<Eigen::Vector3d>& point
 PlaneFit FitPlaneLeastSquares(const std::vector<Eigen::Vector3d>& points,
                               const std::vector<int>& members);
 
+// The covariance of a least-squares plane's (nx, ny, nz, d) from its own points, the
+// residuals taken as independent with one variance (Weingarten, Gruener & Siegwart, "Probabilistic
+// plane fitting in 3D and an application to robotic mapping", ICRA 2004, Sec. III): with the
+// scatter's eigenvalues l0 <= l1 <= l2 and eigenvectors e0 = n, e1, e2, sigma^2 = l0 / (N - 3),
+// the tilts about e1, e2 have variance sigma^2 / l1, sigma^2 / l2, the offset along n at the
+// centroid c sigma^2 / N, and d = n . c moves with a tilt by e_k . c. A depth camera's noise is
+// correlated between neighbouring pixels and grows with range: this is the plane's
+// uncertainty up to a factor common to a capture, which the plane pairs estimate (calib/
+// depth_unit_registration.h). Zero for fewer than 4 members.
+Eigen::Matrix4d PlaneFitCovariance(const std::vector<Eigen::Vector3d>& points,
+                                   const std::vector<int>& members);
+
 // One RANSAC plane refined by least squares. Empty when too few points or inliers;
 // `inliers` (optional) gets the inlier indices.
 std::optional<PlaneFit> FitPlaneRansac(const std::vector<Eigen::Vector3d>& points,

@@ -68,10 +68,12 @@ PoseExtraction ExtractPose(int id, const DepthImage& depth, const DepthIntrinsic
     return extraction;
   }
   extraction.plane = *plane;
-  if (scan.ranges.empty()) {  // no laser: the plane alone
+  if (scan.ranges.empty()) {  // no laser: the plane alone, with its covariance
     extraction.ok = true;
     extraction.observation.id = id;
     extraction.observation.plane_in_camera = plane->plane_in_depth;
+    extraction.observation.plane_covariance =
+        PlaneFitCovariance(extraction.cloud, extraction.plane_inliers);
     return extraction;
   }
   const std::optional<std::array<int, 2>> line_beams = beams || !found ? beams : found->beams;

@@ -39,6 +39,9 @@ struct ExtractionOptions {
   // `extract --depth-unit`: the depth unit (sensor/depth_unit.h) every pose's raw disparity
   // is converted with instead of its stored depth (a dataset with raw files).
   std::optional<DepthUnit> depth_unit;
+  // `extract --planes-only`: the dataset's laser left out, every pose's plane alone with its
+  // covariance (what `lkcalib rig` calibrates camera_from_depth and the depth unit from).
+  bool planes_only = false;
   bool Check(std::string* error) const;
 };
 
@@ -59,10 +62,13 @@ struct PoseExtraction {
 };
 
 // A scan without beams (a capture without a laser) gives the plane alone: ok with no laser
-// points, a planes-only correspondence. `beams`, when given, is the target's beam interval (the
-// user's, or the ground truth's); otherwise it is searched for by line RANSAC near the depth
-// plane's centroid. `found`, a candidate of the target search, stands for the ROI: the points of
-// its box near its plane, its laser segment unless `beams` are given.
+// points, a planes-only correspondence, the plane's covariance from its inliers with it
+// (PlaneFitCovariance: the plane pairs of `lkcalib rig` weigh each pose by it; with a laser,
+// rt's covariance counts the depth planes' error from the pairs instead, calib/rig.h). `beams`,
+// when given, is the target's beam interval (the user's, or the ground truth's); otherwise it is
+// searched for by line RANSAC near the depth plane's centroid. `found`, a candidate of the target
+// search, stands for the ROI: the points of its box near its plane, its laser segment unless
+// `beams` are given.
 PoseExtraction ExtractPose(int id, const DepthImage& depth, const DepthIntrinsics& intrinsics,
                            const std::optional<RegionOfInterest>& roi, const LaserScanRecord& scan,
                            const std::optional<std::array<int, 2>>& beams,

@@ -1,12 +1,17 @@
 #include "lkcalib/pipeline/calibrate_rig.h"
 
+#include <algorithm>
+
 #include "lkcalib/common/error.h"
 #include "lkcalib/eval/rig_report.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/calibration.h"
 #include "lkcalib/io/correspondences.h"
+#include "lkcalib/io/depth_unit_file.h"
 #include "lkcalib/io/geometry_yaml.h"
+#include "lkcalib/io/read_file.h"
 #include "lkcalib/io/yaml_fields.h"
+#include "lkcalib/pipeline/calibrate_planes_rig.h"
 
 namespace lkcalib {
 namespace {
@@ -16,6 +21,20 @@ GivenLink ReadGivenLink(const std::string& path, RigLinkIndex link, const std::s
   given.link = link;
   given.source = path;
   const std::string name = kRigLinkNames[link];
+  if (link == kCameraFromDepth && ReadWholeFile(path, "a given link").rfind("%YAML", 0) == 0) {
+    // The Kinect toolbox's OpenCV YAML: dR, dt with its stated err_dR, err_dt.
+    const KinectToolboxCalibration toolbox = ReadKinectToolboxYaml(path);
+    if (!toolbox.camera_from_depth) throw InputError(path + ": dR: expected the toolbox's link");
+    given.transform = *toolbox.camera_from_depth;
+    for (int k = 0; k < 3; ++k) {
+      if (toolbox.rotation_sigma)
+        given.covariance(k, k) = (*toolbox.rotation_sigma)[k] * (*toolbox.rotation_sigma)[k];
+      if (toolbox.translation_sigma)
+        given.covariance(3 + k, 3 + k) =
+            (*toolbox.translation_sigma)[k] * (*toolbox.translation_sigma)[k];
+    }
+    return given;
+  }
   const YAML::Node root = LoadYamlFile(path);
   const bool calibration = root.IsMap() && root["format"] && root["format"].IsScalar() &&
                            root["format"].Scalar() == "lkcalib-calibration/1";
@@ -40,7 +59,7 @@ GivenLink ReadGivenLink(const std::string& path, RigLinkIndex link, const std::s
 // The correspondences at `path`, which must have `frame_plane: <frame>`.
 CorrespondenceSet ReadRigCorrespondences(const std::string& path, const std::string& frame,
                                          const std::string& what) {
-  CorrespondenceSet set = ReadCorrespondences(path);
+  CorrespondenceSet set = ReadCorrespondences(path, /*planes_only=*/true);
   if (set.frame_plane != frame) {
     throw InputError(path + ": frame_plane: expected " + frame + " (" + what + "), got " +
                      set.frame_plane);
@@ -48,9 +67,14 @@ CorrespondenceSet ReadRigCorrespondences(const std::string& path, const std::str
   return set;
 }
 
+bool PlanesOnly(const CorrespondenceSet& set) {
+  return std::all_of(set.poses.begin(), set.poses.end(),
+                     [](const PoseObservation& pose) { return pose.points_in_laser.empty(); });
+}
+
 }  // namespace
 
-RigSolution CalibrateRig(const RigRequest& request, std::ostream& out) {
+void CalibrateRig(const RigRequest& request, std::ostream& out) {
   const CorrespondenceSet depth =
       ReadRigCorrespondences(request.depth, "depth", "the depth camera's planes, from extract");
   const CorrespondenceSet color = ReadRigCorrespondences(
@@ -64,6 +88,40 @@ RigSolution CalibrateRig(const RigRequest& request, std::ostream& out) {
     throw InputError("significance: expected a probability between 0 and 1, got " +
                      std::to_string(request.significance));
   }
+  if (PlanesOnly(depth) != PlanesOnly(color)) {
+    const std::string& without = PlanesOnly(depth) ? request.depth : request.color;
+    throw InputError(without + ": laser_points: expected a laser's points as in " +
+                     (PlanesOnly(depth) ? request.color : request.depth) +
+                     ", or planes only in both files");
+  }
+  if (PlanesOnly(depth)) {
+    if (!request.depth_from_laser.empty() || !request.camera_from_laser.empty()) {
+      throw InputError((request.depth_from_laser.empty() ? request.camera_from_laser
+                                                         : request.depth_from_laser) +
+                       ": a laser's link given, but the correspondences have no laser");
+    }
+    PlanesRigRequest planes;
+    planes.depth_file = request.depth;
+    planes.color_file = request.color;
+    planes.depth_unit = request.depth_unit;
+    planes.depth_unit_out = request.depth_unit_out;
+    if (!ParseUnitModel(request.unit_model, &planes.model)) {
+      throw InputError("--unit: expected none, rt-depth or free, got " + request.unit_model);
+    }
+    if (!request.camera_from_depth.empty())
+      planes.camera_from_depth = ReadGivenLink(request.camera_from_depth, kCameraFromDepth, "");
+    planes.significance = request.significance;
+    planes.out = request.out;
+    CalibratePlanesRig(planes, depth, color, out);
+    return;
+  }
+  if (!request.depth_unit.empty() || !request.depth_unit_out.empty()) {
+    throw InputError("--depth-unit: a unit is calibrated from planes alone; " + request.depth +
+                     " has a laser (rt-depth calibrates the unit with it)");
+  }
+  // A file with a laser is read again strictly: every pose needs its laser points.
+  ReadCorrespondences(request.depth);
+  ReadCorrespondences(request.color);
   std::vector<GivenLink> given;
   const std::string* files[3] = {&request.depth_from_laser, &request.camera_from_depth,
                                  &request.camera_from_laser};
@@ -75,13 +133,12 @@ RigSolution CalibrateRig(const RigRequest& request, std::ostream& out) {
   options.significance = request.significance;
   options.depth_source = request.depth;
   options.color_source = request.color;
-  RigSolution solution = SolveRig(depth.poses, color.poses, given, options);
+  const RigSolution solution = SolveRig(depth.poses, color.poses, given, options);
   out << FormatRigReport(solution);
   if (!request.out.empty()) {
     WriteFileAtomically(request.out, FormatRigYaml(solution, request.depth, request.color));
     out << "wrote " << request.out << "\n";
   }
-  return solution;
 }
 
 }  // namespace lkcalib

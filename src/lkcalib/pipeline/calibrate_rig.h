@@ -1,7 +1,9 @@
 // `lkcalib rig`: the depth camera's and the colour camera's correspondences of the same board
 // poses (extract, extract --camera color) into one rig (calib/rig.h): the three links
 // jointly, each from its own data, the loop between them, and each link given from a file
-// tested against its data; written as `lkcalib-rig/1` (eval/rig_report.h).
+// tested against its data; written as `lkcalib-rig/1` (eval/rig_report.h). Files of planes
+// only (a capture without a laser) give camera_from_depth and the depth unit's correction
+// instead (pipeline/calibrate_planes_rig.h).
 #pragma once
 
 #include <ostream>
@@ -21,11 +23,15 @@ struct RigRequest {
   std::string camera_from_depth;
   std::string camera_from_laser;
   std::string method = "rt";
+  // Planes only: the unit the depth planes were made with, where to write it corrected, and
+  // which of its parameters to estimate (calib/depth_unit_registration.h).
+  std::string depth_unit, depth_unit_out;
+  std::string unit_model = "rt-depth";
   double significance = RigOptions().significance;
   std::string out;  // lkcalib-rig/1; empty: nothing written
 };
 
 // InputError, with nothing written, on bad input or a block that cannot give its link.
-RigSolution CalibrateRig(const RigRequest& request, std::ostream& out);
+void CalibrateRig(const RigRequest& request, std::ostream& out);
 
 }  // namespace lkcalib

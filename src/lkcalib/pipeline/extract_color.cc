@@ -38,7 +38,7 @@ ColorExtractionResult ExtractColorDataset(const Dataset& dataset, const BoardTar
   ColorExtractionResult result;
   result.camera = ColorIntrinsics(dataset, options);
   const DatasetStream& color = *dataset.Find(StreamKind::kColor);
-  const DatasetStream* laser = dataset.Find(StreamKind::kLaser);
+  const DatasetStream* laser = options.planes_only ? nullptr : dataset.Find(StreamKind::kLaser);
   result.correspondences.frame_plane = "camera";
   const std::vector<Eigen::Vector3d> board_points = target.Points();
   for (const DatasetPose& pose : dataset.poses) {

@@ -38,7 +38,8 @@ ExtractionResult ExtractDataset(const Dataset& dataset, const ExtractionOptions&
   // The dataset's depth and laser streams. Without a laser stream every pose with a depth
   // frame gives its plane alone (planes-only correspondences, for lkcalib rig).
   const DatasetStream* depth_stream = dataset.Find(StreamKind::kDepth);
-  const DatasetStream* laser_stream = dataset.Find(StreamKind::kLaser);
+  const DatasetStream* laser_stream =
+      options.planes_only ? nullptr : dataset.Find(StreamKind::kLaser);
   const bool planes_only = laser_stream == nullptr;
   DepthIntrinsics intrinsics = depth_stream ? depth_stream->depth : DepthIntrinsics();
   if (options.depth_unit) intrinsics = options.depth_unit->Intrinsics(intrinsics.depth_scale);

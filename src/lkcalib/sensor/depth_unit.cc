@@ -105,4 +105,15 @@ DepthUnit CorrectedUnit(const DepthUnit& unit, double scale, double disparity_of
   return corrected;
 }
 
+DepthUnit RescaledUnit(const DepthUnit& unit, double focal_scale, double disparity_scale,
+                       double inverse_depth_offset_per_m) {
+  DepthUnit corrected = unit;
+  corrected.camera.fx *= focal_scale;
+  corrected.camera.fy *= focal_scale;
+  corrected.c1 = disparity_scale * unit.c1;
+  corrected.c0 = disparity_scale * unit.c0 + inverse_depth_offset_per_m;
+  corrected.sigmas = DepthUnitSigmas();
+  return corrected;
+}
+
 }  // namespace lkcalib

@@ -79,4 +79,10 @@ DepthUnit DepthUnitOf(const DepthIntrinsics& intrinsics);
 DepthUnit CorrectedUnit(const DepthUnit& unit, double scale, double disparity_offset_px,
                         double baseline_focal);
 
+// The unit whose depth is 1/z = alpha / z_unit + beta on rays through fx, fy times s (calib/
+// depth_unit_registration.h): fx, fy times s, c1' = alpha c1, c0' = alpha c0 + beta; the map
+// kept. rt-depth's correction is alpha = 1 / s, beta = -delta / (b fx s).
+DepthUnit RescaledUnit(const DepthUnit& unit, double focal_scale, double disparity_scale,
+                       double inverse_depth_offset_per_m);
+
 }  // namespace lkcalib
