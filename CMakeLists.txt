@@ -26,7 +26,7 @@ if(LKCALIB_BUILD_FUZZERS)
     message(FATAL_ERROR "lkcalib: LKCALIB_BUILD_FUZZERS needs clang (CXX=clang++)")
   endif()
   add_compile_options(-fsanitize=address,undefined -fsanitize=fuzzer-no-link
-                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
