@@ -4,6 +4,7 @@
 Usage: kinect_herrera_readme.py OUT_FOLDER DATA_FOLDER  (prints the README)
 """
 import csv
+import math
 import os
 import re
 import sys
@@ -104,6 +105,148 @@ def noise_section(folder):
     return out
 
 
+def plane_file(folder, name):
+    """Per pose id: (normal, distance) of a correspondence file (its plane lines)."""
+    planes = {}
+    pose = None
+    for line in read(folder, name).splitlines():
+        m = re.match(r"  - id: (\d+)", line)
+        if m:
+            pose = int(m.group(1))
+        m = re.match(r"    plane: \{normal: \[([^\]]*)\], distance: ([-0-9.e]+)\}", line)
+        if m and pose is not None:
+            planes[pose] = ([float(x) for x in m.group(1).split(",")], float(m.group(2)))
+    return planes
+
+
+def rig_pose_checks(folder, name):
+    """Per pose id of rig/NAME.yaml: (angle_deg, distance_mm, z, kept)."""
+    checks = {}
+    kept = True
+    for line in read(folder, os.path.join("rig", name + ".yaml")).splitlines():
+        if line.startswith("rejected:"):
+            kept = False
+        if line.startswith("pose_checks:"):
+            kept = True
+        m = re.match(r"  - \{id: (\d+), angle_deg: ([-0-9.e]+), distance_mm: ([-0-9.e]+), z: ([-0-9.e]+)",
+                     line)
+        if m:
+            checks[int(m.group(1))] = (float(m.group(2)), float(m.group(3)), float(m.group(4)), kept)
+    return checks
+
+
+def rig_section(folder, data):
+    rigs = {r["rig"]: r for r in csv.DictReader(open(os.path.join(folder, "rig.csv")))}
+    what = {
+        "map": "the toolbox's unit with its map; our colour intrinsics; rt-depth's s and offset",
+        "map_free": "the same; s, disparity scale and offset free",
+        "map_none": "the same; the unit as it is (camera_from_depth alone)",
+        "map_toolbox_color": "the toolbox's unit with its map; the toolbox's colour intrinsics rK1",
+        "no_map": "the toolbox's unit without its map; our colour intrinsics",
+        "nominal": "the nominal Kinect (fx 575.8, no lens model, no map); free unit",
+    }
+    out = ["## camera_from_depth and the depth unit against the colour camera\n",
+           "`lkcalib rig` on planes only (no laser): the colour camera's board planes (PnP, "
+           "`color_planes.yaml`) are metric, so paired with the depth camera's (`polygon_planes*.yaml`, "
+           "RANSAC inside the toolbox's polygons) they give camera_from_depth and the depth unit's "
+           "correction together, each pose weighted by its two planes' covariance times one "
+           "variance factor that the pairs estimate, a pose whose planes disagree with the fit of "
+           "the others left out (F test at 1 % over the poses). Each run tests the toolbox's "
+           "`dR`, `dt` as a given link with its stated `err_*` (`rig/NAME.txt`); `rig.csv` "
+           "compares each with both toolbox results (written by `scripts/kinect_herrera_rig.py`).\n",
+           "| rig | what | poses kept (left out) | variance factor | vs full_set (deg, mm) | "
+           "vs small_set (deg, mm) | focal scale (1-sigma) | disparity offset (px) | unit depth vs "
+           "the toolbox's, largest |diff| |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for name in ("map", "map_free", "map_none", "map_toolbox_color", "no_map", "nominal"):
+        r = rigs[name]
+        unit = "" if r["unit_model"] == "none" else f"{r['focal_scale']} ({r['focal_scale_sd']})"
+        offset = "" if r["unit_model"] == "none" else r["disparity_offset_px"]
+        depth = "" if r["unit_model"] == "none" else r["unit_depth_max_diff_percent"] + " %"
+        out.append(f"| {name} | {what[name]} | {r['poses']} ({r['left_out'] or 'none'}) | "
+                   f"{r['variance_factor']} | {r['full_set_deg']}, {r['full_set_mm']} | "
+                   f"{r['small_set_deg']}, {r['small_set_mm']} | {unit} | {offset} | {depth} |")
+    main = rigs["map"]
+    dr_full = toolbox_matrix(os.path.join(data, "full_set.yml"), "dR")
+    dr_small = toolbox_matrix(os.path.join(data, "small_set.yml"), "dR")
+    trace = sum(dr_full[3 * i + k] * dr_small[3 * i + k] for i in range(3) for k in range(3))
+    toolbox_deg = math.degrees(math.acos(max(-1.0, min(1.0, (trace - 1) / 2))))
+    toolbox_mm = 1e3 * math.dist(toolbox_matrix(os.path.join(data, "full_set.yml"), "dt"),
+                                 toolbox_matrix(os.path.join(data, "small_set.yml"), "dt"))
+    factors = [float(r["variance_factor"]) for r in rigs.values()]
+    sigma = re.search(r"1-sigma ([0-9.]+) deg, ([0-9.]+) mm", read(folder, "rig/map.txt"))
+    out.append("")
+    out.append(f"**camera_from_depth: {main['full_set_deg']} deg / {main['full_set_mm']} mm from "
+               f"full_set.yml and {main['small_set_deg']} deg / {main['small_set_mm']} mm from "
+               f"small_set.yml (the two differ by {toolbox_deg:.2f} deg and {toolbox_mm:.1f} mm); "
+               f"the calibrated unit's depth within {main['unit_depth_max_diff_percent']} % of the "
+               "toolbox's z = 1 / (dc[1] d_k + dc[0]) over the board frames' depths "
+               f"({main['board_depths_m']} m)** (rig `map`). The unit's depth is compared for the "
+               "same corrected disparity d_k; the rigs without the map (`no_map`, `nominal`) fold "
+               "the map's mean into their line, so their line differs from the toolbox's (which "
+               "has the map beside it) most at the far end. `nominal` starts from nothing of the "
+               "toolbox's: its focal scale finds the IR camera's focal length "
+               f"({float(rigs['nominal']['focal_scale']) * 575.8157:.1f} px against the toolbox's "
+               f"dK {toolbox_matrix(os.path.join(data, 'full_set.yml'), 'dK')[0]:.1f}), but its "
+               "principal point and lens are the nominal ones, which turns camera_from_depth.\n")
+    out.append(f"The toolbox's link is outside our stated uncertainty (chi2 {main['given_chi2']} "
+               "on 6 against full_set.yml): the variance factors say the planes' own covariances "
+               f"are {math.sqrt(min(factors)):.0f}-{math.sqrt(max(factors)):.0f} times too small in "
+               "sigma (a Kinect's noise is correlated over its correlation window, the fit counts "
+               f"its pixels as independent); after them our 1-sigma is {sigma.group(1)} deg and "
+               f"{sigma.group(2)} mm, smaller than the two toolbox results' difference from each "
+               "other. Which data support which, pose by pose, at the rig `map` (ours) and at the "
+               "toolbox's own calibration (`dR`, `dt` of full_set.yml, the colour planes with its "
+               "rK1), with and without its map:\n")
+    checks = rig_pose_checks(folder, "map")
+    color = plane_file(folder, "color_planes_toolbox.yaml")
+    depth = plane_file(folder, "polygon_planes.yaml")
+    no_map = plane_file(folder, "polygon_planes_no_map.yaml")
+    dr = dr_full
+    dt = toolbox_matrix(os.path.join(data, "full_set.yml"), "dt")
+
+    def at_toolbox(pose, planes):
+        n, d = color[pose]
+        # The colour plane in the depth frame: n_d = dR^T n, d_d = d - n . dt.
+        nd = [sum(dr[3 * k + i] * n[k] for k in range(3)) for i in range(3)]
+        dd = d - sum(n[i] * dt[i] for i in range(3))
+        m, dm = planes[pose]
+        cos = max(-1.0, min(1.0, sum(a * b for a, b in zip(nd, m))))
+        return math.degrees(math.acos(abs(cos))), 1e3 * (dm - dd)
+
+    out.append("| frame | depth plane d (m) | ours: angle (deg), distance (mm), z | toolbox: angle "
+               "(deg), distance (mm) | toolbox without its map |")
+    out.append("|---|---|---|---|---|")
+    far = {"map": [], "no_map": []}
+    for pose in sorted(color):
+        if pose not in depth:
+            continue
+        angle, distance = at_toolbox(pose, depth)
+        angle_no_map, distance_no_map = at_toolbox(pose, no_map)
+        if abs(distance) > 10.0:
+            far["map"].append(pose)
+        if abs(distance_no_map) > 10.0:
+            far["no_map"].append(pose)
+        c = checks.get(pose)
+        ours = "" if c is None else (f"{c[0]:.2f}, {c[1]:+.1f}, {c[2]:.1f}" +
+                                     ("" if c[3] else " (left out)"))
+        out.append(f"| {pose} | {depth[pose][1]:.3f} | {ours} | {angle:.2f}, {distance:+.1f} | "
+                   f"{angle_no_map:.2f}, {distance_no_map:+.1f} |")
+    out.append("")
+    near = [p for p in sorted(color) if p in depth and p not in far["map"]]
+    out.append("At the toolbox's own calibration, " + str(len(near)) + " frames agree with their "
+               "colour planes within 10 mm at depths up to 3.4 m, while frames " +
+               ", ".join(str(p) for p in far["map"]) + " are further apart (without the map: " +
+               ", ".join(str(p) for p in far["no_map"]) + "), by up to " +
+               f"{max(abs(at_toolbox(p, depth)[1]) for p in far['map']):.0f} mm, and with opposite "
+               "signs in frames at the same depth (23-25 against 34-37): no depth unit, ours or the "
+               "toolbox's, makes a depth error that changes sign between frames at the same depth. "
+               "These frames' depth and colour do not show the board at the same place. The data "
+               "support leaving them out, which our rig does for the worst of them by its test, not "
+               "by hand, and no unit correction is tuned to them.\n")
+    return out
+
+
 def main():
     folder, data = sys.argv[1], sys.argv[2]
     rows = list(csv.DictReader(open(os.path.join(folder, "board_planes.csv"))))
@@ -167,14 +310,12 @@ def main():
                "and 2 cm of the polygon's plane.\n")
     out += noise_section(folder)
     out += intrinsics_section(folder, data)
+    out += rig_section(folder, data)
     out.append("## Not here yet\n")
-    out.append("camera_from_depth and the depth unit calibrated against the colour camera "
-               "(`lkcalib rig` on these planes-only files), the fixed pattern measured on the "
-               "wall frames against the toolbox's map, the simulated Kinect with this unit's "
-               "distortion and its noise set from the measurement above: the open parts of the "
-               "real-Kinect issue. The planes-only correspondences both cameras need are here "
-               "(`search_planes.yaml`, `polygon_planes.yaml`; `extract --camera color` on the "
-               "same import gives the colour planes).\n")
+    out.append("The fixed pattern measured on the wall frames against the toolbox's map, the "
+               "simulated Kinect with this unit's distortion and its noise set from the "
+               "measurement above, the colour board as evidence in the target search: the open "
+               "parts of the real-Kinect issue.\n")
     print("\n".join(out))
 
 

@@ -65,7 +65,8 @@ target_link_libraries(import_test PRIVATE lkcalib_import SQLite::SQLite3 opencv_
 # The real Kinect's 46 frames are imported and searched (about 35 s in Release, several
 # times that under the sanitizers): a longer timeout than the default 120 s.
 lkcalib_test(real_data_test real_data/acfr_degeneracy_test.cc real_data/pcd_reader_test.cc
-             real_data/kinect_herrera_search_test.cc PROPERTIES TIMEOUT 600)
+             real_data/kinect_herrera_search_test.cc real_data/kinect_herrera_rig_test.cc
+             PROPERTIES TIMEOUT 600)
 # PCD files through PCL io, whose config pulls VTK; VTK::mpi needs MPI::MPI_C, so MPI is
 # found first (a fresh machine fails to configure otherwise: docs/design.md, "Dependencies").
 find_package(MPI COMPONENTS C)

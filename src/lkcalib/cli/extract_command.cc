@@ -79,7 +79,8 @@ CommandRunner AddExtractCommand(CLI::App* app) {
   app->add_option("--target", args->target,
                   "--camera color: the board (lkcalib-target/1); default DATASET/target.yaml");
   app->add_option("--intrinsics", args->intrinsics,
-                  "--camera color: camera_info YAML, instead of the dataset's intrinsics");
+                  "--camera color: camera_info YAML (or the Kinect toolbox's YAML: its rK1, rkc1), "
+                  "instead of the dataset's intrinsics");
   app->add_option("--max-board-rms", args->max_rms_px,
                   "--camera color: largest board reprojection rms trusted, px")
       ->capture_default_str();

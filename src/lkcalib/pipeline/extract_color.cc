@@ -8,7 +8,9 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/camera_info_yaml.h"
 #include "lkcalib/io/dataset_files.h"
+#include "lkcalib/io/depth_unit_file.h"
 #include "lkcalib/io/png.h"
+#include "lkcalib/io/read_file.h"
 
 namespace lkcalib {
 
@@ -148,7 +150,16 @@ ColorExtractionResult ExtractColorDatasetToFile(const std::string& dataset_folde
   if (!CanDetect(target.kind))
     throw InputError((target_path.empty() ? dataset_folder + "/target.yaml" : target_path) +
                      ": kind: aprilgrid needs libapriltag, absent from this build");
-  if (!intrinsics_path.empty()) options.intrinsics = ReadCameraInfoYaml(intrinsics_path).camera;
+  if (!intrinsics_path.empty()) {
+    // A camera_info YAML, or the Kinect toolbox's OpenCV YAML (its colour camera rK1, rkc1).
+    if (ReadWholeFile(intrinsics_path, "the intrinsics").rfind("%YAML", 0) == 0) {
+      const std::optional<PinholeCamera> color = ReadKinectToolboxYaml(intrinsics_path).color;
+      if (!color) throw InputError(intrinsics_path + ": rK1: expected the toolbox's colour camera");
+      options.intrinsics = *color;
+    } else {
+      options.intrinsics = ReadCameraInfoYaml(intrinsics_path).camera;
+    }
+  }
   std::string error;
   if (!options.line.Check(&error)) throw InputError("extraction options: " + error);
   ColorExtractionResult result = ExtractColorDataset(dataset, target, options);
