@@ -97,7 +97,8 @@ if(LKCALIB_HAVE_EMBREE)
   lkcalib_test(import_cli_test cli/import_command_test.cc cli/import_bag_quirks_test.cc
                cli/import_color_test.cc)
   lkcalib_test(fuse_cli_test cli/fuse_command_test.cc)
-  lkcalib_test(rig_planes_cli_test cli/rig_planes_command_test.cc)
+  # Four rendered captures in one test: minutes under the sanitizers.
+  lkcalib_test(rig_planes_cli_test cli/rig_planes_command_test.cc PROPERTIES TIMEOUT 600)
   # lkcalib record against fakenect and the SCIP 2.0 emulator (emulators/).
   lkcalib_test(record_cli_test cli/record_command_test.cc PROPERTIES RESOURCE_LOCK pty)
   add_dependencies(record_cli_test lkcalib-scip2-emulator lkcalib-fakenect-dump)
