@@ -247,6 +247,92 @@ def rig_section(folder, data):
     return out
 
 
+def pattern_section(folder):
+    rows = list(csv.reader(open(os.path.join(folder, "wall_pattern.csv"))))
+    frames = rows[1:rows.index([])]
+    summary = dict(zip(rows[-2], rows[-1]))
+    lattice = list(csv.DictReader(open(os.path.join(folder, "wall_pattern_lattice.csv"))))
+    out = ["## The fixed pattern on the wall frames\n",
+           "`scripts/kinect_herrera_pattern.py` on frames 38-45 (a wall, facing, "
+           f"{frames[0][1]}-{frames[-1][1]} m): each wall's plane fitted through the toolbox's "
+           "unit *without* its map (`polygon_planes_no_map.yaml`), each pixel's residual in raw "
+           "disparity units (the raw value the plane predicts less the one read), against the "
+           "toolbox's own correction beta(u, v) exp(alpha0 - alpha1 d) of that pixel "
+           "(`wall_pattern.csv`):\n",
+           "| frame | depth (m) | residual rms (raw units) | toolbox's correction rms | "
+           "correlation |", "|---|---|---|---|---|"]
+    for r in frames:
+        out.append(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} |")
+    out.append("")
+    out.append(f"The per-pixel mean of the frames' residuals over their decay (the measured "
+               f"beta, {int(summary['mean_pattern_pixels'])} pixels read in at least half the "
+               f"frames and fitted by the toolbox) correlates **{summary['correlation_with_beta']}** "
+               f"with the toolbox's `dc_beta` ({summary['correlation_without_planes']} with each "
+               "one's best plane in (u, v) taken out, which the wall's fit absorbs); its rms is "
+               f"{summary['measured_rms_raw']} raw units against the map's "
+               f"{summary['beta_rms_raw']}. The pattern is the unit's, fixed, and the toolbox's map "
+               "is it: the map is worth applying (it is, through `--depth-unit`).\n")
+    out.append("The disparity lattice (`wall_pattern_lattice.csv`): the raw values are integers (1/8 of a "
+               "pixel of disparity); on each wall every integer between the lowest and highest "
+               "value read occurs (share of the range: " +
+               ", ".join(sorted({r["share_of_range"] for r in lattice})) + "), and one raw step is "
+               f"{lattice[0]['one_raw_step_mm']} mm of depth at {lattice[0]['z_m']} m, "
+               f"{lattice[-1]['one_raw_step_mm']} mm at {lattice[-1]['z_m']} m (z^2 |c1|).\n")
+    return out
+
+
+def fidelity_section(folder):
+    """The simulated Kinect's sigma (results/sensors/sensor_fidelity.csv, its `kinect` rows) at
+    each board frame's depth and view angle class, against the real frame's."""
+    path = os.path.join(os.path.dirname(os.path.dirname(folder.rstrip("/"))), "sensors",
+                        "sensor_fidelity.csv")
+    model = {}
+    for r in csv.DictReader(open(path)):
+        if r["sensor"] != "kinect" or r["property"] not in ("depth_sigma_facing", "depth_sigma"):
+            continue
+        m = re.match(r"(wall|plane) ([0-9.]+) deg, z ([0-9.]+) m", r["condition"])
+        if m and (m.group(1) == "plane" or r["property"] == "depth_sigma_facing"):
+            model.setdefault(float(m.group(2)), []).append((float(m.group(3)), float(r["model"])))
+    for key in model:
+        model[key].sort()
+    out = ["## The simulated Kinect against the real one\n",
+           "The simulated Kinect's depth sigma (`results/sensors/sensor_fidelity.csv`, the "
+           "`kinect` rows: a plane facing the camera, at 30 and at 45 deg, 1.4826 MAD or std about "
+           "the plane) at each board frame's depth, interpolated, against the real frame's "
+           "(`board_noise.csv`); the real boards turned 48-61 deg are set against the simulated "
+           "45 deg plane, the nearest it has. Outside 0.85-3.9 m the simulation has no row.\n",
+           "| frame | z (m) | view (deg) | real sigma (mm) | simulated (mm) | simulated / real |",
+           "|---|---|---|---|---|---|"]
+    outside = []
+    count = 0
+    khoshelham = [float(r["ratio"]) for r in csv.DictReader(open(os.path.join(folder, "board_noise.csv")))
+                  if float(r["z_m"]) >= 1.0]
+    for r in csv.DictReader(open(os.path.join(folder, "board_noise.csv"))):
+        z, view = float(r["z_m"]), float(r["view_deg"])
+        angle = min(model, key=lambda a: abs(a - view))
+        points = model[angle]
+        if not points[0][0] <= z <= points[-1][0]:
+            continue
+        for (z0, s0), (z1, s1) in zip(points, points[1:]):
+            if z0 <= z <= z1:
+                sim = 1e3 * (s0 + (s1 - s0) * (z - z0) / (z1 - z0))
+        ratio = sim / float(r["sigma_mm"])
+        count += 1
+        if abs(ratio - 1.0) > 0.25:
+            outside.append(r["id"])
+        out.append(f"| {r['id']} | {z:.2f} | {view:.0f} (as {angle:.0f}) | {r['sigma_mm']} | "
+                   f"{sim:.2f} | {ratio:.2f} |")
+    out.append("")
+    out.append(f"**{len(outside)} of {count} frames** have the simulated sigma outside +-25 % of "
+               "the real one (" + ", ".join(outside) + "). By the issue's rule the simulated "
+               "Kinect's random error is then wrong for this unit: it is anchored on Khoshelham & "
+               "Oude Elberink's 1.425e-3 z^2, and this unit is "
+               f"{min(khoshelham):.2f}-{max(khoshelham):.2f} times that beyond 1 m "
+               "(`board_noise.csv`). The change (the noise set from a real unit's measurement, with "
+               "this data as its source, and every simulated result regenerated) is not made yet.\n")
+    return out
+
+
 def main():
     folder, data = sys.argv[1], sys.argv[2]
     rows = list(csv.DictReader(open(os.path.join(folder, "board_planes.csv"))))
@@ -311,9 +397,10 @@ def main():
     out += noise_section(folder)
     out += intrinsics_section(folder, data)
     out += rig_section(folder, data)
+    out += pattern_section(folder)
+    out += fidelity_section(folder)
     out.append("## Not here yet\n")
-    out.append("The fixed pattern measured on the wall frames against the toolbox's map, the "
-               "simulated Kinect with this unit's distortion and its noise set from the "
+    out.append("The simulated Kinect with this unit's distortion map and its noise set from the "
                "measurement above, the colour board as evidence in the target search: the open "
                "parts of the real-Kinect issue.\n")
     print("\n".join(out))
