@@ -37,6 +37,12 @@ bool DepthCameraConfig::Check(std::string* error) const {
     *error = "depth_camera.unit_fx/unit_fy: expected >= 0 (0 = nominal)";
     return false;
   }
+  if (distortion_map && (distortion_map->width != width || distortion_map->height != height)) {
+    *error = "depth_camera.disparity_distortion: expected a map of the image's " +
+             std::to_string(width) + " x " + std::to_string(height) + ", got " +
+             std::to_string(distortion_map->width) + " x " + std::to_string(distortion_map->height);
+    return false;
+  }
   if (!(disparity_noise_px >= 0 && lateral_jitter_px >= 0)) {
     *error = "depth_camera: expected non-negative noise";
     return false;
@@ -183,7 +189,8 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
 
   // The AVX-512 tiles (sim/kinect_tile.h): the same bits sixteen lanes at a time, for
   // full tiles without the axial noise option.
-  const bool wide = !axial && internal::UseAvx512Tiles();
+  const bool wide = !axial && !config.distortion_map && internal::UseAvx512Tiles();
+  const DisparityDistortion* const distortion = config.distortion_map.get();
   internal::TileConstants wide_tile;
   std::vector<float> bound_fields[11];
   std::vector<std::int32_t> mm_of_level32, raw_of_level32, target_of_geometry32;
@@ -363,6 +370,16 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
       for (int i = 0; i < 16; ++i) {
         scaled[i] = steps_bf / tile.rayhit.ray.tfar[i] + disparity_noise[i];
       }
+      if (distortion) {  // the unit's fixed pattern, on the raw value raw_offset - k
+        for (int i = 0; i < 16; ++i) {
+          const int u = u0 + i % kTile, v = v0 + i / kTile;
+          if (u >= width || v >= config.height ||
+              tile.rayhit.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
+            continue;
+          const double raw = config.raw_offset - static_cast<double>(scaled[i]);
+          scaled[i] = static_cast<float>(config.raw_offset - DistortedRaw(*distortion, u, v, raw));
+        }
+      }
       // Level 0 is the invalid one (0 mm, raw 2047); misses and out-of-range give it.
       int level[16];
       for (int i = 0; i < 16; ++i) {
@@ -400,6 +417,21 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
       }
     }
   });
+}
+
+double DistortedRaw(const DisparityDistortion& distortion, int u, int v, double raw) {
+  const float beta = distortion.beta[static_cast<size_t>(v) * distortion.width + u];
+  if (!std::isfinite(beta)) return raw;
+  // f(d) = d + beta exp(alpha0 - alpha1 d) - raw, f'(d) = 1 - alpha1 beta exp(...): the
+  // decay is slow (alpha1 beta ~ 1e-2), so Newton from d = raw converges in a few steps.
+  double d = raw;
+  for (int iteration = 0; iteration < 6; ++iteration) {
+    const double e = beta * std::exp(distortion.alpha0 - distortion.alpha1 * d);
+    const double step = (d + e - raw) / (1.0 - distortion.alpha1 * e);
+    d -= step;
+    if (std::abs(step) < 1e-9) break;
+  }
+  return d;
 }
 
 }  // namespace lkcalib::sim

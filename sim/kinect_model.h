@@ -21,10 +21,12 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "lkcalib/sensor/depth_unit.h"
 #include "lkcalib/sensor/pinhole_camera.h"
 #include "sim/scene.h"
 
@@ -47,8 +49,22 @@ struct DepthCameraConfig : PinholeCamera {
   // to metres fit). The output stays on the nominal lattice z = b fx / (k / 8).
   double unit_fx = 0.0, unit_fy = 0.0;
   double unit_disparity_offset_px = 0.0;
+  // The unit's fixed-pattern disparity distortion, as Herrera et al. model and correct it
+  // (TPAMI 2012, Eq. 5: d_k = d + beta(u, v) exp(alpha0 - alpha1 d), sensor/depth_unit.h): the
+  // unit reads the raw d whose correction is the true raw value, d + beta exp(alpha0 - alpha1
+  // d) = d_true, solved by Newton's method before the raw value is rounded. `disparity_distortion`
+  // names the depth unit file (lkcalib-depth-unit/1 or the toolbox's YAML) whose map and decay
+  // it is, relative to the config's folder; the driver, as for unit_fx, does not know it. Off
+  // (empty) by default; the portable tiles only (no AVX-512 tile when on).
+  std::string disparity_distortion;
+  std::shared_ptr<const DisparityDistortion> distortion_map;  // loaded from it
   bool Check(std::string* error) const;
 };
+
+// The raw value a unit with `distortion` reads at (u, v) where the undistorted raw value is
+// `raw` (continuous): the d with d + beta(u, v) exp(alpha0 - alpha1 d) = raw; `raw` itself
+// where beta is unknown.
+double DistortedRaw(const DisparityDistortion& distortion, int u, int v, double raw);
 
 struct DepthFrame {
   int width = 0, height = 0;

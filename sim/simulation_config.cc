@@ -1,6 +1,9 @@
 #include "sim/simulation_config.h"
 
+#include <filesystem>
+
 #include "lkcalib/common/format.h"
+#include "lkcalib/io/depth_unit_file.h"
 #include "lkcalib/io/geometry_yaml.h"
 #include "lkcalib/io/yaml_section.h"
 
@@ -33,6 +36,8 @@ const YamlFieldTable<DepthCameraConfig> kDepthCameraFields = {
     {"unit_fy", &DepthCameraConfig::unit_fy, "the unit's true focal length along v, px"},
     {"unit_disparity_offset_px", &DepthCameraConfig::unit_disparity_offset_px,
      "the unit's disparity offset, px"},
+    {"disparity_distortion", &DepthCameraConfig::disparity_distortion,
+     "a depth unit file whose disparity distortion map the unit has (empty: none)"},
 };
 
 const YamlFieldTable<LaserConfig> kLaserFields = {
@@ -281,6 +286,16 @@ SimulationConfig ParseSimulationConfig(const YAML::Node& root, const std::string
   YamlSection(top.Child("depth_camera"), context, "depth_camera", KeysOf(kDepthCameraFields),
               resolved["depth_camera"])
       .Read(kDepthCameraFields, &config.depth_camera);
+  if (!config.depth_camera.disparity_distortion.empty()) {
+    std::filesystem::path file = config.depth_camera.disparity_distortion;
+    if (file.is_relative()) file = std::filesystem::path(path).parent_path() / file;
+    const DepthUnit unit = ReadDepthUnit(file.string());
+    if (!unit.distortion)
+      context.Fail(
+          "depth_camera.disparity_distortion",
+          "expected a depth unit with a disparity distortion map, " + file.string() + " has none");
+    config.depth_camera.distortion_map = std::make_shared<DisparityDistortion>(*unit.distortion);
+  }
   YamlSection(top.Child("laser"), context, "laser", KeysOf(kLaserFields), resolved["laser"])
       .Read(kLaserFields, &config.laser);
   YamlSection(top.Child("target"), context, "target", KeysOf(kTargetFields), resolved["target"])

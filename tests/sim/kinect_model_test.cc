@@ -4,10 +4,16 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
 #include <set>
 
+#include "lkcalib/common/error.h"
 #include "lkcalib/geometry/depth_correction.h"
+#include "lkcalib/io/depth_unit_file.h"
 #include "sim/sim_test_util.h"
+#include "sim/simulation_config.h"
 
 namespace lkcalib::sim {
 namespace {
@@ -267,6 +273,164 @@ TEST(KinectModel, EdgeJitterPutsNoPointInFrontOfAGrazingSurfacesEdge) {
   ASSERT_GT(on_top, 1000);
   // Quantisation at 2 m is 1.1 cm a step, the noise well under a step: 3 cm is plenty.
   EXPECT_GT(nearest, 2.0 - 0.03);
+}
+
+}  // namespace
+}  // namespace lkcalib::sim
+
+namespace lkcalib::sim {
+namespace {
+
+// A disparity distortion map used nowhere else: a smooth pattern of +-3 raw units with a
+// slope across the image, unknown in one corner, with the real unit's decay (the toolbox's
+// dc_alpha of its sample Kinect).
+std::shared_ptr<DisparityDistortion> TestMap() {
+  auto map = std::make_shared<DisparityDistortion>();
+  map->width = 640;
+  map->height = 480;
+  map->alpha0 = 2.633635;
+  map->alpha1 = 0.003853;
+  map->beta.resize(640 * 480);
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 640; ++u)
+      map->beta[v * 640 + u] =
+          u < 40 && v < 40 ? std::nanf("")
+                           : static_cast<float>(2.0 * std::sin(u / 90.0) * std::cos(v / 70.0) +
+                                                (u - 320) / 320.0);
+  return map;
+}
+
+// The rendered wall's points, back-projected from its raw values through `unit` (with or
+// without its map), rows [v0, v1] and columns [u0, u1].
+std::vector<Eigen::Vector3d> WallPoints(const DepthFrame& frame, const DepthUnit& unit, int u0,
+                                        int u1, int v0, int v1) {
+  std::vector<Eigen::Vector3d> points;
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const std::uint16_t raw = frame.raw_disparity[static_cast<size_t>(v) * frame.width + u];
+      const double z = unit.Depth(u, v, raw);
+      if (z <= 0.0) continue;
+      points.emplace_back(z * (u - unit.camera.cx) / unit.camera.fx,
+                          z * (v - unit.camera.cy) / unit.camera.fy, z);
+    }
+  return points;
+}
+
+TEST(KinectModel, DistortedRawIsTheInverseOfTheToolboxsCorrection) {
+  const std::shared_ptr<DisparityDistortion> map = TestMap();
+  for (const double raw : {450.0, 700.0, 950.0}) {
+    const double d = DistortedRaw(*map, 400, 300, raw);
+    EXPECT_NEAR(d + map->At(400, 300, d), raw, 1e-9);
+    EXPECT_GT(std::abs(d - raw), 0.1);
+    EXPECT_EQ(DistortedRaw(*map, 10, 10, raw), raw);  // unknown: no distortion
+  }
+}
+
+// A wall at 1, 2 and 3 m seen by a unit with the map: read back through the map (the unit the
+// toolbox would calibrate, sensor/depth_unit.h) the plane is the wall within the noise; read
+// back without it, the mean depth bias along an 80 cm board's laser line at 2 m (row 240, the
+// board centred) is what the map says to first order, c1 z^2 beta exp(alpha0 - alpha1 d).
+TEST(KinectModel, AWallSeenThroughTheDistortionMapIsReadBackWithIt) {
+  DepthCameraConfig camera;
+  camera.distortion_map = TestMap();
+  DepthIntrinsics nominal;
+  nominal.raw_offset = camera.raw_offset;
+  DepthUnit with_map = DepthUnitOf(nominal);
+  with_map.distortion = *camera.distortion_map;
+  const DepthUnit without_map = DepthUnitOf(nominal);
+  for (const double z : {1.0, 2.0, 3.0}) {
+    Scene scene;
+    FrontoParallelScene(z, &scene);
+    const DepthFrame frame = RenderDepthFrame(scene, RigidTransform(), camera, 7, 0, 1);
+    const std::vector<Eigen::Vector3d> points = WallPoints(frame, with_map, 60, 600, 60, 440);
+    ASSERT_GT(points.size(), 150000u);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& p : points) centroid += p;
+    centroid /= static_cast<double>(points.size());
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (const Eigen::Vector3d& p : points) scatter += (p - centroid) * (p - centroid).transpose();
+    const Eigen::Vector3d normal =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+    const Plane plane = Plane{normal, normal.dot(centroid)}.Canonical();
+    // The noise: 1.425e-3 z^2 a pixel, the lattice's step z^2 / (8 b f) half of it at most.
+    const double step = z * z / (8 * camera.baseline * camera.fx);
+    EXPECT_NEAR(plane.distance, z, 0.5 * step + 0.001) << z;
+    EXPECT_LT(std::acos(std::min(1.0, plane.normal.z())), 0.1 * M_PI / 180) << z;
+    if (z != 2.0) continue;
+    // The laser line of an 80 cm board at 2 m: 0.8 m / 2 m x fx pixels about the centre.
+    const int half = static_cast<int>(std::lround(0.4 / z * camera.fx));
+    double measured = 0.0, predicted = 0.0;
+    int count = 0;
+    for (int v = 238; v <= 242; ++v)
+      for (int u = 320 - half; u <= 320 + half; ++u) {
+        const std::uint16_t raw = frame.raw_disparity[static_cast<size_t>(v) * frame.width + u];
+        const double read = without_map.Depth(u, v, raw);
+        if (read <= 0.0) continue;
+        measured += read - z;
+        const double d = without_map.RawOf(z);
+        predicted += without_map.c1 * z * z * camera.distortion_map->At(u, v, d);
+        ++count;
+      }
+    measured /= count;
+    predicted /= count;
+    std::cout << "2 m: mean bias along the line " << 1e3 * measured << " mm, from the map "
+              << 1e3 * predicted << " mm\n";
+    EXPECT_GT(std::abs(predicted), 0.002);  // the map moves this line by millimetres
+    EXPECT_NEAR(measured, predicted, 0.1 * std::abs(predicted) + 0.0005);
+  }
+}
+
+TEST(KinectModel, ADistortionMapOfAnotherSizeIsAConfigError) {
+  DepthCameraConfig camera;
+  auto map = TestMap();
+  map->width = 320;
+  camera.distortion_map = map;
+  std::string error;
+  EXPECT_FALSE(camera.Check(&error));
+  EXPECT_NE(
+      error.find("depth_camera.disparity_distortion: expected a map of the image's 640 x 480"),
+      std::string::npos)
+      << error;
+}
+
+}  // namespace
+}  // namespace lkcalib::sim
+
+namespace lkcalib::sim {
+namespace {
+
+// `depth_camera.disparity_distortion: FILE` (relative to the config) loads the unit's map; a
+// unit without one is refused naming the field.
+TEST(KinectModel, TheConfigNamesTheDistortionMapsUnitFile) {
+  const std::string folder = FreshFolder("distortion_config");
+  DepthIntrinsics nominal;
+  nominal.raw_offset = 1090;
+  DepthUnit unit = DepthUnitOf(nominal);
+  unit.distortion = *TestMap();
+  WriteDepthUnit(folder + "/unit.yaml", unit);
+  WriteDepthUnit(folder + "/plain.yaml", DepthUnitOf(nominal));
+  const auto config_with = [&](const std::string& file) {
+    const std::string path = folder + "/sim_" + file;
+    std::ofstream(path) << "format: lkcalib-sim/1\nbase: "
+                        << SourcePath("experiments/sim/paper_chessboard.yaml")
+                        << "\ndepth_camera:\n  disparity_distortion: " << file << "\n";
+    return path;
+  };
+  const SimulationConfig config = ReadSimulationConfig(config_with("unit.yaml"));
+  ASSERT_TRUE(config.depth_camera.distortion_map);
+  EXPECT_EQ(config.depth_camera.distortion_map->beta.size(), 640u * 480u);
+  EXPECT_TRUE(std::isnan(config.depth_camera.distortion_map->beta[0]));
+  try {
+    ReadSimulationConfig(config_with("plain.yaml"));
+    FAIL() << "expected an InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("depth_camera.disparity_distortion"),
+              std::string::npos)
+        << error.what();
+  }
+  // Off by default.
+  EXPECT_FALSE(ReadSimulationConfig(SourcePath("experiments/sim/paper_chessboard.yaml"))
+                   .depth_camera.distortion_map);
 }
 
 }  // namespace
