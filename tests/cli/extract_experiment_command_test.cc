@@ -13,6 +13,7 @@
 #include "cli/cli_test_fixture.h"
 #include "lkcalib/geometry/transform_error.h"
 #include "lkcalib/io/dataset.h"
+#include "lkcalib/io/depth_unit_file.h"
 
 namespace {
 
@@ -111,6 +112,37 @@ TEST_F(PipelineCommands, RtDepthFindsTheUnitAndExtractAppliesIt) {
       TransformOf(YAML::LoadFile(Path("cal2.yaml"))["methods"]["rt"]), *dataset.depth_from_laser);
   EXPECT_LT(after.translation_mm(), depth_error.translation_mm() + 3.0);
   EXPECT_LT(after.rotation_deg(), depth_error.rotation_deg() + 0.1);
+
+  // rt-depth's unit as a depth unit file (calibrate --depth-unit-out): the nominal unit the
+  // capture's depth was made with, corrected; its depth of the raw value the simulated unit
+  // reads of a wall at 1, 2 and 3 m is the wall's, and its focal length the unit's.
+  lkcalib::WriteDepthUnit(Path("nominal_unit.yaml"),
+                          lkcalib::DepthUnitOf(dataset.Find(lkcalib::StreamKind::kDepth)->depth));
+  const CommandRun with_unit = Lkcalib(
+      "calibrate --correspondences " + Path("c.yaml") + " --methods rt-depth --depth-unit " +
+      Path("nominal_unit.yaml") + " --depth-unit-out " + Path("unit.yaml"));
+  ASSERT_EQ(with_unit.exit_code, 0) << with_unit.err;
+  EXPECT_NE(with_unit.out.find("wrote " + Path("unit.yaml")), std::string::npos);
+  const lkcalib::DepthUnit found = lkcalib::ReadDepthUnit(Path("unit.yaml"));
+  EXPECT_NEAR(found.camera.fx, 583.3, 0.01 * 583.3);
+  const lkcalib::DepthUnit nominal_unit = lkcalib::ReadDepthUnit(Path("nominal_unit.yaml"));
+  for (const double z : {1.0, 2.0, 3.0}) {
+    // The simulated unit: d = b f_u / z - 0.31 px, 8 raw units a pixel.
+    const double disparity = 0.075 * 583.3 / z - 0.31;
+    const double raw = nominal_unit.RawOf(0.075 * 575.8157 / disparity);
+    EXPECT_NEAR(1.0 / (found.c1 * raw + found.c0), z, 0.01 * z) << z;
+  }
+  // Without --depth-unit, or with only rt, it is refused and nothing is written.
+  const CommandRun no_unit = Lkcalib("calibrate --correspondences " + Path("c.yaml") +
+                                     " --methods rt-depth --depth-unit-out " + Path("u2.yaml"));
+  EXPECT_EQ(no_unit.exit_code, 2);
+  EXPECT_NE(no_unit.err.find("--depth-unit-out: expected --depth-unit"), std::string::npos);
+  const CommandRun only_rt =
+      Lkcalib("calibrate --correspondences " + Path("c.yaml") + " --methods rt --depth-unit " +
+              Path("nominal_unit.yaml") + " --depth-unit-out " + Path("u2.yaml"));
+  EXPECT_EQ(only_rt.exit_code, 2);
+  EXPECT_NE(only_rt.err.find("nothing estimated the unit"), std::string::npos) << only_rt.err;
+  EXPECT_FALSE(std::filesystem::exists(Path("u2.yaml")));
 
   // A method without a correction, and a dataset of other nominal constants, are refused.
   std::ofstream(Path("c3.yaml")) << "old\n";

@@ -51,6 +51,12 @@ CommandRunner AddCalibrateCommand(CLI::App* app) {
                   "rt-depth's prior on the depth unit: none, kinect (the measured spread of "
                   "Kinect v1 units) or unknown (a wider one)")
       ->capture_default_str();
+  app->add_option("--depth-unit", args->depth_unit,
+                  "The depth unit the planes' depth was made with (lkcalib-depth-unit/1 or the "
+                  "Kinect toolbox's YAML), for --depth-unit-out");
+  app->add_option("--depth-unit-out", args->depth_unit_out,
+                  "Where to write that unit after rt-depth's correction (lkcalib-depth-unit/1): "
+                  "the next import's or extract's --depth-unit");
   app->add_option("--prior", args->prior,
                   "lkcalib-prior/1 nominal transform with 1-sigmas: rt as the MAP estimate, for "
                   "poses that leave directions unobservable");

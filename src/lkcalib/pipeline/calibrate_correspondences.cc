@@ -9,6 +9,7 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/correspondences.h"
+#include "lkcalib/io/depth_unit_file.h"
 #include "lkcalib/io/geometry_yaml.h"
 #include "lkcalib/io/prior_file.h"
 
@@ -125,9 +126,41 @@ CalibrationReport CalibrateCorrespondences(const CalibrateRequest& args, std::os
                                " produced a non-finite transform; nothing written");
     }
   }
+  // rt-depth's unit as a depth unit file, checked before anything is written.
+  std::optional<DepthUnit> corrected;
+  if (!args.depth_unit_out.empty()) {
+    if (args.depth_unit.empty())
+      throw InputError("--depth-unit-out: expected --depth-unit, the unit " + args.correspondences +
+                       "'s depth was made with, to correct");
+    const DepthUnit unit = ReadDepthUnit(args.depth_unit);
+    if (input.depth_camera &&
+        std::abs(input.depth_camera->fx - unit.camera.fx) > 1e-6 * unit.camera.fx)
+      throw InputError(args.correspondences + ": depth_camera.fx: expected the unit's " +
+                       std::to_string(unit.camera.fx) + " (" + args.depth_unit + "), got " +
+                       std::to_string(input.depth_camera->fx) +
+                       ": the planes were made with another unit");
+    const SolverResult* depth = nullptr;
+    for (const SolverResult& result : outcome.results)
+      if (result.extras && result.extras->estimates.size() == 2 &&
+          (result.method == "rt-depth" || (result.method == "auto" && !depth)))
+        depth = &result;
+    if (!depth)
+      throw InputError(
+          "--depth-unit-out: expected rt-depth among the methods (or auto choosing "
+          "it): nothing estimated the unit");
+    if (!depth->extras->determined)
+      throw InputError("--depth-unit-out: " + depth->method +
+                       "'s depth unit is undetermined by these poses: " + depth->extras->warning);
+    corrected = CorrectedUnit(unit, depth->extras->estimates[0].value,
+                              depth->extras->estimates[1].value, NominalBaselineFocal(input));
+    corrected->source = "lkcalib calibrate (" + depth->method + ") from " + args.correspondences +
+                        ", on " + args.depth_unit;
+  }
   if (!args.output.empty()) WriteFileAtomically(args.output, FormatCalibrationYaml(report));
+  if (corrected) WriteDepthUnit(args.depth_unit_out, *corrected);
   out << FormatTable(report);
   if (!args.output.empty()) out << "wrote " << args.output << "\n";
+  if (corrected) out << "wrote " << args.depth_unit_out << "\n";
   return report;
 }
 

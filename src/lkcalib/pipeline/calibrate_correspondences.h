@@ -33,6 +33,10 @@ struct CalibrateRequest {
   // rt-depth's (and auto's) prior on the depth unit: none, kinect or unknown
   // (DepthUnitPrior, calib/solvers/rotation_translation_depth.h).
   std::string unit_prior = "none";
+  // The depth unit the planes' depth was made with (sensor/depth_unit.h) and where to write
+  // it after rt-depth's correction (CorrectedUnit), so that one calibration's output is the
+  // next one's --depth-unit; refused when rt-depth did not run or left the unit undetermined.
+  std::string depth_unit, depth_unit_out;
 };
 
 // The report (also printed on `out`, with "wrote FILE" when written); notes on methods left
