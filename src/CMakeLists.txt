@@ -58,6 +58,7 @@ lkcalib_stage(lkcalib_io
   SOURCES lkcalib/io/atomic_file.cc lkcalib/io/yaml_fields.cc lkcalib/io/yaml_section.cc lkcalib/io/geometry_yaml.cc
           lkcalib/io/calibration.cc lkcalib/io/calibration_export.cc
           lkcalib/io/correspondences.cc lkcalib/io/dataset.cc lkcalib/io/dataset_write.cc
+          lkcalib/io/pose_depth.cc
           lkcalib/io/dataset_files.cc
           lkcalib/io/png.cc lkcalib/io/camera_info_yaml.cc lkcalib/io/target.cc lkcalib/io/csv.cc
           lkcalib/io/prior_file.cc lkcalib/io/depth_unit_file.cc lkcalib/io/jpeg.cc

@@ -10,6 +10,7 @@
 #include "cli/cli_test_fixture.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/io/dataset.h"
+#include "lkcalib/io/depth_unit_file.h"
 
 namespace {
 
@@ -181,6 +182,58 @@ TEST_F(FuseCommand, BadInputExitsTwoAndWritesNothing) {
                 " --floor ransac --floor-clearance -1 --out " + Path("h"));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_FALSE(fs::exists(Path("h")));
+}
+
+}  // namespace
+
+namespace {
+
+// fuse --depth-unit converts each pose's raw disparity through the unit: with the capture's
+// own nominal unit the fused scan is the one from the stored depth, byte for byte; with a unit
+// whose depth is 3 % longer the depth points move away and the scan changes.
+TEST_F(FuseCommand, TheDepthUnitConvertsTheRawFrames) {
+  const std::string source = LKCALIB_SOURCE_DIR;
+  std::ofstream(Path("sim.yaml")) << "format: lkcalib-sim/1\nbase: " << source
+                                  << "/experiments/fusion/table.yaml\nwrite_raw_disparity: true\n";
+  ASSERT_EQ(Lkcalib("simulate --config " + Path("sim.yaml") + " --out " + Path("table")).exit_code,
+            0);
+  const std::string fuse = "fuse --dataset " + Path("table") + " --calibration " + source +
+                           "/results/fusion/calibration.yaml --method rt --min-height -0.40 "
+                           "--max-height 0.55 --range-min 0.2 --range-max 5.6";
+  ASSERT_EQ(Lkcalib(fuse + " --out " + Path("plain")).exit_code, 0);
+  const lkcalib::Dataset dataset = lkcalib::ReadDataset(Path("table"));
+  const lkcalib::DepthUnit nominal =
+      lkcalib::DepthUnitOf(dataset.Find(lkcalib::StreamKind::kDepth)->depth);
+  lkcalib::WriteDepthUnit(Path("nominal.yaml"), nominal);
+  CommandRun run =
+      Lkcalib(fuse + " --depth-unit " + Path("nominal.yaml") + " --out " + Path("with_unit"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(lkcalib::Slurp(Path("with_unit/fused/000.csv")),
+            lkcalib::Slurp(Path("plain/fused/000.csv")));
+  lkcalib::DepthUnit longer = nominal;
+  longer.c0 /= 1.03;
+  longer.c1 /= 1.03;
+  lkcalib::WriteDepthUnit(Path("longer.yaml"), longer);
+  run = Lkcalib(fuse + " --depth-unit " + Path("longer.yaml") + " --out " + Path("longer"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(lkcalib::Slurp(Path("longer/fused/000.csv")),
+            lkcalib::Slurp(Path("plain/fused/000.csv")));
+  // A capture without raw frames cannot be converted: one line naming the pose, exit 2.
+  fs::copy(Path("table"), Path("no_raw"), fs::copy_options::recursive);
+  const std::string manifest = lkcalib::Slurp(Path("no_raw/dataset.yaml"));
+  std::string kept;
+  std::istringstream lines(manifest);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("raw: {") == std::string::npos) kept += line + "\n";
+  std::ofstream(Path("no_raw/dataset.yaml")) << kept;
+  run = Lkcalib("fuse --dataset " + Path("no_raw") + " --calibration " + source +
+                "/results/fusion/calibration.yaml --depth-unit " + Path("nominal.yaml") +
+                " --out " + Path("none"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("pose 0: raw: expected the depth stream's raw disparity file"),
+            std::string::npos)
+      << run.err;
+  EXPECT_FALSE(fs::exists(Path("none/fused")));
 }
 
 }  // namespace

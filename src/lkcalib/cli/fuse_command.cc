@@ -8,13 +8,14 @@
 #include <memory>
 
 #include "lkcalib/cli/commands.h"
+#include "lkcalib/io/depth_unit_file.h"
 #include "lkcalib/pipeline/fuse_dataset.h"
 
 namespace lkcalib {
 
 CommandRunner AddFuseCommand(CLI::App* app) {
   struct Args {
-    std::string dataset, calibration, method = "rt", out, floor = "band";
+    std::string dataset, calibration, method = "rt", out, floor = "band", depth_unit;
     FusionOptions options;
   };
   auto args = std::make_shared<Args>();
@@ -43,10 +44,14 @@ CommandRunner AddFuseCommand(CLI::App* app) {
   app->add_option("--floor-clearance", args->options.floor_clearance,
                   "With --floor ransac: points less than this above the floor plane are dropped, m")
       ->capture_default_str();
+  app->add_option("--depth-unit", args->depth_unit,
+                  "Depth unit (lkcalib-depth-unit/1 or the Kinect toolbox's YAML): every pose's "
+                  "raw disparity converted with it instead of the stored depth");
   return [args] {
     FuseDatasetOptions options;
     options.fusion = args->options;
     options.ransac_floor = args->floor == "ransac";
+    if (!args->depth_unit.empty()) options.depth_unit = ReadDepthUnit(args->depth_unit);
     FuseDataset(args->dataset, args->calibration, args->method, args->out, options, std::cout,
                 std::cerr);
     return 0;

@@ -8,26 +8,16 @@
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/format.h"
 #include "lkcalib/io/calibration.h"
+#include "lkcalib/io/pose_depth.h"
 
 namespace lkcalib {
 
 namespace {
 
-// A pose's depth frame: its stored depth, or with a depth unit its raw disparity converted
-// through it (the pose must have the raw file).
 DepthImage DepthFrame(const Dataset& dataset, const DatasetPose& pose,
                       const DepthIntrinsics& intrinsics, const ExtractionOptions& options) {
-  const std::string depth_file = dataset.DepthFile(pose);
-  if (!options.depth_unit) return ReadDepthPng(dataset.Path(depth_file), intrinsics);
-  const DatasetStream& stream = dataset.Depth();
-  const auto raw = pose.raw.find(stream.name);
-  if (raw == pose.raw.end())
-    throw InputError(dataset.Path("dataset.yaml") + ": pose " + std::to_string(pose.id) +
-                     ": raw: expected the depth stream's raw disparity file to convert with the "
-                     "depth unit, there is none");
-  // `intrinsics` are the unit's: its image size is the raw frame's.
-  const DepthImage values = ReadDepthPng(dataset.Path(raw->second), intrinsics);
-  return options.depth_unit->DepthFromRaw(values, intrinsics.depth_scale);
+  return ReadPoseDepth(dataset, pose, intrinsics,
+                       options.depth_unit ? &*options.depth_unit : nullptr);
 }
 
 }  // namespace

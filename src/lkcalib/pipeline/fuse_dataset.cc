@@ -8,6 +8,7 @@
 #include "lkcalib/io/calibration.h"
 #include "lkcalib/io/dataset.h"
 #include "lkcalib/io/png.h"
+#include "lkcalib/io/pose_depth.h"
 
 namespace lkcalib {
 namespace {
@@ -67,7 +68,9 @@ int FuseDataset(const std::string& dataset_folder, const std::string& calibratio
   const Dataset dataset = ReadDataset(dataset_folder);
   if (!dataset.Find(StreamKind::kDepth) || !dataset.Find(StreamKind::kLaser))
     throw InputError(dataset_folder + "/dataset.yaml: expected a depth camera and a laser");
-  const DepthIntrinsics& intrinsics = dataset.Depth().depth;
+  const DepthIntrinsics intrinsics =
+      options.depth_unit ? options.depth_unit->Intrinsics(dataset.Depth().depth.depth_scale)
+                         : dataset.Depth().depth;
   const LaserGeometry& geometry = dataset.Laser().laser;
   const CalibrationFile file = ReadCalibration(calibration_path);
   file.RequireDepthFrame("fusing the depth camera into the scan");
@@ -84,7 +87,9 @@ int FuseDataset(const std::string& dataset_folder, const std::string& calibratio
   for (const DatasetPose& pose : dataset.poses) {
     const std::string depth_file = dataset.DepthFile(pose), laser_file = dataset.LaserFile(pose);
     if (depth_file.empty() || laser_file.empty()) continue;
-    Frame frame{pose.id, ReadDepthPng(dataset.Path(depth_file), intrinsics),
+    Frame frame{pose.id,
+                ReadPoseDepth(dataset, pose, intrinsics,
+                              options.depth_unit ? &*options.depth_unit : nullptr),
                 ReadLaserCsv(dataset.Path(laser_file), geometry), std::nullopt};
     if (pose.ground_truth && !pose.ground_truth->obstacle_ranges.empty()) {
       frame.truth = ReadLaserCsv(dataset.Path(pose.ground_truth->obstacle_ranges), geometry).ranges;

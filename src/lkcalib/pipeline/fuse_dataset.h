@@ -15,6 +15,7 @@
 #include "lkcalib/geometry/depth_correction.h"
 #include "lkcalib/geometry/rigid_transform.h"
 #include "lkcalib/sensor/depth_image.h"
+#include "lkcalib/sensor/depth_unit.h"
 
 namespace lkcalib {
 
@@ -33,6 +34,9 @@ void WriteFusedPoseFiles(const std::filesystem::path& folder, const std::string&
 struct FuseDatasetOptions {
   FusionOptions fusion;
   bool ransac_floor = false;  // --floor ransac: also drop the floor by its own plane
+  // `fuse --depth-unit`: every pose's raw disparity converted through this unit instead of
+  // its stored depth (io/pose_depth.h), back-projected with the unit's intrinsics.
+  std::optional<DepthUnit> depth_unit;
 };
 
 // Checks the options, the calibration (depth_from_laser, the method; rt-depth's unit
