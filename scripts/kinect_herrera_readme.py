@@ -374,14 +374,62 @@ def main():
                "(`experiments/real/kinect_herrera/board.yaml`), against RANSAC inside the toolbox's "
                "hand-drawn polygons (the same extraction, the polygons as ROIs):\n")
     out.append("**" + summary + "** (`board_planes.csv`).\n")
-    out.append("| frame | found | angle to the polygon's plane (deg) | distance (mm) | polygon plane: d (m), inliers (%), rms (mm) |")
-    out.append("|---|---|---|---|---|")
+    # The colour camera's board plane (PnP with the toolbox's rK1) carried into the depth frame by
+    # the toolbox's link dR, dt: a third opinion on each frame's plane.
+    color = plane_file(folder, "color_planes_toolbox.yaml")
+    searched = plane_file(folder, "search_planes.yaml")
+    polygon = plane_file(folder, "polygon_planes.yaml")
+    dr = toolbox_matrix(os.path.join(data, "full_set.yml"), "dR")
+    dt = toolbox_matrix(os.path.join(data, "full_set.yml"), "dt")
+
+    def against_color(pose, planes):
+        if pose not in color or pose not in planes:
+            return ""
+        n, d = color[pose]
+        nd = [sum(dr[3 * k + i] * n[k] for k in range(3)) for i in range(3)]
+        dd = d - sum(n[i] * dt[i] for i in range(3))
+        m, dm = planes[pose]
+        cos = max(-1.0, min(1.0, sum(a * b for a, b in zip(nd, m))))
+        return f"{math.degrees(math.acos(abs(cos))):.2f}, {1e3 * (dm - dd):+.0f}"
+
+    out.append("| frame | found | angle to the polygon's plane (deg) | distance (mm) | polygon plane: d (m), inliers (%), rms (mm) | colour camera's plane (PnP, the toolbox's link) against the polygon's / the searched: deg, mm |")
+    out.append("|---|---|---|---|---|---|")
     for r in rows:
         p = plane_line.get(r["id"], ("", "", ""))
+        pose = int(r["id"])
+        third = f"{against_color(pose, polygon)} / {against_color(pose, searched)}"
         if r["found"] == "1":
-            out.append(f"| {r['id']} | yes | {r['angle_deg']} | {r['distance_mm']} | {p[0]}, {p[1]}, {p[2]} |")
+            out.append(f"| {r['id']} | yes | {r['angle_deg']} | {r['distance_mm']} | {p[0]}, {p[1]}, {p[2]} | {third} |")
         else:
-            out.append(f"| {r['id']} | no | | | {p[0]}, {p[1]}, {p[2]} |")
+            out.append(f"| {r['id']} | no | | | {p[0]}, {p[1]}, {p[2]} | {third} |")
+
+    def near_color(planes):
+        near = 0
+        for pose in color:
+            text = against_color(pose, planes)
+            if text and pose <= 37:
+                angle, mm = (float(x) for x in text.split(", "))
+                near += angle <= 2.0 and abs(mm) <= 20.0
+        return near
+    out.append("")
+    sides = []
+    for r in off:
+        pose = int(r["id"])
+        a, b = against_color(pose, polygon), against_color(pose, searched)
+        if not a or not b:
+            continue
+        pa, pb = (float(x) for x in a.split(", ")), (float(x) for x in b.split(", "))
+        (aa, am), (ba, bm) = tuple(pa), tuple(pb)
+        nearer = "the polygon's" if aa + abs(am) / 10.0 < ba + abs(bm) / 10.0 else "the searched"
+        sides.append(f"{pose} ({nearer})")
+    out.append(f"Against the colour camera's plane (the last column), {near_color(polygon)} of the 38 "
+               f"polygon planes and {near_color(searched)} of the searched ones are within 2 deg "
+               "and 2 cm. Of the frames where the search and the polygon disagree, the colour "
+               "camera's plane is nearer to: " + ", ".join(sides) + " (nearer: the smaller angle "
+               "plus |distance| / 10 mm per deg). Frames whose polygon plane is more than 2 deg from "
+               "the colour camera's: " + ", ".join(
+                   str(p) for p in sorted(color) if p <= 37 and against_color(p, polygon) and
+                   float(against_color(p, polygon).split(", ")[0]) > 2.0) + ".")
     out.append("")
     if missed:
         out.append("Frames the search gave up on, with its reason (from `search.txt`):\n")
