@@ -7,10 +7,12 @@
 #include "lkcalib/cli/commands.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/common/version.h"
+#include "lkcalib/vision/board_detection.h"
 
 namespace {
 
 int Run(int argc, char** argv) {
+  lkcalib::UseSerialOpenCv();  // the same views give the same bits (vision/board_detection.h)
   CLI::App app{"lkcalib: calibrate a 2D laser range finder against a depth camera"};
   app.set_version_flag("--version", lkcalib::VersionLine());
   app.require_subcommand(1);

@@ -210,4 +210,6 @@ BoardDetection DetectBoard(const ColorImage& image, const BoardTarget& target,
   return detection;
 }
 
+void UseSerialOpenCv() { cv::setNumThreads(1); }
+
 }  // namespace lkcalib

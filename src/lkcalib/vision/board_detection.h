@@ -45,4 +45,10 @@ BoardDetection DetectBoard(const ColorImage& image, const BoardTarget& target,
 // Whether this build can detect boards of that kind (aprilgrid needs libapriltag).
 bool CanDetect(BoardTarget::Kind kind);
 
+// OpenCV's own worker threads off for the process: its parallel chessboard detection
+// (findChessboardCornersSB) and calibration reduce in an order that depends on the threads'
+// timing, so the same views gave intrinsics differing in their last bits from run to run.
+// lkcalib's stages run their poses in parallel themselves; `lkcalib` calls this at start.
+void UseSerialOpenCv();
+
 }  // namespace lkcalib
