@@ -1,6 +1,6 @@
 # How this folder was made; the only file that changes from run to run.
 command: lkcalib experiment experiments/fusion_real_unit.yaml --out results/fusion_real_unit
-lkcalib: lkcalib 0.1.0 (git 74c2d4c948b8527a912138fe4ea2c42a60703e9e)
+lkcalib: lkcalib 0.1.0 (git 9b5c6db4170fd62ff7ea0faedfc38ebcf1cb6e02)
 libraries: Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5
 config:
   format: lkcalib-fusion/1
@@ -52,6 +52,7 @@ resolved_sim_configs:
       unit_fx: 590
       unit_fy: 590
       unit_disparity_offset_px: 0.25
+      disparity_distortion: ""
     laser:
       angle_min: -2.0861999999999998
       angle_increment: 0.0061358999999999997
@@ -151,6 +152,7 @@ resolved_sim_configs:
         unit_fx: 590
         unit_fy: 590
         unit_disparity_offset_px: 0.25
+        disparity_distortion: ""
       laser:
         angle_min: -2.0861999999999998
         angle_increment: 0.0061358999999999997
@@ -261,6 +263,7 @@ resolved_sim_configs:
         unit_fx: 590
         unit_fy: 590
         unit_disparity_offset_px: 0.25
+        disparity_distortion: ""
       laser:
         angle_min: -2.0861999999999998
         angle_increment: 0.0061358999999999997
@@ -371,6 +374,7 @@ resolved_sim_configs:
         unit_fx: 590
         unit_fy: 590
         unit_disparity_offset_px: 0.25
+        disparity_distortion: ""
       laser:
         angle_min: -2.0861999999999998
         angle_increment: 0.0061358999999999997

@@ -1,7 +1,7 @@
 command: "lkcalib experiment experiments/paper_ideal_unit.yaml --out results/paper_ideal_unit"
-date: 2026-12-21T18:25:04Z
+date: 2026-12-21T22:54:07Z
 lkcalib_version: 0.1.0
-git_revision: 74c2d4c948b8527a912138fe4ea2c42a60703e9e   # of the source tree when the build was configured
+git_revision: 9b5c6db4170fd62ff7ea0faedfc38ebcf1cb6e02   # of the source tree when the build was configured
 libraries: "Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5"
 config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled in
   format: lkcalib-experiment/1
@@ -47,6 +47,7 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           unit_fx: 0
           unit_fy: 0
           unit_disparity_offset_px: 0
+          disparity_distortion: ""
         laser:
           angle_min: -2.0861999999999998
           angle_increment: 0.0061358999999999997
@@ -148,6 +149,7 @@ config:   # experiments/paper_ideal_unit.yaml, as parsed, every default filled i
           unit_fx: 0
           unit_fy: 0
           unit_disparity_offset_px: 0
+          disparity_distortion: ""
         laser:
           angle_min: -2.0861999999999998
           angle_increment: 0.0061358999999999997

@@ -1,6 +1,6 @@
 # How this folder was made; the only file that changes from run to run.
 command: lkcalib experiment experiments/sensors.yaml --out results/sensors
-lkcalib: lkcalib 0.1.0 (git 74c2d4c948b8527a912138fe4ea2c42a60703e9e)
+lkcalib: lkcalib 0.1.0 (git 9b5c6db4170fd62ff7ea0faedfc38ebcf1cb6e02)
 libraries: Ceres 2.1.0, Eigen 3.4.0, PCL 1.13.0, libpng 1.6.39, Boost 1.74.0, Embree 3.13.5
 config:
   format: lkcalib-sensors/1
@@ -60,6 +60,7 @@ resolved_sensors:
     unit_fx: 0
     unit_fy: 0
     unit_disparity_offset_px: 0
+    disparity_distortion: ""
   kinect_simkinect:
     width: 640
     height: 480
@@ -79,6 +80,7 @@ resolved_sensors:
     unit_fx: 0
     unit_fy: 0
     unit_disparity_offset_px: 0
+    disparity_distortion: ""
   laser:
     angle_min: -2.0861999999999998
     angle_increment: 0.0061358999999999997
