@@ -54,7 +54,8 @@ class RigPlanesCommand : public CliTest {
                      cap + "/color.yaml" + quiet)
                         .c_str()) == 0;
     if (!ok || k != 0) return ok;
-    const RigidTransform truth = *ReadDataset(cap).camera_from_depth;  // a copy: the dataset is a temporary
+    const RigidTransform truth =
+        *ReadDataset(cap).camera_from_depth;  // a copy: the dataset is a temporary
     std::ofstream out((folder_s_ / "truth.yaml").string());
     out.precision(17);
     out << "camera_from_depth: {R: [";

@@ -46,13 +46,11 @@ TEST(KinectHerreraRig, CameraFromDepthAndTheUnitAgainstTheColourCamera) {
   request.depth_unit = full_set;
   request.depth_unit_out = folder.Path("unit.yaml");
   std::ostringstream log;
-  const PlanesRigSolution solution =
-      CalibratePlanesRig(request, depth.correspondences, color, log);
+  const PlanesRigSolution solution = CalibratePlanesRig(request, depth.correspondences, color, log);
   std::cout << log.str();
   EXPECT_TRUE(solution.registration.weighted);
   for (const char* name : {"full_set.yml", "small_set.yml"}) {
-    const RigidTransform toolbox =
-        *ReadKinectToolboxYaml((data / name).string()).camera_from_depth;
+    const RigidTransform toolbox = *ReadKinectToolboxYaml((data / name).string()).camera_from_depth;
     const RigidTransform& ours = solution.registration.camera_from_depth;
     const double degrees = RotationAngleBetween(ours.rotation, toolbox.rotation) * 180 / M_PI;
     const double mm = 1e3 * (ours.translation - toolbox.translation).norm();
