@@ -420,13 +420,12 @@ void RenderDepthFrame(const Scene& scene, const RigidTransform& world_from_depth
 }
 
 double DistortedRaw(const DisparityDistortion& distortion, int u, int v, double raw) {
-  const float beta = distortion.beta[static_cast<size_t>(v) * distortion.width + u];
-  if (!std::isfinite(beta)) return raw;
   // f(d) = d + beta exp(alpha0 - alpha1 d) - raw, f'(d) = 1 - alpha1 beta exp(...): the
-  // decay is slow (alpha1 beta ~ 1e-2), so Newton from d = raw converges in a few steps.
+  // decay is slow (alpha1 beta ~ 1e-2), so Newton from d = raw converges in a few steps (at
+  // once where beta is unknown: At is 0 there).
   double d = raw;
   for (int iteration = 0; iteration < 6; ++iteration) {
-    const double e = beta * std::exp(distortion.alpha0 - distortion.alpha1 * d);
+    const double e = distortion.At(u, v, d);
     const double step = (d + e - raw) / (1.0 - distortion.alpha1 * e);
     d -= step;
     if (std::abs(step) < 1e-9) break;

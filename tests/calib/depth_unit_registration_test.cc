@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
+#include "calib/plane_map.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/geometry/depth_correction.h"
 #include "lkcalib/sensor/depth_unit.h"
@@ -30,10 +31,7 @@ RigidTransform TrueCameraFromDepth() {
   return t;
 }
 
-Plane MapPlane(const RigidTransform& b_from_a, const Plane& in_a) {
-  const Eigen::Vector3d n = b_from_a.rotation * in_a.normal;
-  return Plane{n, in_a.distance + n.dot(b_from_a.translation)}.Canonical();
-}
+using testing::MapPlane;
 
 // The isotropic covariance of a plane: normal_sigma about each tangent axis, distance_sigma.
 Eigen::Matrix4d PlaneCovariance(const Plane& plane, double normal_sigma, double distance_sigma) {

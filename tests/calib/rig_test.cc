@@ -11,6 +11,7 @@
 #include <iostream>
 #include <random>
 
+#include "calib/plane_map.h"
 #include "lkcalib/calib/plane_registration.h"
 #include "lkcalib/common/error.h"
 #include "lkcalib/geometry/transform_error.h"
@@ -29,10 +30,7 @@ RigidTransform TrueCameraFromDepth() {
   return t;
 }
 
-Plane MapPlane(const RigidTransform& b_from_a, const Plane& in_a) {
-  const Eigen::Vector3d n = b_from_a.rotation * in_a.normal;
-  return Plane{n, in_a.distance + n.dot(b_from_a.translation)}.Canonical();
-}
+using testing::MapPlane;
 
 struct Rig {
   RigidTransform depth_from_laser;

@@ -16,18 +16,12 @@
 #include "lkcalib/geometry/rigid_transform.h"
 #include "lkcalib/io/dataset.h"
 #include "lkcalib/io/depth_unit_file.h"
+#include "lkcalib/io/geometry_yaml.h"
 
 namespace lkcalib {
 namespace {
 
 constexpr double kUnitFx = 584.0, kOffsetPx = 0.4, kNominalFx = 575.8157, kBaseline = 0.075;
-
-RigidTransform Parse(const YAML::Node& node) {
-  RigidTransform t;
-  for (int k = 0; k < 9; ++k) t.rotation(k / 3, k % 3) = node["R"][k].as<double>();
-  for (int k = 0; k < 3; ++k) t.translation(k) = node["t"][k].as<double>();
-  return t;
-}
 
 class RigPlanesCommand : public CliTest {
  protected:
@@ -54,14 +48,8 @@ class RigPlanesCommand : public CliTest {
                      cap + "/color.yaml" + quiet)
                         .c_str()) == 0;
     if (!ok || k != 0) return ok;
-    const RigidTransform truth =
-        *ReadDataset(cap).camera_from_depth;  // a copy: the dataset is a temporary
-    std::ofstream out((folder_s_ / "truth.yaml").string());
-    out.precision(17);
-    out << "camera_from_depth: {R: [";
-    for (int i = 0; i < 9; ++i) out << (i ? ", " : "") << truth.rotation(i / 3, i % 3);
-    out << "], t: [" << truth.translation.x() << ", " << truth.translation.y() << ", "
-        << truth.translation.z() << "]}\n";
+    std::ofstream((folder_s_ / "truth.yaml").string())
+        << "camera_from_depth: " << FormatTransform(*ReadDataset(cap).camera_from_depth) << "\n";
     // The nominal unit the captures' depth was converted with.
     WriteDepthUnit((folder_s_ / "nominal_unit.yaml").string(),
                    DepthUnitOf(ReadDataset(cap).Find(StreamKind::kDepth)->depth));
@@ -92,7 +80,7 @@ TEST_F(RigPlanesCommand, TheUnitAndTheLinkAreWithinTheirSigmasOfTheTruth) {
     std::cout << run.out;
     const YAML::Node rig = YAML::LoadFile(Path("rig.yaml"));
     EXPECT_TRUE(rig["weighting"]["per_pose_covariance"].as<bool>());
-    const RigidTransform found = Parse(rig["camera_from_depth"]);
+    const RigidTransform found = ReadNamedTransform(Path("rig.yaml"), "camera_from_depth");
     const YAML::Node c = rig["depth_unit_correction"];
     Eigen::Matrix<double, 8, 1> error;
     error << LogRotation(found.rotation * truth.rotation.transpose()),
@@ -138,13 +126,7 @@ TEST_F(RigPlanesCommand, WritesTheCorrectedUnitAndTestsAGivenLink) {
   // The truth bent by 1 deg about y is named.
   RigidTransform bent = *ReadDataset(Capture(0)).camera_from_depth;
   bent.rotation = ExpRotation(Eigen::Vector3d(0, M_PI / 180, 0)) * bent.rotation;
-  std::ofstream out(Path("bent.yaml"));
-  out.precision(17);
-  out << "camera_from_depth: {R: [";
-  for (int i = 0; i < 9; ++i) out << (i ? ", " : "") << bent.rotation(i / 3, i % 3);
-  out << "], t: [" << bent.translation.x() << ", " << bent.translation.y() << ", "
-      << bent.translation.z() << "]}\n";
-  out.close();
+  std::ofstream(Path("bent.yaml")) << "camera_from_depth: " << FormatTransform(bent) << "\n";
   const CommandRun bent_run = Lkcalib(Inputs(0) + " --camera-from-depth " + Path("bent.yaml"));
   ASSERT_EQ(bent_run.exit_code, 0) << bent_run.err;
   EXPECT_NE(bent_run.out.find("differs from what the planes say"), std::string::npos)

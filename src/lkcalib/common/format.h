@@ -51,6 +51,13 @@ inline std::string PValueText(double p) {
   return p < 1e-4 ? std::string("p < 1e-4") : "p = " + Fixed(p, 4);
 }
 
+// The inside of a double-quoted YAML scalar: " and \ escaped with a backslash.
+inline std::string YamlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+  return out;
+}
+
 // A CSV field: as it is, or quoted (quotes doubled) when it holds a comma, quote or newline.
 inline std::string CsvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;

@@ -42,20 +42,14 @@ std::string Sigmas(const Matrix6d& covariance) {
          " mm";
 }
 
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
-  return out;
-}
-
 }  // namespace
 
 std::string FormatRigYaml(const RigSolution& s, const std::string& depth_file,
                           const std::string& color_file) {
   std::ostringstream out;
   out << "format: " << kRigFormat << "\n";
-  out << "depth_correspondences: \"" << Escaped(depth_file) << "\"\n";
-  out << "color_correspondences: \"" << Escaped(color_file) << "\"\n";
+  out << "depth_correspondences: \"" << YamlEscape(depth_file) << "\"\n";
+  out << "color_correspondences: \"" << YamlEscape(color_file) << "\"\n";
   out << "# The joint estimate, each the child's pose in the parent (p_parent = R p_child + t).\n";
   for (int k = 0; k < 3; ++k)
     out << kRigLinkNames[k] << ": {" << Transform(s.joint[k].transform) << "}\n";
@@ -85,7 +79,7 @@ std::string FormatRigYaml(const RigSolution& s, const std::string& depth_file,
   out << "\n";
   for (const GivenLinkTest& test : s.given) {
     out << "  - link: " << kRigLinkNames[test.given.link] << "\n";
-    out << "    file: \"" << Escaped(test.given.source) << "\"\n";
+    out << "    file: \"" << YamlEscape(test.given.source) << "\"\n";
     out << "    " << kRigLinkNames[test.given.link] << ": {" << Transform(test.given.transform)
         << "}\n";
     out << "    against_its_data: {" << Difference(test.against_data, "agrees") << "}\n";
@@ -107,7 +101,7 @@ std::string FormatRigYaml(const RigSolution& s, const std::string& depth_file,
         << ", plane_pair_normal: " << RoundTrip(pose.normal)
         << ", plane_pair_distance: " << RoundTrip(pose.distance) << "}\n";
   }
-  out << "verdict: \"" << Escaped(s.verdict) << "\"\n";
+  out << "verdict: \"" << YamlEscape(s.verdict) << "\"\n";
   return out.str();
 }
 

@@ -262,6 +262,25 @@ KinectToolboxCalibration ParseKinectToolboxYaml(const std::string& text,
   return ParseToolboxRoot(root, YamlContext(source, ""), source);
 }
 
+DepthUnit ReadDepthUnitOfPlanes(const std::string& unit_path, const CorrespondenceSet& planes,
+                                const std::string& planes_path) {
+  DepthUnit unit = ReadDepthUnit(unit_path);
+  if (planes.depth_camera &&
+      std::abs(planes.depth_camera->fx - unit.camera.fx) > 1e-6 * unit.camera.fx) {
+    throw InputError(planes_path + ": depth_camera.fx: expected the unit's " +
+                     Fixed(unit.camera.fx, 4) + " (" + unit_path + "), got " +
+                     Fixed(planes.depth_camera->fx, 4) +
+                     ": the planes were made with another unit");
+  }
+  return unit;
+}
+
+std::optional<KinectToolboxCalibration> ReadIfKinectToolboxYaml(const std::string& path) {
+  const std::string text = ReadWholeFile(path, "the file");
+  if (text.rfind("%YAML", 0) != 0) return std::nullopt;
+  return ParseKinectToolboxYaml(text, path);
+}
+
 KinectToolboxCalibration ReadKinectToolboxYaml(const std::string& path) {
   return ParseKinectToolboxYaml(ReadWholeFile(path, "the toolbox's calibration"), path);
 }

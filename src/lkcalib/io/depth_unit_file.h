@@ -20,6 +20,7 @@
 #include <string>
 
 #include "lkcalib/geometry/rigid_transform.h"
+#include "lkcalib/io/correspondences.h"
 #include "lkcalib/sensor/depth_unit.h"
 
 namespace lkcalib {
@@ -41,6 +42,17 @@ struct KinectToolboxCalibration {
 // YAML with dK). `--depth-unit FILE` everywhere.
 DepthUnit ReadDepthUnit(const std::string& path);
 DepthUnit ParseDepthUnit(const std::string& text, const std::string& source);
+// The unit at `unit_path`, checked to be the one a correspondence file's depth was made with
+// (its depth_camera's fx, when the file has the block): what `rig` and `calibrate` correct.
+// InputError naming `planes_path` when it is another.
+DepthUnit ReadDepthUnitOfPlanes(const std::string& unit_path, const CorrespondenceSet& planes,
+                                const std::string& planes_path);
+
+// The toolbox's file when `path` is an OpenCV YAML (its `%YAML` directive), else nothing:
+// for a reader that takes either the toolbox's file or one of its own (a given link, a
+// camera's intrinsics).
+std::optional<KinectToolboxCalibration> ReadIfKinectToolboxYaml(const std::string& path);
+
 // The toolbox's file alone.
 KinectToolboxCalibration ReadKinectToolboxYaml(const std::string& path);
 KinectToolboxCalibration ParseKinectToolboxYaml(const std::string& text, const std::string& source);

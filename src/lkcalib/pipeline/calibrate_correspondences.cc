@@ -132,13 +132,7 @@ CalibrationReport CalibrateCorrespondences(const CalibrateRequest& args, std::os
     if (args.depth_unit.empty())
       throw InputError("--depth-unit-out: expected --depth-unit, the unit " + args.correspondences +
                        "'s depth was made with, to correct");
-    const DepthUnit unit = ReadDepthUnit(args.depth_unit);
-    if (input.depth_camera &&
-        std::abs(input.depth_camera->fx - unit.camera.fx) > 1e-6 * unit.camera.fx)
-      throw InputError(args.correspondences + ": depth_camera.fx: expected the unit's " +
-                       std::to_string(unit.camera.fx) + " (" + args.depth_unit + "), got " +
-                       std::to_string(input.depth_camera->fx) +
-                       ": the planes were made with another unit");
+    const DepthUnit unit = ReadDepthUnitOfPlanes(args.depth_unit, input, args.correspondences);
     const SolverResult* depth = nullptr;
     for (const SolverResult& result : outcome.results)
       if (result.extras && result.extras->estimates.size() == 2 &&

@@ -10,23 +10,12 @@
 #include "lkcalib/eval/yaml_numbers.h"
 #include "lkcalib/io/atomic_file.h"
 #include "lkcalib/io/depth_unit_file.h"
+#include "lkcalib/io/geometry_yaml.h"
 
 namespace lkcalib {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
-  return out;
-}
-
-std::string Transform(const RigidTransform& transform) {
-  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rotation = transform.rotation;
-  return "R: " + List(Eigen::Map<const Eigen::Matrix<double, 9, 1>>(rotation.data())) +
-         ", t: " + List(transform.translation);
-}
 
 std::vector<UnitPlanePair> PairsOf(const CorrespondenceSet& depth, const CorrespondenceSet& color) {
   std::map<int, const PoseObservation*> color_by_id;
@@ -124,14 +113,7 @@ PlanesRigSolution CalibratePlanesRig(const PlanesRigRequest& request,
   PlanesRigSolution solution;
   solution.baseline_focal = NominalBaselineFocal(depth);
   if (!request.depth_unit.empty()) {
-    unit = ReadDepthUnit(request.depth_unit);
-    if (depth.depth_camera &&
-        std::abs(depth.depth_camera->fx - unit->camera.fx) > 1e-6 * unit->camera.fx) {
-      throw InputError(request.depth_file + ": depth_camera.fx: expected the unit's " +
-                       Fixed(unit->camera.fx, 4) + " (" + request.depth_unit + "), got " +
-                       Fixed(depth.depth_camera->fx, 4) +
-                       ": the planes were made with another unit");
-    }
+    unit = ReadDepthUnitOfPlanes(request.depth_unit, depth, request.depth_file);
     solution.baseline_focal = -1.0 / (8.0 * unit->c1);
   }
   solution.depth_poses = static_cast<int>(depth.poses.size());
@@ -171,11 +153,11 @@ std::string FormatPlanesRigYaml(const PlanesRigSolution& s, const PlanesRigReque
   const UnitRegistration& r = s.registration;
   std::ostringstream out;
   out << "format: " << kRigFormat << "\n";
-  out << "depth_correspondences: \"" << Escaped(request.depth_file) << "\"\n";
-  out << "color_correspondences: \"" << Escaped(request.color_file) << "\"\n";
+  out << "depth_correspondences: \"" << YamlEscape(request.depth_file) << "\"\n";
+  out << "color_correspondences: \"" << YamlEscape(request.color_file) << "\"\n";
   out << "# Planes only (no laser): camera_from_depth and the depth unit's correction from the\n"
          "# boards both cameras saw (p_camera = R p_depth + t).\n";
-  out << "camera_from_depth: {" << Transform(r.camera_from_depth) << "}\n";
+  out << "camera_from_depth: " << FormatTransform(r.camera_from_depth) << "\n";
   out << "unit_model: " << UnitModelName(r.model) << "\n";
   out << "# true 1/z = disparity_scale / z_measured + inverse_depth_offset; fx, fy times "
          "focal_scale\n";
@@ -187,8 +169,8 @@ std::string FormatPlanesRigYaml(const PlanesRigSolution& s, const PlanesRigReque
         << ", disparity_offset_px: " << RoundTrip(r.correction.DisparityOffsetPx(s.baseline_focal))
         << "}";
   out << "}\n";
-  out << "depth_unit: {given: \"" << Escaped(request.depth_unit) << "\", corrected: \""
-      << Escaped(request.depth_unit_out) << "\"}\n";
+  out << "depth_unit: {given: \"" << YamlEscape(request.depth_unit) << "\", corrected: \""
+      << YamlEscape(request.depth_unit_out) << "\"}\n";
   out << "covariance_order: [rx, ry, rz, tx, ty, tz, s, alpha, beta]   # rotation vector in the "
          "colour camera's frame (rad), t (m), the correction's three\n";
   const Eigen::Matrix<double, 9, 9, Eigen::RowMajor> covariance = r.covariance;
@@ -209,8 +191,9 @@ std::string FormatPlanesRigYaml(const PlanesRigSolution& s, const PlanesRigReque
   out << "\n";
   if (s.given) {
     out << "  - link: camera_from_depth\n";
-    out << "    file: \"" << Escaped(request.camera_from_depth->source) << "\"\n";
-    out << "    camera_from_depth: {" << Transform(request.camera_from_depth->transform) << "}\n";
+    out << "    file: \"" << YamlEscape(request.camera_from_depth->source) << "\"\n";
+    out << "    camera_from_depth: " << FormatTransform(request.camera_from_depth->transform)
+        << "\n";
     out << "    against_its_data: {rotation_deg: " << RoundTrip(s.given->rotation_deg())
         << ", translation_mm: " << RoundTrip(s.given->translation_mm())
         << ", delta: " << List(s.given->delta) << ", chi2: " << RoundTrip(s.given->chi2)
@@ -231,7 +214,7 @@ std::string FormatPlanesRigYaml(const PlanesRigSolution& s, const PlanesRigReque
         << ", distance_mm: " << RoundTrip(1e3 * pose.distance) << ", z: " << RoundTrip(pose.z)
         << "}\n";
   }
-  out << "verdict: \"" << Escaped(s.verdict) << "\"\n";
+  out << "verdict: \"" << YamlEscape(s.verdict) << "\"\n";
   return out.str();
 }
 

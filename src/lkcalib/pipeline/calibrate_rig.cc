@@ -21,17 +21,17 @@ GivenLink ReadGivenLink(const std::string& path, RigLinkIndex link, const std::s
   given.link = link;
   given.source = path;
   const std::string name = kRigLinkNames[link];
-  if (link == kCameraFromDepth && ReadWholeFile(path, "a given link").rfind("%YAML", 0) == 0) {
-    // The Kinect toolbox's OpenCV YAML: dR, dt with its stated err_dR, err_dt.
-    const KinectToolboxCalibration toolbox = ReadKinectToolboxYaml(path);
-    if (!toolbox.camera_from_depth) throw InputError(path + ": dR: expected the toolbox's link");
-    given.transform = *toolbox.camera_from_depth;
+  // The Kinect toolbox's OpenCV YAML: dR, dt with its stated err_dR, err_dt.
+  if (const std::optional<KinectToolboxCalibration> toolbox =
+          link == kCameraFromDepth ? ReadIfKinectToolboxYaml(path) : std::nullopt) {
+    if (!toolbox->camera_from_depth) throw InputError(path + ": dR: expected the toolbox's link");
+    given.transform = *toolbox->camera_from_depth;
     for (int k = 0; k < 3; ++k) {
-      if (toolbox.rotation_sigma)
-        given.covariance(k, k) = (*toolbox.rotation_sigma)[k] * (*toolbox.rotation_sigma)[k];
-      if (toolbox.translation_sigma)
+      if (toolbox->rotation_sigma)
+        given.covariance(k, k) = (*toolbox->rotation_sigma)[k] * (*toolbox->rotation_sigma)[k];
+      if (toolbox->translation_sigma)
         given.covariance(3 + k, 3 + k) =
-            (*toolbox.translation_sigma)[k] * (*toolbox.translation_sigma)[k];
+            (*toolbox->translation_sigma)[k] * (*toolbox->translation_sigma)[k];
     }
     return given;
   }
@@ -56,10 +56,11 @@ GivenLink ReadGivenLink(const std::string& path, RigLinkIndex link, const std::s
   return given;
 }
 
-// The correspondences at `path`, which must have `frame_plane: <frame>`.
-CorrespondenceSet ReadRigCorrespondences(const std::string& path, const std::string& frame,
-                                         const std::string& what) {
-  CorrespondenceSet set = ReadCorrespondences(path, /*planes_only=*/true);
+// The correspondences in `text` (of `path`), which must have `frame_plane: <frame>`; poses
+// without laser points are taken (a planes-only file).
+CorrespondenceSet ParseRigCorrespondences(const std::string& text, const std::string& path,
+                                          const std::string& frame, const std::string& what) {
+  CorrespondenceSet set = ParseCorrespondences(text, path, /*planes_only=*/true);
   if (set.frame_plane != frame) {
     throw InputError(path + ": frame_plane: expected " + frame + " (" + what + "), got " +
                      set.frame_plane);
@@ -75,10 +76,12 @@ bool PlanesOnly(const CorrespondenceSet& set) {
 }  // namespace
 
 void CalibrateRig(const RigRequest& request, std::ostream& out) {
-  const CorrespondenceSet depth =
-      ReadRigCorrespondences(request.depth, "depth", "the depth camera's planes, from extract");
-  const CorrespondenceSet color = ReadRigCorrespondences(
-      request.color, "camera", "a colour camera's planes, from extract --camera color");
+  const std::string depth_text = ReadWholeFile(request.depth, "correspondence file");
+  const std::string color_text = ReadWholeFile(request.color, "correspondence file");
+  const CorrespondenceSet depth = ParseRigCorrespondences(
+      depth_text, request.depth, "depth", "the depth camera's planes, from extract");
+  const CorrespondenceSet color = ParseRigCorrespondences(
+      color_text, request.color, "camera", "a colour camera's planes, from extract --camera color");
   if (color.camera_from_depth) {
     throw InputError(request.color +
                      ": camera_from_depth: expected none (the rig estimates "
@@ -88,13 +91,14 @@ void CalibrateRig(const RigRequest& request, std::ostream& out) {
     throw InputError("significance: expected a probability between 0 and 1, got " +
                      std::to_string(request.significance));
   }
-  if (PlanesOnly(depth) != PlanesOnly(color)) {
-    const std::string& without = PlanesOnly(depth) ? request.depth : request.color;
+  const bool planes_only = PlanesOnly(depth);
+  if (planes_only != PlanesOnly(color)) {
+    const std::string& without = planes_only ? request.depth : request.color;
     throw InputError(without + ": laser_points: expected a laser's points as in " +
-                     (PlanesOnly(depth) ? request.color : request.depth) +
+                     (planes_only ? request.color : request.depth) +
                      ", or planes only in both files");
   }
-  if (PlanesOnly(depth)) {
+  if (planes_only) {
     if (!request.depth_from_laser.empty() || !request.camera_from_laser.empty()) {
       throw InputError((request.depth_from_laser.empty() ? request.camera_from_laser
                                                          : request.depth_from_laser) +
@@ -119,9 +123,9 @@ void CalibrateRig(const RigRequest& request, std::ostream& out) {
     throw InputError("--depth-unit: a unit is calibrated from planes alone; " + request.depth +
                      " has a laser (rt-depth calibrates the unit with it)");
   }
-  // A file with a laser is read again strictly: every pose needs its laser points.
-  ReadCorrespondences(request.depth);
-  ReadCorrespondences(request.color);
+  // A file with a laser is parsed again strictly: every pose needs its laser points.
+  ParseCorrespondences(depth_text, request.depth);
+  ParseCorrespondences(color_text, request.color);
   std::vector<GivenLink> given;
   const std::string* files[3] = {&request.depth_from_laser, &request.camera_from_depth,
                                  &request.camera_from_laser};

@@ -10,7 +10,6 @@
 #include "lkcalib/io/dataset_files.h"
 #include "lkcalib/io/depth_unit_file.h"
 #include "lkcalib/io/png.h"
-#include "lkcalib/io/read_file.h"
 
 namespace lkcalib {
 
@@ -152,10 +151,11 @@ ColorExtractionResult ExtractColorDatasetToFile(const std::string& dataset_folde
                      ": kind: aprilgrid needs libapriltag, absent from this build");
   if (!intrinsics_path.empty()) {
     // A camera_info YAML, or the Kinect toolbox's OpenCV YAML (its colour camera rK1, rkc1).
-    if (ReadWholeFile(intrinsics_path, "the intrinsics").rfind("%YAML", 0) == 0) {
-      const std::optional<PinholeCamera> color = ReadKinectToolboxYaml(intrinsics_path).color;
-      if (!color) throw InputError(intrinsics_path + ": rK1: expected the toolbox's colour camera");
-      options.intrinsics = *color;
+    if (const std::optional<KinectToolboxCalibration> toolbox =
+            ReadIfKinectToolboxYaml(intrinsics_path)) {
+      if (!toolbox->color)
+        throw InputError(intrinsics_path + ": rK1: expected the toolbox's colour camera");
+      options.intrinsics = *toolbox->color;
     } else {
       options.intrinsics = ReadCameraInfoYaml(intrinsics_path).camera;
     }

@@ -23,7 +23,7 @@ struct ColorExtractionOptions {
   LineExtractionOptions line;
   bool use_ground_truth_beams = false;      // simulated data: the true beam interval
   std::optional<PinholeCamera> intrinsics;  // replaces the stream's (or gives the missing)
-  double max_rms_px = 1.0;  // a board whose reprojection rms is larger is not trusted
+  double max_rms_px = 1.0;   // a board whose reprojection rms is larger is not trusted
   bool planes_only = false;  // the dataset's laser left out: the boards' planes alone
 };
 

@@ -96,13 +96,7 @@ DepthUnit DepthUnitOf(const DepthIntrinsics& intrinsics) {
 
 DepthUnit CorrectedUnit(const DepthUnit& unit, double scale, double disparity_offset_px,
                         double baseline_focal) {
-  DepthUnit corrected = unit;
-  corrected.camera.fx *= scale;
-  corrected.camera.fy *= scale;
-  corrected.c1 = unit.c1 / scale;
-  corrected.c0 = (unit.c0 - disparity_offset_px / baseline_focal) / scale;
-  corrected.sigmas = DepthUnitSigmas();
-  return corrected;
+  return RescaledUnit(unit, scale, 1.0 / scale, -disparity_offset_px / baseline_focal / scale);
 }
 
 DepthUnit RescaledUnit(const DepthUnit& unit, double focal_scale, double disparity_scale,
