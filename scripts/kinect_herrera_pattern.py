@@ -18,7 +18,6 @@ pattern's planar part). OUT_PREFIX_lattice.csv: on each wall frame the raw value
 many distinct ones in their range, and the depth of one raw step there (z^2 |c1|).
 """
 import csv
-import re
 import sys
 
 import numpy as np
@@ -28,12 +27,7 @@ from PIL import Image
 
 sys.path.insert(0, __file__.rsplit("/", 1)[0])
 from kinect_herrera_noise import undistorted_rays  # noqa: E402
-
-
-def toolbox_matrix(path, key):
-    text = open(path).read()
-    m = re.search(r"^" + key + r": !!opencv-matrix.*?data: \[([^\]]*)\]", text, re.S | re.M)
-    return np.array([float(x) for x in m.group(1).split(",")])
+from kinect_herrera_toolbox import toolbox_matrix  # noqa: E402
 
 
 def without_plane(values, u, v):
@@ -54,7 +48,7 @@ def main():
         sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5], sys.argv[6])
     c0, c1 = toolbox_matrix(toolbox, "dc")
     alpha0, alpha1 = toolbox_matrix(toolbox, "dc_alpha")
-    beta = toolbox_matrix(toolbox, "dc_beta").reshape(480, 640)
+    beta = np.array(toolbox_matrix(toolbox, "dc_beta")).reshape(480, 640)
     known = beta != 1.0  # the toolbox's initial value: a pixel it never fitted
     planes = {p["id"]: p["plane"] for p in yaml.safe_load(open(planes_file))["poses"]}
     manifest = yaml.safe_load(open(dataset + "/dataset.yaml"))

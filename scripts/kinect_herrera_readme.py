@@ -9,17 +9,12 @@ import os
 import re
 import sys
 
+from kinect_herrera_toolbox import against_toolbox_link, toolbox_matrix
+
 
 def read(folder, name):
     with open(os.path.join(folder, name)) as f:
         return f.read()
-
-
-def toolbox_matrix(path, key):
-    """The data of an !!opencv-matrix of the toolbox's YAML (save_calib_yml.m's layout)."""
-    text = open(path).read()
-    m = re.search(r"^" + key + r": !!opencv-matrix.*?data: \[([^\]]*)\]", text, re.S | re.M)
-    return [float(x) for x in m.group(1).split(",")]
 
 
 def view_rms(text):
@@ -206,13 +201,7 @@ def rig_section(folder, data):
     dt = toolbox_matrix(os.path.join(data, "full_set.yml"), "dt")
 
     def at_toolbox(pose, planes):
-        n, d = color[pose]
-        # The colour plane in the depth frame: n_d = dR^T n, d_d = d - n . dt.
-        nd = [sum(dr[3 * k + i] * n[k] for k in range(3)) for i in range(3)]
-        dd = d - sum(n[i] * dt[i] for i in range(3))
-        m, dm = planes[pose]
-        cos = max(-1.0, min(1.0, sum(a * b for a, b in zip(nd, m))))
-        return math.degrees(math.acos(abs(cos))), 1e3 * (dm - dd)
+        return against_toolbox_link(color[pose], planes[pose], dr, dt)
 
     out.append("| frame | depth plane d (m) | ours: angle (deg), distance (mm), z | toolbox: angle "
                "(deg), distance (mm) | toolbox without its map |")
@@ -383,21 +372,24 @@ def main():
     dt = toolbox_matrix(os.path.join(data, "full_set.yml"), "dt")
 
     def against_color(pose, planes):
+        """(deg, mm), None without both planes."""
         if pose not in color or pose not in planes:
-            return ""
-        n, d = color[pose]
-        nd = [sum(dr[3 * k + i] * n[k] for k in range(3)) for i in range(3)]
-        dd = d - sum(n[i] * dt[i] for i in range(3))
-        m, dm = planes[pose]
-        cos = max(-1.0, min(1.0, sum(a * b for a, b in zip(nd, m))))
-        return f"{math.degrees(math.acos(abs(cos))):.2f}, {1e3 * (dm - dd):+.0f}"
+            return None
+        return against_toolbox_link(color[pose], planes[pose], dr, dt)
+
+    def shown(difference):
+        return "" if difference is None else f"{difference[0]:.2f}, {difference[1]:+.0f}"
+
+    def as_shown(difference):
+        """The difference at the table's precision (0.01 deg, 1 mm), which the summary judges."""
+        return round(difference[0], 2), round(difference[1])
 
     out.append("| frame | found | angle to the polygon's plane (deg) | distance (mm) | polygon plane: d (m), inliers (%), rms (mm) | colour camera's plane (PnP, the toolbox's link) against the polygon's / the searched: deg, mm |")
     out.append("|---|---|---|---|---|---|")
     for r in rows:
         p = plane_line.get(r["id"], ("", "", ""))
         pose = int(r["id"])
-        third = f"{against_color(pose, polygon)} / {against_color(pose, searched)}"
+        third = f"{shown(against_color(pose, polygon))} / {shown(against_color(pose, searched))}"
         if r["found"] == "1":
             out.append(f"| {r['id']} | yes | {r['angle_deg']} | {r['distance_mm']} | {p[0]}, {p[1]}, {p[2]} | {third} |")
         else:
@@ -406,9 +398,9 @@ def main():
     def near_color(planes):
         near = 0
         for pose in color:
-            text = against_color(pose, planes)
-            if text and pose <= 37:
-                angle, mm = (float(x) for x in text.split(", "))
+            difference = against_color(pose, planes)
+            if difference is not None and pose <= 37:
+                angle, mm = as_shown(difference)
                 near += angle <= 2.0 and abs(mm) <= 20.0
         return near
     out.append("")
@@ -416,10 +408,9 @@ def main():
     for r in off:
         pose = int(r["id"])
         a, b = against_color(pose, polygon), against_color(pose, searched)
-        if not a or not b:
+        if a is None or b is None:
             continue
-        pa, pb = (float(x) for x in a.split(", ")), (float(x) for x in b.split(", "))
-        (aa, am), (ba, bm) = tuple(pa), tuple(pb)
+        (aa, am), (ba, bm) = as_shown(a), as_shown(b)
         nearer = "the polygon's" if aa + abs(am) / 10.0 < ba + abs(bm) / 10.0 else "the searched"
         sides.append(f"{pose} ({nearer})")
     out.append(f"Against the colour camera's plane (the last column), {near_color(polygon)} of the 38 "
@@ -428,8 +419,8 @@ def main():
                "camera's plane is nearer to: " + ", ".join(sides) + " (nearer: the smaller angle "
                "plus |distance| / 10 mm per deg). Frames whose polygon plane is more than 2 deg from "
                "the colour camera's: " + ", ".join(
-                   str(p) for p in sorted(color) if p <= 37 and against_color(p, polygon) and
-                   float(against_color(p, polygon).split(", ")[0]) > 2.0) + ".")
+                   str(p) for p in sorted(color) if p <= 37 and against_color(p, polygon) is not None
+                   and as_shown(against_color(p, polygon))[0] > 2.0) + ".")
     out.append("")
     if missed:
         out.append("Frames the search gave up on, with its reason (from `search.txt`):\n")

@@ -13,11 +13,12 @@ Usage: kinect_herrera_rig.py OUT_FOLDER DATA_FOLDER WORK_FOLDER  (prints the CSV
 import csv
 import math
 import os
-import re
 import sys
 
 import numpy as np
 import yaml
+
+from kinect_herrera_toolbox import toolbox_matrix
 
 RIGS = [  # name, depth planes, colour planes, what
     ("map", "polygon_planes.yaml", "color_planes.yaml"),
@@ -28,14 +29,6 @@ RIGS = [  # name, depth planes, colour planes, what
     ("no_map", "polygon_planes_no_map.yaml", "color_planes.yaml"),
     ("nominal", "polygon_planes_nominal.yaml", "color_planes.yaml"),
 ]
-
-
-def toolbox_matrix(path, key):
-    text = open(path).read()
-    m = re.search(r"^" + key + r": !!opencv-matrix.*?rows: (\d+).*?cols: (\d+).*?data: \[([^\]]*)\]",
-                  text, re.S | re.M)
-    return np.array([float(x) for x in m.group(3).split(",")]).reshape(int(m.group(1)),
-                                                                       int(m.group(2)))
 
 
 def angle_deg(a, b):
@@ -49,9 +42,9 @@ def main():
     for name in ("full_set", "small_set"):
         path = os.path.join(data, name + ".yml")
         # dR as lkcalib reads it: the nearest rotation to the file's 6-decimal matrix.
-        u, _, vt = np.linalg.svd(toolbox_matrix(path, "dR"))
-        toolbox[name] = (u @ vt, toolbox_matrix(path, "dt").ravel(),
-                         toolbox_matrix(path, "dc").ravel())
+        u, _, vt = np.linalg.svd(np.array(toolbox_matrix(path, "dR")).reshape(3, 3))
+        toolbox[name] = (u @ vt, np.array(toolbox_matrix(path, "dt")),
+                         np.array(toolbox_matrix(path, "dc")))
     c0_t, c1_t = toolbox["full_set"][2]
     writer = csv.writer(sys.stdout, lineterminator="\n")
     writer.writerow(["rig", "depth_planes", "color_planes", "unit_model", "poses", "left_out",
